@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.25)
+project(rast VERSION 0.1.0 DESCRIPTION "A software rasteriser that follows the CMP502 notes" LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Every program lands in build/PRESET/bin: rast, the tools, the examples, the tests.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(RAST_WERROR "Treat compiler warnings as errors" ON)
+option(RAST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RAST_BUILD_TESTS "Build the cmocka test suite" ON)
+option(RAST_BUILD_TOOLS "Build tools/ (rast-diff, rast-osmesa, rast-bench)" ON)
+
+include(cmake/warnings.cmake)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+find_library(MATH_LIBRARY m REQUIRED)
+
+# The library: every module the command line, the tools and the tests share.
+# Each folder of src/ is one layer of the pipeline (see docs/architecture.md).
+file(GLOB RAST_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/math/*.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/scene/*.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/pipeline/*.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/image/*.c)
+add_library(rast STATIC ${RAST_SOURCES})
+add_library(rast::rast ALIAS rast)
+target_include_directories(rast
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_definitions(rast PUBLIC
+  RAST_VERSION_STRING="${PROJECT_VERSION}"
+  _POSIX_C_SOURCE=200809L)
+target_link_libraries(rast PUBLIC PkgConfig::PNG ${MATH_LIBRARY})
+rast_set_warnings(rast)
+
+add_executable(rast_cli src/cli/main.c)
+file(GLOB RAST_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.c)
+target_sources(rast_cli PRIVATE ${RAST_CLI_SOURCES})
+set_target_properties(rast_cli PROPERTIES OUTPUT_NAME rast)
+target_link_libraries(rast_cli PRIVATE rast::rast)
+rast_set_warnings(rast_cli)
+
+add_subdirectory(examples)
+
+if(RAST_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+
+if(RAST_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

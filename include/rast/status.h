@@ -1,0 +1,53 @@
+/*
+ * rast/status.h - how rast reports failure.
+ *
+ * Every function that can fail returns a rast_status. RAST_OK is zero, so
+ * `if (rast_x(...) != RAST_OK)` and `if (rast_x(...))` both read naturally.
+ * Functions that can fail for reasons a user must see (a parse error, a file
+ * that cannot be opened) also fill a rast_error with a located message in the
+ * compiler's form `FILE:LINE:COL: error: message`. The mathematics never
+ * prints and never aborts: degenerate input (a zero axis, a singular matrix,
+ * a point at the centre of projection) returns RAST_EDEGENERATE instead of
+ * producing NaN.
+ */
+#ifndef RAST_STATUS_H
+#define RAST_STATUS_H
+
+#include <stddef.h>
+
+typedef enum rast_status {
+    RAST_OK = 0,
+    RAST_EDEGENERATE, /* the input has no answer: zero vector, singular matrix, w = 0 */
+    RAST_EINVAL,      /* an argument is out of range (NaN, negative size, ...) */
+    RAST_EPARSE,      /* malformed scene or model text */
+    RAST_EIO,         /* a file could not be read or written */
+    RAST_ENOMEM,      /* an allocation failed */
+    RAST_ELIMIT       /* a documented limit was exceeded */
+} rast_status;
+
+/* A located, human-readable error message. */
+#define RAST_ERROR_MAX 1024
+typedef struct rast_error {
+    rast_status status;
+    char message[RAST_ERROR_MAX];
+} rast_error;
+
+/* A short name for a status ("degenerate input", "out of memory", ...). */
+const char *rast_status_name(rast_status status);
+
+/* Fill err (if not NULL) with printf-style text; returns status for chaining. */
+rast_status rast_error_set(rast_error *err, rast_status status, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
+/* Fill err with `FILE:LINE:COL: error: message`. line and col count from 1. */
+rast_status rast_error_at(rast_error *err, rast_status status, const char *file, int line,
+                          int col, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 6, 7)))
+#endif
+    ;
+
+#endif

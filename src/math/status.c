@@ -1,0 +1,57 @@
+/* rast_status names and located error messages (see rast/status.h). */
+#include "rast/status.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+
+const char *rast_status_name(rast_status status)
+{
+    switch (status) {
+    case RAST_OK:
+        return "ok";
+    case RAST_EDEGENERATE:
+        return "degenerate input";
+    case RAST_EINVAL:
+        return "invalid argument";
+    case RAST_EPARSE:
+        return "parse error";
+    case RAST_EIO:
+        return "input/output error";
+    case RAST_ENOMEM:
+        return "out of memory";
+    case RAST_ELIMIT:
+        return "limit exceeded";
+    }
+    return "unknown status";
+}
+
+rast_status rast_error_set(rast_error *err, rast_status status, const char *fmt, ...)
+{
+    if (err != NULL) {
+        va_list ap;
+        va_start(ap, fmt);
+        err->status = status;
+        vsnprintf(err->message, sizeof err->message, fmt, ap);
+        va_end(ap);
+    }
+    return status;
+}
+
+rast_status rast_error_at(rast_error *err, rast_status status, const char *file, int line,
+                          int col, const char *fmt, ...)
+{
+    if (err != NULL) {
+        /* The location first, then the message in what room is left: a long
+         * message is cut, never the location. */
+        int n = snprintf(err->message, sizeof err->message, "%s:%d:%d: error: ", file, line, col);
+        size_t used = (n < 0) ? 0 : (size_t)n;
+        if (used < sizeof err->message) {
+            va_list ap;
+            va_start(ap, fmt);
+            vsnprintf(err->message + used, sizeof err->message - used, fmt, ap);
+            va_end(ap);
+        }
+        err->status = status;
+    }
+    return status;
+}

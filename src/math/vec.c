@@ -1,0 +1,126 @@
+/* Vectors, planes and angles (see rast/vec.h). */
+#include "rast/vec.h"
+
+#include <math.h>
+
+double rast_deg_to_rad(double degrees)
+{
+    return degrees * (RAST_PI / 180.0);
+}
+
+double rast_rad_to_deg(double radians)
+{
+    return radians * (180.0 / RAST_PI);
+}
+
+rast_vec2 rast_vec2_make(double x, double y)
+{
+    rast_vec2 v = {x, y};
+    return v;
+}
+
+rast_vec3 rast_vec3_make(double x, double y, double z)
+{
+    rast_vec3 v = {x, y, z};
+    return v;
+}
+
+rast_vec4 rast_vec4_make(double x, double y, double z, double w)
+{
+    rast_vec4 v = {x, y, z, w};
+    return v;
+}
+
+rast_vec4 rast_vec4_point(rast_vec3 p)
+{
+    return rast_vec4_make(p.x, p.y, p.z, 1.0);
+}
+
+rast_vec3 rast_vec3_add(rast_vec3 a, rast_vec3 b)
+{
+    return rast_vec3_make(a.x + b.x, a.y + b.y, a.z + b.z);
+}
+
+rast_vec3 rast_vec3_sub(rast_vec3 a, rast_vec3 b)
+{
+    return rast_vec3_make(a.x - b.x, a.y - b.y, a.z - b.z);
+}
+
+rast_vec3 rast_vec3_scale(rast_vec3 v, double s)
+{
+    return rast_vec3_make(v.x * s, v.y * s, v.z * s);
+}
+
+rast_vec3 rast_vec3_neg(rast_vec3 v)
+{
+    return rast_vec3_make(-v.x, -v.y, -v.z);
+}
+
+double rast_vec3_dot(rast_vec3 a, rast_vec3 b)
+{
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+
+rast_vec3 rast_vec3_cross(rast_vec3 a, rast_vec3 b)
+{
+    return rast_vec3_make(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
+}
+
+double rast_vec3_length(rast_vec3 v)
+{
+    return sqrt(rast_vec3_dot(v, v));
+}
+
+bool rast_vec3_is_finite(rast_vec3 v)
+{
+    return isfinite(v.x) && isfinite(v.y) && isfinite(v.z);
+}
+
+rast_status rast_vec3_normalize(rast_vec3 v, rast_vec3 *out)
+{
+    double len = rast_vec3_length(v);
+    if (!rast_vec3_is_finite(v) || !(len > 0.0) || !isfinite(len)) {
+        return RAST_EDEGENERATE;
+    }
+    *out = rast_vec3_scale(v, 1.0 / len);
+    return RAST_OK;
+}
+
+rast_status rast_vec3_angle(rast_vec3 a, rast_vec3 b, double *degrees)
+{
+    rast_vec3 ua, ub;
+    if (rast_vec3_normalize(a, &ua) || rast_vec3_normalize(b, &ub)) {
+        return RAST_EDEGENERATE;
+    }
+    /* atan2 of |a x b| and a . b stays accurate near 0 and 180 degrees,
+     * where acos of the dot product loses half its digits. */
+    double s = rast_vec3_length(rast_vec3_cross(ua, ub));
+    double c = rast_vec3_dot(ua, ub);
+    *degrees = rast_rad_to_deg(atan2(s, c));
+    return RAST_OK;
+}
+
+rast_status rast_vec4_divide(rast_vec4 h, rast_vec3 *out)
+{
+    if (h.w == 0.0 || !isfinite(h.w)) {
+        return RAST_EDEGENERATE;
+    }
+    *out = rast_vec3_make(h.x / h.w, h.y / h.w, h.z / h.w);
+    return RAST_OK;
+}
+
+rast_vec3 rast_plane_normal(rast_plane plane)
+{
+    return rast_vec3_make(plane.a, plane.b, plane.c);
+}
+
+rast_plane rast_plane_through(rast_vec3 normal, rast_vec3 point)
+{
+    rast_plane p = {normal.x, normal.y, normal.z, rast_vec3_dot(normal, point)};
+    return p;
+}
+
+double rast_plane_eval(rast_plane plane, rast_vec3 p)
+{
+    return plane.a * p.x + plane.b * p.y + plane.c * p.z - plane.d;
+}

@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# rast quick start: install what is missing, build, then run or test.
+#
+#   tools/quickstart.sh run    build in Release and run the main job
+#   tools/quickstart.sh test   build, then run the whole suite through ctest,
+#                              in the Release and in the sanitizer build
+#
+# On a fresh Debian 12 machine, run as root, it installs the packages it needs
+# with apt-get; run as another user, it prints the one apt-get command needed
+# and stops. It is safe to run again: every step only does what is missing.
+set -euo pipefail
+
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$here"
+mode=${1:-run}
+jobs=$(nproc 2>/dev/null || echo 2)
+
+packages=(gcc make cmake pkg-config libpng-dev libosmesa6-dev libcmocka-dev)
+
+missing_packages() {
+    local missing=()
+    for p in "${packages[@]}"; do
+        if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+            missing+=("$p")
+        fi
+    done
+    echo "${missing[@]:-}"
+}
+
+install_missing() {
+    local missing
+    missing=$(missing_packages)
+    [ -z "$missing" ] && return 0
+    if [ "$(id -u)" -ne 0 ]; then
+        echo "rast needs these packages: $missing" >&2
+        echo "install them with:" >&2
+        echo "  sudo apt-get update && sudo apt-get install -y $missing" >&2
+        exit 1
+    fi
+    echo "installing: $missing" >&2
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get update -qq
+    # shellcheck disable=SC2086
+    apt-get install -y -qq --no-install-recommends $missing >/dev/null
+}
+
+build() { # preset
+    cmake --preset "$1" >/dev/null
+    cmake --build --preset "$1" -j "$jobs"
+}
+
+install_missing
+case "$mode" in
+run)
+    build release
+    ./build/release/bin/rast --version
+    ./build/release/bin/notes_example
+    ;;
+test)
+    build sanitize
+    ctest --preset sanitize -j "$jobs" --no-label-summary
+    build release
+    ctest --preset release -j "$jobs" --no-label-summary
+    ;;
+*)
+    echo "usage: tools/quickstart.sh run|test" >&2
+    exit 2
+    ;;
+esac
