@@ -1,0 +1,58 @@
+/*
+ * rast/image.h - the framebuffer and PNG files.
+ *
+ * A framebuffer holds what the pipeline writes: 8-bit RGBA colour and an
+ * unsigned depth per pixel. Its rows run bottom to top, as window
+ * coordinates do in OpenGL and in the notes' viewport (y up, the origin at
+ * the lower left): pixel (x, y) is at index y * width + x. PNG files store
+ * the top row first, so writing flips the rows, and reading flips them back.
+ *
+ * Depth follows the notes (§3.2.4): T puts z in [0, ZR], and because N sends
+ * the near plane to z' = +1, a larger depth is nearer. The buffer therefore
+ * starts at 0 (the far limit) and the depth test keeps the larger value.
+ *
+ * Writing is atomic: the PNG goes to a temporary file in the target's folder
+ * and is renamed over the target only when complete, so a failed write never
+ * harms an existing file.
+ */
+#ifndef RAST_IMAGE_H
+#define RAST_IMAGE_H
+
+#include "rast/status.h"
+
+#include <stdint.h>
+
+typedef struct rast_framebuffer {
+    int width, height;
+    uint8_t *rgba;   /* width * height * 4, bottom row first */
+    uint32_t *depth; /* width * height, bottom row first */
+} rast_framebuffer;
+
+/* An 8-bit RGBA image as read from or written to a PNG, bottom row first. */
+typedef struct rast_image {
+    int width, height;
+    uint8_t *rgba;
+} rast_image;
+
+rast_status rast_framebuffer_init(rast_framebuffer *fb, int width, int height, rast_error *err);
+void rast_framebuffer_free(rast_framebuffer *fb);
+/* Fill colour with rgba (each 0..255) and depth with `depth`. */
+void rast_framebuffer_clear(rast_framebuffer *fb, const uint8_t rgba[4], uint32_t depth);
+
+rast_status rast_image_init(rast_image *img, int width, int height, rast_error *err);
+void rast_image_free(rast_image *img);
+
+typedef enum rast_png_format { RAST_PNG_RGB8, RAST_PNG_RGBA8 } rast_png_format;
+
+/* Write 8-bit RGB or RGBA, flipping the rows so the PNG's top row is the
+ * framebuffer's last. */
+rast_status rast_png_write_rgba(const char *path, int width, int height, const uint8_t *rgba,
+                                rast_png_format format, rast_error *err);
+/* Write the depth buffer as 16-bit greyscale, scaled so that depth zr is
+ * white (65535) and 0 black: near is bright. */
+rast_status rast_png_write_depth(const char *path, const rast_framebuffer *fb, double zr,
+                                 rast_error *err);
+/* Read any PNG libpng understands into 8-bit RGBA, bottom row first. */
+rast_status rast_png_read(const char *path, rast_image *out, rast_error *err);
+
+#endif

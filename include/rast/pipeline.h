@@ -1,0 +1,65 @@
+/*
+ * rast/pipeline.h - the fixed-function pipeline, stage by stage, as the notes
+ * define it.
+ *
+ *   object P --M_model--> world --M_view--> eye --S_fov . N--> clip (x y z w)
+ *     --clip against -w <= x, y, z <= w--> divide by w --T--> window (pixels,
+ *     z in [0, ZR]) --setup, rasterise, depth test--> framebuffer
+ *
+ * Row vectors throughout (P' = P . M). Each stage is its own module in
+ * src/pipeline/ (vertex.c, clip.c, viewport.c, setup.c, raster.c, ...). This
+ * header is what callers need: render a scene into a framebuffer, with
+ * statistics and an optional teaching trace.
+ */
+#ifndef RAST_PIPELINE_H
+#define RAST_PIPELINE_H
+
+#include "rast/image.h"
+#include "rast/mat.h"
+#include "rast/scene.h"
+#include "rast/status.h"
+
+#include <stdbool.h>
+#include <stdint.h>
+#include <stdio.h>
+
+typedef struct rast_render_stats {
+    uint64_t triangles_in, triangles_culled, triangles_clipped, triangles_drawn;
+    uint64_t lines_in, lines_drawn, points_in, points_drawn;
+    uint64_t pixels_tested, pixels_written;
+    double ms_vertex, ms_clip, ms_raster, ms_total;
+} rast_render_stats;
+
+typedef struct rast_render_options {
+    /* Print every vertex's journey through the stages, in the notes'
+     * notation, to trace (NULL: no trace). */
+    FILE *trace;
+    /* Above this many vertices the trace says so and stops, unless
+     * trace_all is set. */
+    size_t trace_limit;
+    bool trace_all;
+} rast_render_options;
+
+/* The matrices one object passes through, for the trace and for tests. */
+typedef struct rast_object_matrices {
+    rast_mat4 model; /* the object's transforms in order */
+    rast_mat4 view;  /* the camera */
+    rast_mat4 fov;   /* S_fov (identity for the standard frustum) */
+    rast_mat4 n;     /* N(near, far) */
+    rast_mat4 t;     /* T(w, h, ZR, X0, Y0) */
+} rast_object_matrices;
+
+/* The matrix of one scene transform (rast_xform) in the notes' form. */
+rast_status rast_xform_matrix(const rast_xform *xf, rast_mat4 *out, rast_error *err);
+
+/* Every matrix that object `index` of the scene uses. */
+rast_status rast_object_matrices_of(const rast_scene *scene, size_t index,
+                                    rast_object_matrices *out, rast_error *err);
+
+/* Render the scene into fb (which must match scene->width x height): clear
+ * to the background with depth 0, then draw every object. */
+rast_status rast_render(const rast_scene *scene, rast_framebuffer *fb,
+                        const rast_render_options *options, rast_render_stats *stats,
+                        rast_error *err);
+
+#endif

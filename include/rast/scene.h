@@ -1,0 +1,150 @@
+/*
+ * rast/scene.h - the scene model: WHAT to draw, never HOW.
+ *
+ * A scene file (docs/scene-format.md) is parsed into this model. Both
+ * renderers read it: rast's own pipeline, and the OSMesa reference renderer in
+ * tools/, which rebuilds every transform with OpenGL's own calls. So the model
+ * keeps each object's transforms as the list the user wrote, in reading order,
+ * which is the order they apply (the notes' P . M1 . M2 ..., §2.5), and never
+ * a pre-multiplied matrix.
+ *
+ * Geometry is already expanded into vertices and indices (a cube, a sphere
+ * and an OBJ file all arrive as triangles), with one colour per vertex.
+ * Colours are linear values in [0, 1].
+ */
+#ifndef RAST_SCENE_H
+#define RAST_SCENE_H
+
+#include "rast/mat.h"
+#include "rast/quaternion.h"
+#include "rast/status.h"
+#include "rast/vec.h"
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+
+/* The largest image rast renders, in either direction. */
+#define RAST_MAX_IMAGE_SIZE 16384
+
+typedef struct rast_color {
+    double r, g, b, a;
+} rast_color;
+
+/* Where a statement was written, for error messages. */
+typedef struct rast_source_loc {
+    const char *file; /* owned by the scene (rast_scene.files) */
+    int line, col;
+} rast_source_loc;
+
+typedef enum rast_xform_kind {
+    RAST_XF_TRANSLATE,    /* by v */
+    RAST_XF_SCALE,        /* by factors v about the point p (origin by default) */
+    RAST_XF_ROTATE_X,     /* by angle_deg about the x axis */
+    RAST_XF_ROTATE_Y,     /* ... y axis */
+    RAST_XF_ROTATE_Z,     /* ... z axis */
+    RAST_XF_ROTATE_AXIS,  /* by angle_deg about the axis v through the point p */
+    RAST_XF_REFLECT,      /* in the plane with normal v through the point p */
+    RAST_XF_ALIGN,        /* turn the direction v onto the direction u */
+    RAST_XF_QUATERNION,   /* p -> q p q^-1 with the unit quaternion q */
+    RAST_XF_MATRIX        /* the raw 4x4 matrix m, rows as written */
+} rast_xform_kind;
+
+typedef struct rast_xform {
+    rast_xform_kind kind;
+    rast_vec3 v, u, p;
+    double angle_deg;
+    rast_quat q;
+    rast_mat4 m;
+    rast_source_loc loc;
+} rast_xform;
+
+typedef enum rast_primitive { RAST_TRIANGLES, RAST_LINES, RAST_POINTS } rast_primitive;
+typedef enum rast_shading { RAST_SHADE_SMOOTH, RAST_SHADE_FLAT } rast_shading;
+typedef enum rast_cull { RAST_CULL_NONE, RAST_CULL_BACK, RAST_CULL_FRONT } rast_cull;
+
+/* Vertices and the indices that join them: 3 per triangle (counter-clockwise
+ * seen from the front, as in OpenGL), 2 per line, 1 per point. */
+typedef struct rast_mesh {
+    rast_primitive primitive;
+    size_t vertex_count;
+    rast_vec3 *positions;
+    rast_color *colors; /* one per vertex */
+    size_t index_count;
+    uint32_t *indices;
+} rast_mesh;
+
+typedef struct rast_object {
+    char kind[16]; /* "cube", "pyramid", "sphere", "obj", "triangles", ... */
+    rast_mesh mesh;
+    /* The object's own transforms, then those of each enclosing group from
+     * the innermost out: the order in which they apply. */
+    rast_xform *xforms;
+    size_t xform_count;
+    rast_shading shading; /* flat: each triangle takes its last vertex's colour, as GL does */
+    rast_cull cull;       /* which faces to discard; the front is counter-clockwise */
+    bool depth_test;
+    rast_source_loc loc;
+} rast_object;
+
+typedef struct rast_camera {
+    /* World -> eye: the look-at frame if has_look_at, then the explicit view
+     * transforms in order. With neither, the eye is the world origin looking
+     * down -z. */
+    bool has_look_at;
+    rast_vec3 eye, at, up;
+    rast_xform *view;
+    size_t view_count;
+    /* The notes' standard frustum (§3.2.4) between z = -near and z = -far,
+     * bounded by x = ±z and y = ±z: a 90° field of view with aspect 1. */
+    double near_plane, far_plane;
+    /* An optional field of view (degrees, vertical) and aspect (width /
+     * height). When fov_deg > 0 the pipeline scales eye coordinates by
+     * S_fov = diag(1 / (aspect tan(fov/2)), 1 / tan(fov/2), 1) before N, which
+     * maps that frustum onto the standard one. aspect = 0 means the
+     * viewport's width / height. */
+    double fov_deg;
+    double aspect;
+    rast_source_loc loc;
+} rast_camera;
+
+/* The notes' viewport matrix T (§3.2.4): centre (x0, y0) in pixels, width w,
+ * height h, depth range zr. Window coordinates have y up and the origin at the
+ * lower left of the image. */
+typedef struct rast_viewport {
+    double x0, y0, w, h, zr;
+} rast_viewport;
+
+typedef struct rast_scene {
+    int width, height;
+    rast_color background;
+    rast_camera camera;
+    rast_viewport viewport; /* the whole image with ZR = 2^24 - 1 unless given */
+    bool viewport_given;    /* false: follow the image size (rast render --size) */
+    rast_object *objects;
+    size_t object_count;
+    /* Every file name the scene came from (the scene, its includes, its
+     * OBJ files); rast_source_loc.file points into these. */
+    char **files;
+    size_t file_count;
+} rast_scene;
+
+/* Parse a scene file. path "-" reads standard input. On failure *out is
+ * left empty (nothing to free) and err holds `FILE:LINE:COL: error: ...`. */
+rast_status rast_scene_load_file(const char *path, rast_scene *out, rast_error *err);
+/* Parse scene text; name is used in messages and to resolve includes
+ * (relative to its folder). */
+rast_status rast_scene_load_string(const char *text, const char *name, rast_scene *out,
+                                   rast_error *err);
+/* The embedded default scene: the notes' pyramid and cube in vertex colours. */
+rast_status rast_scene_load_default(rast_scene *out, rast_error *err);
+void rast_scene_free(rast_scene *scene);
+
+/* The defaults a scene starts with before any statement: 512 x 512, black,
+ * near 1, far 10, the whole-image viewport. */
+void rast_scene_init(rast_scene *scene);
+/* The viewport the scene's statements leave for an image of w x h. */
+rast_viewport rast_viewport_default(int width, int height);
+
+#endif
