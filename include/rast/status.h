@@ -43,8 +43,8 @@ rast_status rast_error_set(rast_error *err, rast_status status, const char *fmt,
     ;
 
 /* Fill err with `FILE:LINE:COL: error: message`. line and col count from 1. */
-rast_status rast_error_at(rast_error *err, rast_status status, const char *file, int line,
-                          int col, const char *fmt, ...)
+rast_status rast_error_at(rast_error *err, rast_status status, const char *file, int line, int col,
+                          const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 6, 7)))
 #endif

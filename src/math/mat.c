@@ -254,9 +254,8 @@ static double minor3(rast_mat4 a, int r, int c)
         }
         bi++;
     }
-    return rast_mat3_det(
-        rast_mat3_make(b[0][0], b[0][1], b[0][2], b[1][0], b[1][1], b[1][2], b[2][0], b[2][1],
-                       b[2][2]));
+    return rast_mat3_det(rast_mat3_make(b[0][0], b[0][1], b[0][2], b[1][0], b[1][1], b[1][2],
+                                        b[2][0], b[2][1], b[2][2]));
 }
 
 double rast_mat4_det(rast_mat4 a)

@@ -37,8 +37,8 @@ rast_status rast_error_set(rast_error *err, rast_status status, const char *fmt,
     return status;
 }
 
-rast_status rast_error_at(rast_error *err, rast_status status, const char *file, int line,
-                          int col, const char *fmt, ...)
+rast_status rast_error_at(rast_error *err, rast_status status, const char *file, int line, int col,
+                          const char *fmt, ...)
 {
     if (err != NULL) {
         /* The location first, then the message in what room is left: a long

@@ -16,8 +16,8 @@ void check_near(double actual, double expected, double tol, const char *what, co
 void check_vec2_near(rast_vec2 a, rast_vec2 e, double tol, const char *file, int line)
 {
     if (!(fabs(a.x - e.x) <= tol && fabs(a.y - e.y) <= tol)) {
-        print_error("(%.10g, %.10g), expected (%.10g, %.10g) (tolerance %g)\n", a.x, a.y, e.x,
-                    e.y, tol);
+        print_error("(%.10g, %.10g), expected (%.10g, %.10g) (tolerance %g)\n", a.x, a.y, e.x, e.y,
+                    tol);
         _fail(file, line);
     }
 }
@@ -71,10 +71,8 @@ rast_mat4 mat4_rows(double m00, double m01, double m02, double m03, double m10, 
                     double m12, double m13, double m20, double m21, double m22, double m23,
                     double m30, double m31, double m32, double m33)
 {
-    rast_mat4 r = {{{m00, m01, m02, m03},
-                    {m10, m11, m12, m13},
-                    {m20, m21, m22, m23},
-                    {m30, m31, m32, m33}}};
+    rast_mat4 r = {
+        {{m00, m01, m02, m03}, {m10, m11, m12, m13}, {m20, m21, m22, m23}, {m30, m31, m32, m33}}};
     return r;
 }
 

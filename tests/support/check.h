@@ -24,14 +24,10 @@
 
 void check_near(double actual, double expected, double tol, const char *what, const char *file,
                 int line);
-void check_vec2_near(rast_vec2 actual, rast_vec2 expected, double tol, const char *file,
-                     int line);
-void check_vec3_near(rast_vec3 actual, rast_vec3 expected, double tol, const char *file,
-                     int line);
-void check_mat3_near(rast_mat3 actual, rast_mat3 expected, double tol, const char *file,
-                     int line);
-void check_mat4_near(rast_mat4 actual, rast_mat4 expected, double tol, const char *file,
-                     int line);
+void check_vec2_near(rast_vec2 actual, rast_vec2 expected, double tol, const char *file, int line);
+void check_vec3_near(rast_vec3 actual, rast_vec3 expected, double tol, const char *file, int line);
+void check_mat3_near(rast_mat3 actual, rast_mat3 expected, double tol, const char *file, int line);
+void check_mat4_near(rast_mat4 actual, rast_mat4 expected, double tol, const char *file, int line);
 
 #define assert_near(a, e, tol)      check_near((a), (e), (tol), #a, __FILE__, __LINE__)
 #define assert_vec2_near(a, e, tol) check_vec2_near((a), (e), (tol), __FILE__, __LINE__)
