@@ -6,6 +6,13 @@
  * Compose in application order: "first A, then B" is rast_mat4_mul(A, B).
  * Angles are in degrees; each function that takes an angle has a _rad twin.
  * A positive angle turns by the right-hand rule about the axis (notes §2.4).
+ * The degree forms give exact 0 and ±1 for whole multiples of 90°.
+ *
+ * Errors: translate, scale, rotate_x/y/z and tilt cannot fail; a non-finite
+ * input gives a non-finite matrix (check with rast_mat4_is_finite). The
+ * functions returning rast_status leave their outputs untouched on failure:
+ * RAST_EDEGENERATE for a zero or non-finite axis, normal or direction,
+ * RAST_EINVAL for a non-finite angle or point.
  *
  * Implements: §2.2 translation T_v, §2.3 scaling S (about the origin and about
  * a point), §2.4 R_x, R_y, R_z, §2.5 composition (tilting), §2.6 / A.1
@@ -43,28 +50,54 @@ rast_mat4 rast_mat4_rotate_x_rad(double radians);
 rast_mat4 rast_mat4_rotate_y_rad(double radians);
 rast_mat4 rast_mat4_rotate_z_rad(double radians);
 
+/* §2.5 example / chapter 2 tutorial 2: the tilt, R_x(θx) . R_y(θy), a turn
+ * about x followed by one about y. The order matters: R_y . R_x differs. */
+rast_mat4 rast_mat4_tilt(double x_degrees, double y_degrees);
+rast_mat4 rast_mat4_tilt_rad(double x_radians, double y_radians);
+
 /* §2.6 / A.1: R_{θ,v}, rotation by θ about the axis v through the origin (v
- * need not be unit). RAST_EDEGENERATE for a zero or non-finite axis. */
+ * need not be unit; it is normalised to (α, β, γ) for the boxed matrix).
+ * RAST_EDEGENERATE for a zero or non-finite axis, RAST_EINVAL for a
+ * non-finite angle. */
 rast_status rast_mat4_rotate_axis(rast_vec3 axis, double degrees, rast_mat4 *out);
 rast_status rast_mat4_rotate_axis_rad(rast_vec3 axis, double radians, rast_mat4 *out);
+/* The same R_{θ,v} as a 3x3 matrix acting on vectors, (x y z) . R. */
+rast_status rast_mat3_rotate_axis(rast_vec3 axis, double degrees, rast_mat3 *out);
+rast_status rast_mat3_rotate_axis_rad(rast_vec3 axis, double radians, rast_mat3 *out);
 
 /* §2.6 example (ii): rotation about the axis v through the point p,
- * T_-p . R_{θ,v} . T_p. */
+ * T_-p . R_{θ,v} . T_p. RAST_EINVAL for a non-finite point. */
 rast_status rast_mat4_rotate_axis_through(rast_vec3 axis, rast_vec3 point, double degrees,
                                           rast_mat4 *out);
+rast_status rast_mat4_rotate_axis_through_rad(rast_vec3 axis, rast_vec3 point, double radians,
+                                              rast_mat4 *out);
 
 /* A.2: the same rotation applied to one point directly, p' = R3 (p - c) + c,
- * with the 3x3 matrix and no homogeneous coordinates. */
-rast_status rast_rotate_point_direct(rast_vec3 p, rast_vec3 axis, rast_vec3 point,
-                                     double degrees, rast_vec3 *out);
+ * with the 3x3 matrix and no homogeneous coordinates (c = `point`, on the
+ * axis). A.2 prints the column form; in rows it is (p - c) . R + c with the
+ * block of §2.6. */
+rast_status rast_rotate_point_direct(rast_vec3 p, rast_vec3 axis, rast_vec3 point, double degrees,
+                                     rast_vec3 *out);
+rast_status rast_rotate_point_direct_rad(rast_vec3 p, rast_vec3 axis, rast_vec3 point,
+                                         double radians, rast_vec3 *out);
 
 /* §2.7 / A.3: reflection in the plane through the origin with normal
  * n = (a, b, c), in the notes' unnormalised form: the diagonal holds
  * -a²+b²+c², ... and the corner a²+b²+c², so w' ≠ 1 and points must be
  * divided by w. RAST_EDEGENERATE for a zero normal. */
 rast_status rast_mat4_reflect_origin(rast_vec3 normal, rast_mat4 *out);
-/* Reflection in the plane through `point` with normal n: T_-p . R . T_p. */
+/* Reflection in the plane through `point` with normal n: T_-p . R . T_p
+ * (§2.7 example 2). The corner is still a²+b²+c². */
 rast_status rast_mat4_reflect_plane(rast_vec3 normal, rast_vec3 point, rast_mat4 *out);
+/* The same two matrices divided by a²+b²+c², so w' = 1 (the form chapter 2
+ * tutorials 6 and 7 print; a proper affine matrix for a scene). */
+rast_status rast_mat4_reflect_origin_unit(rast_vec3 normal, rast_mat4 *out);
+rast_status rast_mat4_reflect_plane_unit(rast_vec3 normal, rast_vec3 point, rast_mat4 *out);
+
+/* Chapter 2 tutorial 9: the plane in which p and q are mirror images: normal
+ * q - p through their midpoint, as a x + b y + c z = d (not scaled down).
+ * RAST_EDEGENERATE when p = q. */
+rast_status rast_mirror_plane(rast_vec3 p, rast_vec3 q, rast_plane *out);
 
 /* Chapter 2 tutorial 10: the rotation that turns the direction v onto the
  * direction u (axis v x u, angle between them). Parallel vectors give the
@@ -75,9 +108,19 @@ rast_status rast_mat4_align(rast_vec3 v, rast_vec3 u, rast_mat4 *out);
 /* Chapter 2 tutorials 11-12: the angle (degrees, in [0, 180]) and the unit
  * axis of a rotation matrix, from its trace and the differences of its
  * off-diagonal pairs (R23 - R32, R31 - R13, R12 - R21) in the row-vector
- * convention. At 0° the axis is undefined and (0, 0, 0) is returned; at 180°
- * it comes from the diagonal. RAST_EDEGENERATE if r is not a rotation. */
+ * convention, so that rast_mat3_rotate_axis(axis, angle) gives r back.
+ * (The print of tutorial 12 states its axis with the opposite sense.)
+ * The angle is atan2(|differences| / 2, (trace - 1) / 2), accurate near 0°
+ * and 180° alike. When sin θ is within rounding of 0 at θ ≈ 0 the axis is
+ * undefined: the angle is 0 and (0, 0, 0) is returned. Past 90° the axis is
+ * read from the symmetric part (r + r^T)/2 - cos θ I = (1 - cos θ) v v^T,
+ * which stays accurate up to 180°; its sense follows the differences, and
+ * at exactly 180° (both senses the same rotation) its component largest in
+ * magnitude (the first, on a tie) is positive.
+ * RAST_EDEGENERATE if r is not a rotation: a non-finite entry, or r r^T or
+ * det r more than 1e-6 away from I and 1. */
 rast_status rast_rotation_angle_axis(rast_mat3 r, double *degrees, rast_vec3 *axis);
+rast_status rast_rotation_angle_axis_rad(rast_mat3 r, double *radians, rast_vec3 *axis);
 
 /* Chapter 2 tutorial 13: a rigid body turning at angular speed omega
  * (radians per second) about the axis through the origin; the rotation after
@@ -89,8 +132,9 @@ rast_status rast_mat4_rigid_rotation(rast_vec3 axis, double omega_rad_per_s, dou
  * with `up` roughly up. The eye looks down its -z axis, x to the right, y up,
  * as the notes' standard frustum expects (§3.2.4). It is the translation
  * T_-eye followed by the rotation whose columns are the camera's right, up
- * and backward unit vectors. RAST_EDEGENERATE if eye = at or up is parallel
- * to the view direction. */
+ * and backward unit vectors. RAST_EDEGENERATE if eye = at, if up is zero or
+ * (to within 1e-9 in sin of the angle) parallel to the view direction, or if
+ * any input is not finite. */
 rast_status rast_mat4_look_at(rast_vec3 eye, rast_vec3 at, rast_vec3 up, rast_mat4 *out);
 
 #endif
