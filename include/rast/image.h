@@ -14,13 +14,30 @@
  * Writing is atomic: the PNG goes to a temporary file in the target's folder
  * and is renamed over the target only when complete, so a failed write never
  * harms an existing file.
+ *
+ * Sizes: width and height run from 1 to RAST_IMAGE_MAX_SIZE. Zero or a
+ * negative size is RAST_EINVAL; a larger one is RAST_ELIMIT.
+ *
+ * Example:
+ *     rast_framebuffer fb;
+ *     rast_error err;
+ *     if (rast_framebuffer_init(&fb, 64, 48, &err) != RAST_OK) { ... err.message ... }
+ *     rast_framebuffer_clear(&fb, (const uint8_t[4]){0, 0, 0, 255}, 0);
+ *     ... render ...
+ *     rast_status st = rast_png_write_rgba("out.png", fb.width, fb.height, fb.rgba,
+ *                                          RAST_PNG_RGB8, &err);
+ *     rast_framebuffer_free(&fb);
  */
 #ifndef RAST_IMAGE_H
 #define RAST_IMAGE_H
 
 #include "rast/status.h"
 
+#include <stddef.h>
 #include <stdint.h>
+
+/* The largest width or height an image or framebuffer may have. */
+#define RAST_IMAGE_MAX_SIZE 16384
 
 typedef struct rast_framebuffer {
     int width, height;
@@ -34,25 +51,43 @@ typedef struct rast_image {
     uint8_t *rgba;
 } rast_image;
 
+/* Check width x height against the limits and return the pixel count in
+ * *pixels (so that pixels * 4 * sizeof(uint32_t) cannot overflow). `what`
+ * names the image in the message ("framebuffer", a file name). */
+rast_status rast_image_check_size(int width, int height, const char *what, size_t *pixels,
+                                  rast_error *err);
+
+/* The framebuffer starts black and transparent, depth 0; free it with
+ * rast_framebuffer_free, which also accepts a zeroed or freed one. */
 rast_status rast_framebuffer_init(rast_framebuffer *fb, int width, int height, rast_error *err);
 void rast_framebuffer_free(rast_framebuffer *fb);
 /* Fill colour with rgba (each 0..255) and depth with `depth`. */
 void rast_framebuffer_clear(rast_framebuffer *fb, const uint8_t rgba[4], uint32_t depth);
 
+/* An image starts all zero (transparent black). */
 rast_status rast_image_init(rast_image *img, int width, int height, rast_error *err);
 void rast_image_free(rast_image *img);
 
 typedef enum rast_png_format { RAST_PNG_RGB8, RAST_PNG_RGBA8 } rast_png_format;
 
 /* Write 8-bit RGB or RGBA, flipping the rows so the PNG's top row is the
- * framebuffer's last. */
+ * framebuffer's last. RGB drops alpha. The file is replaced atomically; a
+ * new file gets mode 0644, a replaced one keeps its mode. Errors name the
+ * file: RAST_EIO (folder missing, disk full, ...), RAST_EINVAL, RAST_ELIMIT. */
 rast_status rast_png_write_rgba(const char *path, int width, int height, const uint8_t *rgba,
                                 rast_png_format format, rast_error *err);
 /* Write the depth buffer as 16-bit greyscale, scaled so that depth zr is
- * white (65535) and 0 black: near is bright. */
+ * white (65535) and 0 black: near is bright. Values are rounded to nearest
+ * (round(d * 65535 / zr)); depths beyond zr stay white. zr must be finite
+ * and positive. */
 rast_status rast_png_write_depth(const char *path, const rast_framebuffer *fb, double zr,
                                  rast_error *err);
-/* Read any PNG libpng understands into 8-bit RGBA, bottom row first. */
+/* Write an image (rast_png_write_rgba on its pixels). */
+rast_status rast_png_write_image(const char *path, const rast_image *img, rast_png_format format,
+                                 rast_error *err);
+/* Read any PNG libpng understands (palette, grey, 16-bit, alpha, interlaced)
+ * into 8-bit RGBA, bottom row first. Missing alpha reads as 255. On failure
+ * *out is left empty (zeroed) and err names the file. */
 rast_status rast_png_read(const char *path, rast_image *out, rast_error *err);
 
 #endif

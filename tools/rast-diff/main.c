@@ -1,0 +1,172 @@
+/*
+ * rast-diff EXPECTED.png ACTUAL.png [--diff OUT.png] [--json] [policy options]
+ *
+ * The judge of the image regression tests: compares two PNGs under the
+ * tolerance policy of rast/diff.h and says PASS or FAIL, in one line or as
+ * JSON. Exit codes: 0 pass, 1 differ, 2 error, 3 size mismatch. The manual
+ * is docs/rast-diff.md.
+ */
+#include "options.h"
+
+#include "rast/diff.h"
+#include "rast/image.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/stat.h>
+
+enum { EXIT_PASS = 0, EXIT_DIFFER = 1, EXIT_ERROR = 2, EXIT_SIZE = 3 };
+
+/* 1 when the two files hold the same bytes, 0 when not, -1 when one cannot
+ * be read (msg says why). */
+static int same_bytes(const char *p, const char *q, char *msg, size_t n)
+{
+    struct stat sp, sq;
+    const char *bad = stat(p, &sp) != 0 ? p : stat(q, &sq) != 0 ? q : NULL;
+    if (bad != NULL) {
+        snprintf(msg, n, "%s: error: cannot open: %s", bad, strerror(errno));
+        return -1;
+    }
+    if (sp.st_size != sq.st_size || !S_ISREG(sp.st_mode) || !S_ISREG(sq.st_mode)) {
+        return 0;
+    }
+    FILE *fp = fopen(p, "rb"), *fq = fopen(q, "rb");
+    int same = (fp != NULL && fq != NULL) ? 1 : 0;
+    unsigned char bp[65536], bq[65536];
+    while (same == 1) {
+        size_t np = fread(bp, 1, sizeof bp, fp), nq = fread(bq, 1, sizeof bq, fq);
+        if (np != nq || memcmp(bp, bq, np) != 0 || ferror(fp) || ferror(fq)) {
+            same = 0;
+        } else if (np == 0) {
+            break;
+        }
+    }
+    if (fp != NULL) {
+        fclose(fp);
+    }
+    if (fq != NULL) {
+        fclose(fq);
+    }
+    return same; /* on a read problem: decode, and let the reader report it */
+}
+
+/* Draw and write the picture of the comparison. */
+static int write_picture(const char *path, const rast_image *e, const rast_image *a,
+                         const rast_diff_result *res)
+{
+    rast_error err;
+    rast_image pic;
+    rast_status st = rast_diff_image(e, a, res, &pic, &err);
+    if (st == RAST_OK) {
+        st = rast_png_write_image(path, &pic, RAST_PNG_RGB8, &err);
+        rast_image_free(&pic);
+    }
+    if (st != RAST_OK) {
+        fprintf(stderr, "rast-diff: %s\n", err.message);
+        return -1;
+    }
+    return 0;
+}
+
+/* Identical files: pass at once; decode only to draw a requested picture. */
+static int report_identical_files(const diff_options *o)
+{
+    if (o->diff_path != NULL) {
+        rast_error err;
+        rast_image img;
+        rast_diff_result res;
+        if (rast_png_read(o->expected, &img, &err) != RAST_OK) {
+            fprintf(stderr, "rast-diff: %s\n", err.message);
+            return EXIT_ERROR;
+        }
+        int bad = rast_diff_compare(&img, &img, &o->policy, &res, &err) != RAST_OK;
+        if (bad) {
+            fprintf(stderr, "rast-diff: %s\n", err.message);
+        }
+        bad = bad || write_picture(o->diff_path, &img, &img, &res) != 0;
+        rast_diff_result_free(&res);
+        rast_image_free(&img);
+        if (bad) {
+            return EXIT_ERROR;
+        }
+    }
+    if (o->quiet) {
+        return EXIT_PASS;
+    }
+    if (o->json) {
+        rast_diff_write_json_identical_files(stdout, o->expected, o->actual);
+    } else {
+        printf("%s vs %s: PASS identical files\n", o->expected, o->actual);
+    }
+    return EXIT_PASS;
+}
+
+static int exit_code_of(const rast_diff_result *res)
+{
+    return res->pass ? EXIT_PASS : (res->reasons & RAST_DIFF_FAIL_SIZE) ? EXIT_SIZE : EXIT_DIFFER;
+}
+
+/* Decode, compare, draw, report. */
+static int compare_files(const diff_options *o)
+{
+    rast_error err;
+    rast_image e = {0}, a = {0};
+    rast_diff_result res = {0};
+    int code = EXIT_ERROR;
+    if (rast_png_read(o->expected, &e, &err) != RAST_OK ||
+        rast_png_read(o->actual, &a, &err) != RAST_OK ||
+        rast_diff_compare(&e, &a, &o->policy, &res, &err) != RAST_OK) {
+        fprintf(stderr, "rast-diff: %s\n", err.message);
+        goto done;
+    }
+    if (!o->quiet && o->json) {
+        rast_diff_write_json(stdout, &res, &o->policy, o->expected, o->actual);
+    } else if (!o->quiet) {
+        printf("%s vs %s: ", o->expected, o->actual);
+        rast_diff_write_summary(stdout, &res, &o->policy);
+    }
+    code = exit_code_of(&res);
+    if (o->diff_path != NULL && write_picture(o->diff_path, &e, &a, &res) != 0) {
+        code = EXIT_ERROR;
+    }
+done:
+    rast_diff_result_free(&res);
+    rast_image_free(&e);
+    rast_image_free(&a);
+    return code;
+}
+
+int main(int argc, char **argv)
+{
+    diff_options o;
+    char msg[512];
+    if (diff_options_parse(argc, argv, &o, msg, sizeof msg) != 0) {
+        fprintf(stderr, "rast-diff: error: %s\n%s", msg, diff_usage);
+        return EXIT_ERROR;
+    }
+    if (o.help) {
+        fputs(diff_usage, stdout);
+        return EXIT_PASS;
+    }
+    if (o.version) {
+        printf("rast-diff %s\n", RAST_VERSION_STRING);
+        return EXIT_PASS;
+    }
+    rast_error err;
+    if (rast_diff_policy_check(&o.policy, &err) != RAST_OK) {
+        fprintf(stderr, "rast-diff: %s\n", err.message);
+        return EXIT_ERROR;
+    }
+    int same = same_bytes(o.expected, o.actual, msg, sizeof msg);
+    if (same < 0) {
+        fprintf(stderr, "rast-diff: %s\n", msg);
+        return EXIT_ERROR;
+    }
+    int code = same ? report_identical_files(&o) : compare_files(&o);
+    if (fflush(stdout) != 0) {
+        fprintf(stderr, "rast-diff: error: cannot write the report: %s\n", strerror(errno));
+        return EXIT_ERROR;
+    }
+    return code;
+}

@@ -1,0 +1,252 @@
+/* Parsing rast-diff's command line: "--name VALUE" or "--name=VALUE". */
+#include "options.h"
+
+#include <errno.h>
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+const char diff_usage[] =
+    "usage: rast-diff EXPECTED.png ACTUAL.png [options]\n"
+    "  --tolerance T         per-channel tolerance in LSB, alpha included (default 1)\n"
+    "  --radius R            shift search radius in pixels (default 1)\n"
+    "  --edge-threshold E    a pixel is on an edge when a neighbour differs by more\n"
+    "                        than E (default: the tolerance)\n"
+    "  --shift-budget N|P%   most shift-accepted pixels, a count or a percentage of\n"
+    "                        the compared pixels (default 0.1%)\n"
+    "  --shift-window S      side of the sliding window (default 8)\n"
+    "  --shift-window-max K  most shift-accepted pixels in any window (default 4)\n"
+    "  --mask X,Y,W,H        ignore a rectangle, origin at the PNG's top-left\n"
+    "                        (repeatable)\n"
+    "  --diff OUT.png        write expected | differences | actual\n"
+    "  --json                print a JSON report instead of the summary line\n"
+    "  --quiet               print nothing; the exit code tells\n"
+    "  --help, --version\n"
+    "exit: 0 pass, 1 differ, 2 error, 3 size mismatch\n";
+
+/* A whole decimal integer in lo..hi. */
+static int parse_int(const char *s, long lo, long hi, long *out)
+{
+    if (s == NULL || *s == '\0') {
+        return -1;
+    }
+    char *end = NULL;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    if (errno != 0 || *end != '\0' || v < lo || v > hi) {
+        return -1;
+    }
+    *out = v;
+    return 0;
+}
+
+/* "P%" with up to four decimals, into parts per million. */
+static int parse_percent(const char *s, int64_t *ppm)
+{
+    int64_t whole = 0, frac = 0;
+    int digits = 0, places = 0;
+    const char *c = s;
+    for (; *c >= '0' && *c <= '9'; c++, digits++) {
+        whole = whole * 10 + (*c - '0');
+        if (whole > 100) {
+            return -1;
+        }
+    }
+    if (*c == '.') {
+        for (c++; *c >= '0' && *c <= '9'; c++, places++, digits++) {
+            if (places == 4) {
+                return -1; /* finer than 1 ppm */
+            }
+            frac = frac * 10 + (*c - '0');
+        }
+    }
+    if (digits == 0 || strcmp(c, "%") != 0) {
+        return -1;
+    }
+    for (; places < 4; places++) {
+        frac *= 10;
+    }
+    *ppm = whole * 10000 + frac;
+    return *ppm <= 1000000 ? 0 : -1;
+}
+
+static int parse_budget(const char *s, rast_diff_policy *p)
+{
+    if (s != NULL && strchr(s, '%') != NULL) {
+        p->shift_budget_is_ratio = true;
+        return parse_percent(s, &p->shift_budget_ppm);
+    }
+    long n = 0;
+    if (parse_int(s, 0, LONG_MAX, &n) != 0) {
+        return -1;
+    }
+    p->shift_budget_is_ratio = false;
+    p->shift_budget_count = n;
+    return 0;
+}
+
+static int parse_mask(const char *s, rast_diff_policy *p)
+{
+    if (s == NULL || p->mask_count == RAST_DIFF_MAX_MASKS) {
+        return -1;
+    }
+    long v[4];
+    char buf[128];
+    if (strlen(s) >= sizeof buf) {
+        return -1;
+    }
+    strcpy(buf, s);
+    char *field = buf;
+    for (int i = 0; i < 4; i++) {
+        char *comma = strchr(field, ',');
+        if ((comma == NULL) != (i == 3)) {
+            return -1;
+        }
+        if (comma != NULL) {
+            *comma = '\0';
+        }
+        long lo = (i < 2) ? -RAST_IMAGE_MAX_SIZE : 1;
+        if (parse_int(field, lo, RAST_IMAGE_MAX_SIZE, &v[i]) != 0) {
+            return -1;
+        }
+        field = comma + 1;
+    }
+    p->masks[p->mask_count++] = (rast_diff_rect){(int)v[0], (int)v[1], (int)v[2], (int)v[3]};
+    return 0;
+}
+
+/* An option taking an integer value in lo..hi. */
+static int set_int(const char *value, long lo, long hi, int *field)
+{
+    long v = 0;
+    if (parse_int(value, lo, hi, &v) != 0) {
+        return -1;
+    }
+    *field = (int)v;
+    return 0;
+}
+
+/* Apply the policy option `name` with `value`. Returns 0, or -1 for a bad
+ * value. */
+static int apply(const char *name, const char *value, rast_diff_policy *p)
+{
+    if (strcmp(name, "--tolerance") == 0) {
+        return set_int(value, 0, 255, &p->tolerance);
+    }
+    if (strcmp(name, "--radius") == 0) {
+        return set_int(value, 0, 16, &p->radius);
+    }
+    if (strcmp(name, "--edge-threshold") == 0) {
+        return set_int(value, 0, 255, &p->edge_threshold);
+    }
+    if (strcmp(name, "--shift-budget") == 0) {
+        return parse_budget(value, p);
+    }
+    if (strcmp(name, "--shift-window") == 0) {
+        return set_int(value, 1, 64, &p->window);
+    }
+    if (strcmp(name, "--shift-window-max") == 0) {
+        return set_int(value, 0, INT_MAX, &p->window_max);
+    }
+    if (strcmp(name, "--mask") == 0) {
+        return parse_mask(value, p);
+    }
+    return -1;
+}
+
+/* Flags without a value; returns 1 when name was one. */
+static int apply_flag(const char *name, diff_options *o)
+{
+    bool *flag = strcmp(name, "--json") == 0                               ? &o->json
+                 : strcmp(name, "--quiet") == 0 || strcmp(name, "-q") == 0 ? &o->quiet
+                 : strcmp(name, "--help") == 0 || strcmp(name, "-h") == 0  ? &o->help
+                 : strcmp(name, "--version") == 0                          ? &o->version
+                                                                           : NULL;
+    if (flag != NULL) {
+        *flag = true;
+    }
+    return flag != NULL;
+}
+
+/* The options that take a value. */
+static bool takes_value(const char *name)
+{
+    static const char *const names[] = {"--tolerance",    "--radius",       "--edge-threshold",
+                                        "--shift-budget", "--shift-window", "--shift-window-max",
+                                        "--mask",         "--diff"};
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
+        if (strcmp(name, names[i]) == 0) {
+            return true;
+        }
+    }
+    return false;
+}
+
+/* One option at argv[*i], with its value from "=VALUE" or the next word. */
+static int parse_option(int argc, char **argv, int *i, diff_options *o, char *msg, size_t n)
+{
+    const char *arg = argv[*i];
+    if (apply_flag(arg, o)) {
+        return 0;
+    }
+    char name[64];
+    const char *eq = strchr(arg, '=');
+    size_t len = eq != NULL ? (size_t)(eq - arg) : strlen(arg);
+    if (len >= sizeof name) {
+        len = sizeof name - 1;
+    }
+    memcpy(name, arg, len);
+    name[len] = '\0';
+    if (!takes_value(name)) {
+        snprintf(msg, n, "unknown option '%s'", arg);
+        return -1;
+    }
+    const char *value = eq != NULL ? eq + 1 : (*i + 1 < argc ? argv[++*i] : NULL);
+    if (value == NULL) {
+        snprintf(msg, n, "%s needs a value", name);
+        return -1;
+    }
+    if (strcmp(name, "--diff") == 0) {
+        if (*value == '\0') {
+            snprintf(msg, n, "--diff needs a file name");
+            return -1;
+        }
+        o->diff_path = value;
+        return 0;
+    }
+    if (apply(name, value, &o->policy) != 0) {
+        snprintf(msg, n, "bad value '%s' for %s", value, name);
+        return -1;
+    }
+    return 0;
+}
+
+int diff_options_parse(int argc, char **argv, diff_options *o, char *msg, size_t n)
+{
+    memset(o, 0, sizeof *o);
+    rast_diff_policy_default(&o->policy);
+    bool options_done = false;
+    for (int i = 1; i < argc; i++) {
+        const char *arg = argv[i];
+        if (!options_done && strcmp(arg, "--") == 0) {
+            options_done = true;
+        } else if (!options_done && arg[0] == '-' && arg[1] != '\0') {
+            if (parse_option(argc, argv, &i, o, msg, n) != 0) {
+                return -1;
+            }
+        } else if (o->expected == NULL) {
+            o->expected = arg;
+        } else if (o->actual == NULL) {
+            o->actual = arg;
+        } else {
+            snprintf(msg, n, "unexpected argument '%s'", arg);
+            return -1;
+        }
+    }
+    if (!o->help && !o->version && (o->actual == NULL)) {
+        snprintf(msg, n, "two PNG files are needed");
+        return -1;
+    }
+    return 0;
+}
