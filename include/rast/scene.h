@@ -28,6 +28,21 @@
 /* The largest image rast renders, in either direction. */
 #define RAST_MAX_IMAGE_SIZE 16384
 
+/* Limits that keep the memory and the time a scene takes to read bounded,
+ * whatever the input (docs/scene-format.md, "Limits"). Going past one is an
+ * error (RAST_ELIMIT) located at the statement that did it. */
+#define RAST_SCENE_MAX_VERTICES        10000000 /* all objects together */
+#define RAST_SCENE_MAX_INDICES         30000000 /* all objects together */
+#define RAST_SCENE_MAX_OBJECTS         100000
+#define RAST_SCENE_MAX_XFORMS          1000000 /* all objects' transforms together */
+#define RAST_SCENE_MAX_SUBDIVISIONS    4096    /* sphere slices/stacks, grid divisions */
+#define RAST_SCENE_MAX_DEPTH           64      /* blocks inside blocks, across includes */
+#define RAST_SCENE_MAX_INCLUDE_DEPTH   16      /* includes inside includes */
+#define RAST_SCENE_MAX_INCLUDES        256     /* include statements run, per scene */
+#define RAST_SCENE_MAX_LINE            8192    /* characters in one line (scene or OBJ) */
+#define RAST_SCENE_MAX_FILE_BYTES      (256L * 1024L * 1024L)
+#define RAST_SCENE_MAX_STATEMENT_WORDS 1000000 /* words and numbers in one statement */
+
 typedef struct rast_color {
     double r, g, b, a;
 } rast_color;
@@ -39,16 +54,16 @@ typedef struct rast_source_loc {
 } rast_source_loc;
 
 typedef enum rast_xform_kind {
-    RAST_XF_TRANSLATE,    /* by v */
-    RAST_XF_SCALE,        /* by factors v about the point p (origin by default) */
-    RAST_XF_ROTATE_X,     /* by angle_deg about the x axis */
-    RAST_XF_ROTATE_Y,     /* ... y axis */
-    RAST_XF_ROTATE_Z,     /* ... z axis */
-    RAST_XF_ROTATE_AXIS,  /* by angle_deg about the axis v through the point p */
-    RAST_XF_REFLECT,      /* in the plane with normal v through the point p */
-    RAST_XF_ALIGN,        /* turn the direction v onto the direction u */
-    RAST_XF_QUATERNION,   /* p -> q p q^-1 with the unit quaternion q */
-    RAST_XF_MATRIX        /* the raw 4x4 matrix m, rows as written */
+    RAST_XF_TRANSLATE,   /* by v */
+    RAST_XF_SCALE,       /* by factors v about the point p (origin by default) */
+    RAST_XF_ROTATE_X,    /* by angle_deg about the x axis */
+    RAST_XF_ROTATE_Y,    /* ... y axis */
+    RAST_XF_ROTATE_Z,    /* ... z axis */
+    RAST_XF_ROTATE_AXIS, /* by angle_deg about the axis v through the point p */
+    RAST_XF_REFLECT,     /* in the plane with normal v through the point p */
+    RAST_XF_ALIGN,       /* turn the direction v onto the direction u */
+    RAST_XF_QUATERNION,  /* p -> q p q^-1 with the unit quaternion q */
+    RAST_XF_MATRIX       /* the raw 4x4 matrix m, rows as written */
 } rast_xform_kind;
 
 typedef struct rast_xform {

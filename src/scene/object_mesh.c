@@ -1,0 +1,230 @@
+/*
+ * Building an object once its block is read (scene/object.h): the mesh (a
+ * built-in shape, the vertex lines, or an OBJ file), within the scene's
+ * vertex and index limits; its colours; and its place in the scene.
+ *
+ * Colours, weakest first: white; the OBJ file's vertex colours; `color`
+ * (one colour, or a colour from each vertex's place: `position`,
+ * `direction`); colours on `vertex` lines; a `colors` list.
+ */
+#include "scene/files.h"
+#include "scene/obj.h"
+#include "scene/object.h"
+#include "scene/shapes.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- geometry ---- */
+
+static rast_status scene_budget(scene_parser *p, const scene_token *at, size_t nv, size_t ni)
+{
+    if (nv > RAST_SCENE_MAX_VERTICES - p->vertices) {
+        return scene_fail_tok(p, at, RAST_ELIMIT,
+                              "this object would give the scene more than %d vertices",
+                              RAST_SCENE_MAX_VERTICES);
+    }
+    if (ni > RAST_SCENE_MAX_INDICES - p->indices) {
+        return scene_fail_tok(p, at, RAST_ELIMIT,
+                              "this object would give the scene more than %d indices",
+                              RAST_SCENE_MAX_INDICES);
+    }
+    return RAST_OK;
+}
+
+/* triangles, lines, points: the vertex lines in order, every 3, 2 or 1 a
+ * primitive. */
+static rast_status scene_explicit_mesh(scene_parser *p, scene_object_ctx *c)
+{
+    static const rast_primitive prims[] = {RAST_TRIANGLES, RAST_LINES, RAST_POINTS};
+    static const size_t per[] = {3, 2, 1};
+    int k = c->kind - K_TRIANGLES;
+    size_t n = c->vert_count;
+    if (n == 0 || n % per[k] != 0) {
+        return scene_fail_tok(
+            p, &c->at, RAST_EPARSE,
+            n == 0 ? "this %s object has no vertices (add 'vertex X Y Z' lines)"
+                   : "a %s object needs a multiple of %zu vertices, this one has %zu",
+            scene_kind_words[c->kind], per[k], n);
+    }
+    rast_mesh *m = &c->obj.mesh;
+    if (scene_mesh_alloc(p->mem, prims[k], n, n, m) != RAST_OK) {
+        return scene_nomem(p, &c->at);
+    }
+    for (size_t i = 0; i < n; i++) {
+        m->positions[i] = c->verts[i].p;
+        m->indices[i] = (uint32_t)i;
+    }
+    return RAST_OK;
+}
+
+/* The OBJ file's mesh; its vertex colours (white without) are the weakest. */
+static rast_status scene_obj_file_mesh(scene_parser *p, scene_object_ctx *c)
+{
+    rast_status s = RAST_OK;
+    char *path = scene_path_join(p->mem, p->file->name, c->path);
+    scene_text text = {0};
+    char why[256] = "";
+    if (path == NULL) {
+        return scene_nomem(p, &c->at);
+    }
+    s = scene_read_file(p->mem, path, false, &text, why, sizeof why);
+    if (s == RAST_ENOMEM) {
+        s = scene_nomem(p, &c->at);
+    } else if (s != RAST_OK) {
+        s = scene_fail_tok(p, &c->at, s, "cannot read OBJ file '%s': %s", path, why);
+    }
+    const char *name = NULL;
+    if (s == RAST_OK && (name = scene_add_file(p, path)) == NULL) {
+        s = scene_nomem(p, &c->at);
+    }
+    if (s == RAST_OK) {
+        bool file_colors = false;
+        scene_file file = {name, text.id, p->file, c->at.line, c->at.col};
+        s = scene_obj_parse(text.data, text.len, &file, RAST_SCENE_MAX_VERTICES - p->vertices,
+                            RAST_SCENE_MAX_INDICES - p->indices, p->mem, p->err, &c->obj.mesh,
+                            &file_colors);
+    }
+    free(text.data);
+    free(path);
+    return s;
+}
+
+static rast_status scene_object_mesh(scene_parser *p, scene_object_ctx *c)
+{
+    rast_mesh *m = &c->obj.mesh;
+    size_t nv = 0, ni = 0;
+    rast_status s = RAST_OK;
+    switch (c->kind) {
+    case K_CUBE:
+        s = scene_shape_cube(p->mem, m);
+        break;
+    case K_PYRAMID:
+        s = scene_shape_pyramid(p->mem, m);
+        break;
+    case K_QUAD:
+        s = scene_shape_quad(p->mem, m);
+        break;
+    case K_SPHERE:
+        scene_sphere_size(c->slices, c->stacks, &nv, &ni);
+        s = scene_budget(p, &c->at, nv, ni);
+        if (s != RAST_OK) {
+            return s;
+        }
+        s = scene_shape_sphere(p->mem, c->radius, c->slices, c->stacks, m);
+        break;
+    case K_GRID:
+        scene_grid_size(c->divisions, &nv, &ni);
+        s = scene_budget(p, &c->at, nv, ni);
+        if (s != RAST_OK) {
+            return s;
+        }
+        s = scene_shape_grid(p->mem, c->size, c->divisions, m);
+        break;
+    case K_OBJ:
+        return scene_obj_file_mesh(p, c);
+    default:
+        return scene_explicit_mesh(p, c);
+    }
+    if (s != RAST_OK) {
+        return scene_nomem(p, &c->at);
+    }
+    return scene_budget(p, &c->at, m->vertex_count, m->index_count);
+}
+
+/* ---- colours ---- */
+
+/* Each vertex coloured by where it lies: its place in the bounding box
+ * (position: the unit cube becomes the RGB cube), or its direction from the
+ * box's centre (direction: a sphere shows its normals). */
+static void scene_color_by_place(rast_mesh *m, scene_color_mode mode)
+{
+    rast_vec3 lo = m->positions[0], hi = m->positions[0];
+    for (size_t i = 1; i < m->vertex_count; i++) {
+        rast_vec3 q = m->positions[i];
+        lo = rast_vec3_make(fmin(lo.x, q.x), fmin(lo.y, q.y), fmin(lo.z, q.z));
+        hi = rast_vec3_make(fmax(hi.x, q.x), fmax(hi.y, q.y), fmax(hi.z, q.z));
+    }
+    rast_vec3 size = rast_vec3_sub(hi, lo);
+    rast_vec3 mid = rast_vec3_scale(rast_vec3_add(lo, hi), 0.5);
+    for (size_t i = 0; i < m->vertex_count; i++) {
+        rast_vec3 q = m->positions[i];
+        rast_vec3 c;
+        if (mode == COLOR_POSITION) {
+            c.x = (size.x > 0) ? (q.x - lo.x) / size.x : 0;
+            c.y = (size.y > 0) ? (q.y - lo.y) / size.y : 0;
+            c.z = (size.z > 0) ? (q.z - lo.z) / size.z : 0;
+        } else if (rast_vec3_normalize(rast_vec3_sub(q, mid), &c) == RAST_OK) {
+            c = rast_vec3_add(rast_vec3_scale(c, 0.5), rast_vec3_make(0.5, 0.5, 0.5));
+        } else {
+            c = rast_vec3_make(0.5, 0.5, 0.5);
+        }
+        /* Rounding can step a hair outside [0, 1]. */
+        m->colors[i] =
+            (rast_color){fmin(fmax(c.x, 0), 1), fmin(fmax(c.y, 0), 1), fmin(fmax(c.z, 0), 1), 1.0};
+    }
+}
+
+static rast_status scene_object_colors(scene_parser *p, scene_object_ctx *c)
+{
+    rast_mesh *m = &c->obj.mesh;
+    if (c->mode == COLOR_SOLID) {
+        for (size_t i = 0; i < m->vertex_count; i++) {
+            m->colors[i] = c->color;
+        }
+    } else if (c->mode != COLOR_NONE) {
+        scene_color_by_place(m, c->mode);
+    }
+    for (size_t i = 0; i < c->vert_count && i < m->vertex_count; i++) {
+        if (c->verts[i].has_color) {
+            m->colors[i] = c->verts[i].c;
+        }
+    }
+    if (c->seen[P_COLORS] == 0) {
+        return RAST_OK;
+    }
+    if (c->color_count != m->vertex_count) {
+        return scene_fail_tok(p, &c->colors_at, RAST_EPARSE,
+                              "'colors' gives %zu colours but this %s has %zu vertices",
+                              c->color_count, scene_kind_words[c->kind], m->vertex_count);
+    }
+    memcpy(m->colors, c->colors, m->vertex_count * sizeof *m->colors);
+    return RAST_OK;
+}
+
+/* ---- the object ---- */
+
+static rast_status scene_push_object(scene_parser *p, scene_object_ctx *c)
+{
+    rast_scene *sc = p->scene;
+    if (sc->object_count >= RAST_SCENE_MAX_OBJECTS) {
+        return scene_fail_tok(p, &c->at, RAST_ELIMIT, "the scene has more than %d objects",
+                              RAST_SCENE_MAX_OBJECTS);
+    }
+    if (!scene_reserve(p->mem, (void **)&sc->objects, &p->object_cap, sc->object_count + 1,
+                       sizeof *sc->objects)) {
+        return scene_nomem(p, &c->at);
+    }
+    c->obj.xforms = c->xforms;
+    c->obj.xform_count = c->xform_count;
+    sc->objects[sc->object_count++] = c->obj;
+    p->vertices += c->obj.mesh.vertex_count;
+    p->indices += c->obj.mesh.index_count;
+    /* The scene owns them now. */
+    c->xforms = NULL;
+    c->obj.mesh = (rast_mesh){0};
+    return RAST_OK;
+}
+
+rast_status scene_object_build(scene_parser *p, scene_object_ctx *c)
+{
+    rast_status s = scene_object_mesh(p, c);
+    if (s == RAST_OK) {
+        s = scene_object_colors(p, c);
+    }
+    if (s == RAST_OK) {
+        s = scene_push_object(p, c);
+    }
+    return s;
+}

@@ -1,0 +1,120 @@
+/*
+ * scene/parser.h - the state of one scene being read, shared by the parts of
+ * the parser: parser.c (files, groups, includes, settings), object.c (object
+ * blocks, with object_mesh.c for their geometry and colours), camera.c (the
+ * camera block), include.c (includes), transforms.c (transform statements)
+ * and args.c (arguments: numbers, angles, colours, paths). Not part of the
+ * public API.
+ */
+#ifndef RAST_SCENE_PARSER_H
+#define RAST_SCENE_PARSER_H
+
+#include "scene/context.h"
+#include "scene/lexer.h"
+
+#include "rast/scene.h"
+
+#include <stdbool.h>
+#include <stddef.h>
+
+typedef struct scene_parser {
+    rast_scene *scene;
+    rast_error *err;
+    scene_mem *mem;
+    const scene_file *file; /* the file being read now */
+    size_t object_cap, file_cap, view_cap;
+    size_t vertices, indices, xforms; /* totals so far, for the limits */
+    int includes;                     /* include statements run */
+    int include_depth;
+    int depth; /* blocks open, across includes */
+    /* Where each scene setting was given (line 0: not yet). */
+    rast_source_loc size_at, background_at, viewport_at, camera_at;
+} scene_parser;
+
+/* ---- errors ---- */
+rast_status scene_fail_tok(scene_parser *p, const scene_token *t, rast_status st, const char *fmt,
+                           ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 5)))
+#endif
+    ;
+rast_status scene_nomem(scene_parser *p, const scene_token *t);
+rast_source_loc scene_loc_of(const scene_parser *p, const scene_token *t);
+/* At most this many characters of a token go into a message. */
+#define SCENE_TOK_SHOWN 40
+/* printf arguments for "%.*s" showing a token. */
+#define SCENE_TOK_ARGS(t) (int)((t)->len < SCENE_TOK_SHOWN ? (t)->len : SCENE_TOK_SHOWN), (t)->text
+
+/* ---- arguments ---- */
+/* The statement has between min and max arguments (after its first word and
+ * not counting a final '{'); otherwise a located error quoting usage. */
+rast_status scene_arg_count(scene_parser *p, const scene_stmt *st, size_t argc, size_t min,
+                            size_t max, const char *usage);
+rast_status scene_arg_number(scene_parser *p, const scene_token *t, double *out);
+/* Degrees, or radians with the suffix "rad" ("1.5708rad"); "deg" is allowed. */
+rast_status scene_arg_angle(scene_parser *p, const scene_token *t, double *degrees);
+rast_status scene_arg_vec3(scene_parser *p, const scene_token *t, rast_vec3 *out);
+/* A whole number in [lo, hi]; what names it in messages. */
+rast_status scene_arg_int(scene_parser *p, const scene_token *t, long lo, long hi, const char *what,
+                          long *out);
+/* A number > 0. */
+rast_status scene_arg_positive(scene_parser *p, const scene_token *t, const char *what,
+                               double *out);
+/* A colour from n tokens: one #rrggbb[aa], or 3 or 4 numbers in [0, 1]. */
+rast_status scene_arg_color(scene_parser *p, const scene_token *t, size_t n, rast_color *out);
+/* A path (a "string" or a bare word) as a new string. */
+rast_status scene_arg_path(scene_parser *p, const scene_token *t, char **out);
+/* The token is exactly one of the words in the NULL-terminated list; *index
+ * says which. */
+rast_status scene_arg_choice(scene_parser *p, const scene_token *t, const char *const *words,
+                             const char *what, int *index);
+/* "is this word in the NULL-terminated list" */
+bool scene_word_in(const scene_token *t, const char *const *words);
+
+/* ---- statement shape ---- */
+/* Braces where they may be: '{' only at the end, '}' only alone, a word
+ * first. On success *argc is the number of arguments and *opens whether the
+ * statement ends in '{'. */
+rast_status scene_check_shape(scene_parser *p, const scene_stmt *st, size_t *argc, bool *opens);
+/* The statement must (wants = true) or must not open a block. */
+rast_status scene_check_opens(scene_parser *p, const scene_stmt *st, bool opens, bool wants);
+
+/* ---- transforms (transforms.c) ---- */
+bool scene_is_xform_word(const scene_token *t);
+rast_status scene_parse_xform(scene_parser *p, const scene_stmt *st, size_t argc, rast_xform *out);
+/* The transform that undoes xf, for a camera placement; RAST_EDEGENERATE
+ * (located at xf) when there is none. */
+rast_status scene_xform_inverse(scene_parser *p, const scene_token *at, const rast_xform *xf,
+                                rast_xform *out);
+/* Append xf to a list, counting it against RAST_SCENE_MAX_XFORMS. */
+rast_status scene_xform_push(scene_parser *p, const scene_token *at, rast_xform **list,
+                             size_t *count, size_t *cap, const rast_xform *xf);
+
+/* ---- blocks ---- */
+/* Read statements until the '}' that closes the block opened by `open`
+ * (NULL: until the end of the file), calling each for every statement. */
+typedef rast_status (*scene_stmt_fn)(scene_parser *p, scene_lexer *lx, const scene_stmt *st,
+                                     size_t argc, bool opens, void *ctx);
+rast_status scene_parse_block(scene_parser *p, scene_lexer *lx, const scene_token *open,
+                              const char *what, scene_stmt_fn each, void *ctx);
+
+/* The scene's own copy of a file name, shared when a file is read twice;
+ * NULL when out of memory. */
+const char *scene_add_file(scene_parser *p, const char *name);
+
+/* include.c: an `include` statement. */
+rast_status scene_parse_include(scene_parser *p, const scene_stmt *st, size_t argc);
+/* parser.c: the members (objects, groups, includes) of an included file. */
+rast_status scene_parse_file_members(scene_parser *p, const scene_file *file, const char *text,
+                                     size_t len);
+
+/* object.c: an `object` statement and its block. */
+rast_status scene_parse_object(scene_parser *p, scene_lexer *lx, const scene_stmt *st, size_t argc,
+                               bool opens);
+/* camera.c: the `camera` block. */
+rast_status scene_parse_camera(scene_parser *p, scene_lexer *lx, const scene_stmt *st, size_t argc,
+                               bool opens);
+/* Explain where a word belongs when it is used in the wrong place. */
+rast_status scene_misplaced(scene_parser *p, const scene_token *t, const char *here);
+
+#endif

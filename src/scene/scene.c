@@ -1,0 +1,49 @@
+/* The scene model's defaults and its release (rast/scene.h). */
+#include "rast/scene.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+rast_viewport rast_viewport_default(int width, int height)
+{
+    /* The whole image, centred, with the 24-bit depth range ZR = 2^24 - 1
+     * (notes §3.2.4's T). */
+    rast_viewport v = {width / 2.0, height / 2.0, (double)width, (double)height, 16777215.0};
+    return v;
+}
+
+void rast_scene_init(rast_scene *scene)
+{
+    memset(scene, 0, sizeof *scene);
+    scene->width = 512;
+    scene->height = 512;
+    scene->background = (rast_color){0, 0, 0, 1};
+    rast_camera *cam = &scene->camera;
+    cam->eye = rast_vec3_make(0, 0, 0);
+    cam->at = rast_vec3_make(0, 0, -1);
+    cam->up = rast_vec3_make(0, 1, 0);
+    cam->near_plane = 1.0;
+    cam->far_plane = 10.0;
+    scene->viewport = rast_viewport_default(scene->width, scene->height);
+}
+
+void rast_scene_free(rast_scene *scene)
+{
+    if (scene == NULL) {
+        return;
+    }
+    for (size_t i = 0; i < scene->object_count; i++) {
+        rast_object *o = &scene->objects[i];
+        free(o->mesh.positions);
+        free(o->mesh.colors);
+        free(o->mesh.indices);
+        free(o->xforms);
+    }
+    free(scene->objects);
+    free(scene->camera.view);
+    for (size_t i = 0; i < scene->file_count; i++) {
+        free(scene->files[i]);
+    }
+    free(scene->files);
+    rast_scene_init(scene);
+}

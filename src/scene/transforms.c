@@ -1,0 +1,314 @@
+/*
+ * Transform statements -> rast_xform (scene/parser.h).
+ *
+ * Each statement becomes one rast_xform exactly as written: the model keeps
+ * the list, never a product, so the OSMesa reference can rebuild each step
+ * with GL's own calls. Degenerate input is refused here, at its statement:
+ * a zero rotation axis, reflection normal, alignment vector or quaternion.
+ */
+#include "scene/parser.h"
+
+#include "rast/quaternion.h"
+
+#include <math.h>
+#include <string.h>
+
+static const char usage_translate[] = "translate X Y Z";
+static const char usage_scale[] =
+    "scale S | scale SX SY SZ [about PX PY PZ] | scale S about PX PY PZ";
+static const char usage_rotate[] =
+    "rotate x|y|z DEG | rotate DEG about AX AY AZ [through PX PY PZ]";
+static const char usage_reflect[] = "reflect normal NX NY NZ [through PX PY PZ]";
+static const char usage_align[] = "align VX VY VZ to UX UY UZ";
+static const char usage_quaternion[] = "quaternion W X Y Z | quaternion DEG about AX AY AZ";
+static const char usage_matrix[] = "matrix M00 M01 M02 M03 ... M33 (16 numbers, row by row)";
+
+static const char *const xform_words[] = {"translate", "scale",      "rotate", "reflect",
+                                          "align",     "quaternion", "matrix", NULL};
+
+bool scene_is_xform_word(const scene_token *t)
+{
+    return scene_word_in(t, xform_words);
+}
+
+/* The word `want` at argument position i (tokens from 1). */
+static rast_status scene_expect_word(scene_parser *p, const scene_stmt *st, size_t i,
+                                     const char *want, const char *usage)
+{
+    const scene_token *t = &st->tok[i];
+    if (!scene_tok_is(t, want)) {
+        return scene_fail_tok(p, t, RAST_EPARSE, "expected '%s', found '%.*s' (usage: %s)", want,
+                              SCENE_TOK_ARGS(t), usage);
+    }
+    return RAST_OK;
+}
+
+/* A direction that must not be the zero vector. */
+static rast_status scene_direction(scene_parser *p, const scene_token *t, const char *what,
+                                   rast_vec3 *out)
+{
+    rast_status st = scene_arg_vec3(p, t, out);
+    if (st != RAST_OK) {
+        return st;
+    }
+    rast_vec3 unit;
+    if (rast_vec3_normalize(*out, &unit) != RAST_OK) {
+        bool zero = out->x == 0 && out->y == 0 && out->z == 0;
+        return scene_fail_tok(p, t, RAST_EDEGENERATE, "%s %s", what,
+                              zero ? "is the zero vector"
+                                   : "is too small or too large to normalise");
+    }
+    return RAST_OK;
+}
+
+static rast_status scene_xf_translate(scene_parser *p, const scene_stmt *st, size_t argc,
+                                      rast_xform *xf)
+{
+    rast_status s = scene_arg_count(p, st, argc, 3, 3, usage_translate);
+    xf->kind = RAST_XF_TRANSLATE;
+    return (s != RAST_OK) ? s : scene_arg_vec3(p, &st->tok[1], &xf->v);
+}
+
+static rast_status scene_xf_scale(scene_parser *p, const scene_stmt *st, size_t argc,
+                                  rast_xform *xf)
+{
+    xf->kind = RAST_XF_SCALE;
+    size_t factors = (argc == 1 || argc == 5) ? 1 : 3;
+    if (argc != 1 && argc != 3 && argc != 5 && argc != 7) {
+        return scene_arg_count(p, st, argc, argc < 3 ? 3 : 0, argc < 7 ? 3 : 7, usage_scale);
+    }
+    rast_status s;
+    if (factors == 1) {
+        double k = 0;
+        s = scene_arg_number(p, &st->tok[1], &k);
+        xf->v = rast_vec3_make(k, k, k);
+    } else {
+        s = scene_arg_vec3(p, &st->tok[1], &xf->v);
+    }
+    if (s != RAST_OK || argc == factors) {
+        return s;
+    }
+    s = scene_expect_word(p, st, 1 + factors, "about", usage_scale);
+    return (s != RAST_OK) ? s : scene_arg_vec3(p, &st->tok[2 + factors], &xf->p);
+}
+
+static rast_status scene_xf_rotate(scene_parser *p, const scene_stmt *st, size_t argc,
+                                   rast_xform *xf)
+{
+    static const char *const axes[] = {"x", "y", "z", NULL};
+    if (argc >= 1 && !scene_tok_numeric(&st->tok[1])) {
+        int axis = 0;
+        rast_status s = scene_arg_choice(p, &st->tok[1], axes, "the axis of 'rotate'", &axis);
+        if (s == RAST_OK) {
+            s = scene_arg_count(p, st, argc, 2, 2, usage_rotate);
+        }
+        if (s != RAST_OK) {
+            return s;
+        }
+        xf->kind = (axis == 0)   ? RAST_XF_ROTATE_X
+                   : (axis == 1) ? RAST_XF_ROTATE_Y
+                                 : RAST_XF_ROTATE_Z;
+        return scene_arg_angle(p, &st->tok[2], &xf->angle_deg);
+    }
+    xf->kind = RAST_XF_ROTATE_AXIS;
+    if (argc != 5 && argc != 9) {
+        return scene_arg_count(p, st, argc, argc < 5 ? 5 : 0, argc < 9 ? 5 : 9, usage_rotate);
+    }
+    rast_status s = scene_arg_angle(p, &st->tok[1], &xf->angle_deg);
+    if (s == RAST_OK) {
+        s = scene_expect_word(p, st, 2, "about", usage_rotate);
+    }
+    if (s == RAST_OK) {
+        s = scene_direction(p, &st->tok[3], "the rotation axis", &xf->v);
+    }
+    if (s == RAST_OK && argc == 9) {
+        s = scene_expect_word(p, st, 6, "through", usage_rotate);
+        if (s == RAST_OK) {
+            s = scene_arg_vec3(p, &st->tok[7], &xf->p);
+        }
+    }
+    return s;
+}
+
+static rast_status scene_xf_reflect(scene_parser *p, const scene_stmt *st, size_t argc,
+                                    rast_xform *xf)
+{
+    xf->kind = RAST_XF_REFLECT;
+    if (argc != 4 && argc != 8) {
+        return scene_arg_count(p, st, argc, argc < 4 ? 4 : 0, argc < 8 ? 4 : 8, usage_reflect);
+    }
+    rast_status s = scene_expect_word(p, st, 1, "normal", usage_reflect);
+    if (s == RAST_OK) {
+        s = scene_direction(p, &st->tok[2], "the reflection normal", &xf->v);
+    }
+    if (s == RAST_OK && argc == 8) {
+        s = scene_expect_word(p, st, 5, "through", usage_reflect);
+        if (s == RAST_OK) {
+            s = scene_arg_vec3(p, &st->tok[6], &xf->p);
+        }
+    }
+    return s;
+}
+
+static rast_status scene_xf_align(scene_parser *p, const scene_stmt *st, size_t argc,
+                                  rast_xform *xf)
+{
+    xf->kind = RAST_XF_ALIGN;
+    rast_status s = scene_arg_count(p, st, argc, 7, 7, usage_align);
+    if (s == RAST_OK) {
+        s = scene_direction(p, &st->tok[1], "the direction to align", &xf->v);
+    }
+    if (s == RAST_OK) {
+        s = scene_expect_word(p, st, 4, "to", usage_align);
+    }
+    if (s == RAST_OK) {
+        s = scene_direction(p, &st->tok[5], "the direction to align to", &xf->u);
+    }
+    return s;
+}
+
+/* quaternion W X Y Z (normalised here) or quaternion DEG about AX AY AZ. */
+static rast_status scene_xf_quaternion(scene_parser *p, const scene_stmt *st, size_t argc,
+                                       rast_xform *xf)
+{
+    xf->kind = RAST_XF_QUATERNION;
+    if (argc == 5) {
+        double deg = 0;
+        rast_vec3 axis;
+        rast_status s = scene_arg_angle(p, &st->tok[1], &deg);
+        if (s == RAST_OK) {
+            s = scene_expect_word(p, st, 2, "about", usage_quaternion);
+        }
+        if (s == RAST_OK) {
+            s = scene_direction(p, &st->tok[3], "the rotation axis", &axis);
+        }
+        if (s == RAST_OK && rast_quat_from_axis_angle(axis, deg, &xf->q) != RAST_OK) {
+            s = scene_fail_tok(p, &st->tok[3], RAST_EDEGENERATE,
+                               "this axis and angle make no rotation");
+        }
+        return s;
+    }
+    rast_status s = scene_arg_count(p, st, argc, 4, 4, usage_quaternion);
+    double c[4] = {0, 0, 0, 0};
+    for (size_t i = 0; s == RAST_OK && i < 4; i++) {
+        s = scene_arg_number(p, &st->tok[1 + i], &c[i]);
+    }
+    if (s != RAST_OK) {
+        return s;
+    }
+    double norm = sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2] + c[3] * c[3]);
+    if (!(norm > 0) || !isfinite(norm)) {
+        return scene_fail_tok(p, &st->tok[1], RAST_EDEGENERATE, "%s",
+                              norm == 0 ? "the zero quaternion is not a rotation"
+                                        : "this quaternion is too small or too large to normalise");
+    }
+    xf->q = rast_quat_make(c[0] / norm, c[1] / norm, c[2] / norm, c[3] / norm);
+    return RAST_OK;
+}
+
+static rast_status scene_xf_matrix(scene_parser *p, const scene_stmt *st, size_t argc,
+                                   rast_xform *xf)
+{
+    xf->kind = RAST_XF_MATRIX;
+    rast_status s = scene_arg_count(p, st, argc, 16, 16, usage_matrix);
+    double rows[16];
+    for (size_t i = 0; s == RAST_OK && i < 16; i++) {
+        s = scene_arg_number(p, &st->tok[1 + i], &rows[i]);
+    }
+    if (s == RAST_OK) {
+        xf->m = rast_mat4_make(rows);
+    }
+    return s;
+}
+
+rast_status scene_parse_xform(scene_parser *p, const scene_stmt *st, size_t argc, rast_xform *out)
+{
+    rast_xform xf;
+    memset(&xf, 0, sizeof xf);
+    xf.m = rast_mat4_identity();
+    xf.q = rast_quat_make(1, 0, 0, 0);
+    xf.loc = scene_loc_of(p, &st->tok[0]);
+    const scene_token *w = &st->tok[0];
+    rast_status s;
+    if (scene_tok_is(w, "translate")) {
+        s = scene_xf_translate(p, st, argc, &xf);
+    } else if (scene_tok_is(w, "scale")) {
+        s = scene_xf_scale(p, st, argc, &xf);
+    } else if (scene_tok_is(w, "rotate")) {
+        s = scene_xf_rotate(p, st, argc, &xf);
+    } else if (scene_tok_is(w, "reflect")) {
+        s = scene_xf_reflect(p, st, argc, &xf);
+    } else if (scene_tok_is(w, "align")) {
+        s = scene_xf_align(p, st, argc, &xf);
+    } else if (scene_tok_is(w, "quaternion")) {
+        s = scene_xf_quaternion(p, st, argc, &xf);
+    } else {
+        s = scene_xf_matrix(p, st, argc, &xf);
+    }
+    if (s == RAST_OK) {
+        *out = xf;
+    }
+    return s;
+}
+
+static rast_status scene_not_invertible(scene_parser *p, const scene_token *at, const char *why)
+{
+    return scene_fail_tok(p, at, RAST_EDEGENERATE,
+                          "%s: a camera placement must be undone to give the view, so each of "
+                          "its transforms must be invertible",
+                          why);
+}
+
+rast_status scene_xform_inverse(scene_parser *p, const scene_token *at, const rast_xform *xf,
+                                rast_xform *out)
+{
+    rast_xform inv = *xf;
+    switch (xf->kind) {
+    case RAST_XF_TRANSLATE:
+        inv.v = rast_vec3_neg(xf->v);
+        break;
+    case RAST_XF_SCALE:
+        inv.v = rast_vec3_make(1.0 / xf->v.x, 1.0 / xf->v.y, 1.0 / xf->v.z);
+        if (xf->v.x == 0 || xf->v.y == 0 || xf->v.z == 0 || !rast_vec3_is_finite(inv.v)) {
+            return scene_not_invertible(p, at, "a scale by 0 cannot be undone");
+        }
+        break;
+    case RAST_XF_ROTATE_X:
+    case RAST_XF_ROTATE_Y:
+    case RAST_XF_ROTATE_Z:
+    case RAST_XF_ROTATE_AXIS:
+        inv.angle_deg = -xf->angle_deg;
+        break;
+    case RAST_XF_REFLECT:
+        break; /* a reflection undoes itself */
+    case RAST_XF_ALIGN:
+        inv.v = xf->u;
+        inv.u = xf->v;
+        break;
+    case RAST_XF_QUATERNION:
+        inv.q = rast_quat_make(xf->q.w, -xf->q.x, -xf->q.y, -xf->q.z);
+        break;
+    case RAST_XF_MATRIX:
+        if (rast_mat4_inverse(xf->m, &inv.m) != RAST_OK || !rast_mat4_is_finite(inv.m)) {
+            return scene_not_invertible(p, at, "this matrix is singular");
+        }
+        break;
+    }
+    *out = inv;
+    return RAST_OK;
+}
+
+rast_status scene_xform_push(scene_parser *p, const scene_token *at, rast_xform **list,
+                             size_t *count, size_t *cap, const rast_xform *xf)
+{
+    if (p->xforms >= RAST_SCENE_MAX_XFORMS) {
+        return scene_fail_tok(p, at, RAST_ELIMIT, "the scene has more than %d transforms",
+                              RAST_SCENE_MAX_XFORMS);
+    }
+    if (!scene_reserve(p->mem, (void **)list, cap, *count + 1, sizeof **list)) {
+        return scene_nomem(p, at);
+    }
+    (*list)[(*count)++] = *xf;
+    p->xforms++;
+    return RAST_OK;
+}
