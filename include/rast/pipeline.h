@@ -23,6 +23,19 @@
 #include <stdint.h>
 #include <stdio.h>
 
+/* What a render did (docs/pipeline.md, "Statistics"):
+ *   triangles_in       triangles in the scene's meshes;
+ *   triangles_clipped  of those, the ones with a vertex outside the volume:
+ *                      cut by the clipper or thrown away whole;
+ *   triangles_culled   triangles reaching setup (a clipped triangle counts
+ *                      once per piece of its fan) removed by face culling or
+ *                      for having no area after snapping;
+ *   triangles_drawn    triangles (pieces) handed to the rasteriser;
+ *   lines_in/points_in, lines_drawn/points_drawn  the same for lines, points;
+ *   pixels_tested      covered pixels (each meets the depth test, if on);
+ *   pixels_written     those written (that passed the test, if on);
+ *   ms_vertex, ms_clip (clipping, divide and T), ms_raster (setup and
+ *   rasterisation), ms_total: wall-clock times (CLOCK_MONOTONIC). */
 typedef struct rast_render_stats {
     uint64_t triangles_in, triangles_culled, triangles_clipped, triangles_drawn;
     uint64_t lines_in, lines_drawn, points_in, points_drawn;
@@ -35,12 +48,18 @@ typedef struct rast_render_options {
      * notation, to trace (NULL: no trace). */
     FILE *trace;
     /* Above this many vertices the trace says so and stops, unless
-     * trace_all is set. */
+     * trace_all is set. 0 means 300. */
     size_t trace_limit;
     bool trace_all;
+    /* Called now and then with the work done so far (objects finished out of
+     * objects in the scene), for a progress display; NULL for none. */
+    void (*progress)(void *context, size_t done, size_t total);
+    void *progress_context;
 } rast_render_options;
 
-/* The matrices one object passes through, for the trace and for tests. */
+/* The matrices one object passes through, for the trace and for tests.
+ * A vertex P (row vector) reaches clip coordinates as
+ * P . model . view . fov . n, and window coordinates as (clip / w) . t. */
 typedef struct rast_object_matrices {
     rast_mat4 model; /* the object's transforms in order */
     rast_mat4 view;  /* the camera */

@@ -213,7 +213,7 @@ static rast_status obj_face(obj_reader *r, const char *line, size_t len, size_t 
     size_t corners = 0;
     obj_token t;
     while (obj_next(line, len, &at, &t)) {
-        uint32_t v;
+        uint32_t v = 0; /* set by obj_corner whenever it succeeds */
         rast_status s = obj_corner(r, &t, &v);
         if (s == RAST_OK && corners >= 2) {
             s = obj_push_index(r, first, t.col);

@@ -1,0 +1,62 @@
+/*
+ * Points of size 1, as llvmpipe draws them for OpenGL's legacy (non-sprite)
+ * points (src/gallium/drivers/llvmpipe/lp_setup_point.c, try_setup_point,
+ * the legacy_points branch: a compatibility context without point sprites
+ * and without multisampling).
+ *
+ * GL 2.1 §3.4 draws a size-1 point as the pixel (floor(x), floor(y)) that
+ * holds its window position. llvmpipe finds it in its y-down coordinates:
+ *   px = util_iround(256 x) >> 8,  py = (util_iround(256 y_down) - 1) >> 8,
+ * the -1 being its bottom_edge_rule adjustment, so that a point exactly on
+ * a row boundary goes to the row above it in y-down terms, i.e. the row
+ * whose bottom edge it is on with y up. util_iround rounds halves away from
+ * zero. The rectangle is the single pixel; depth and colour are the
+ * vertex's.
+ *
+ * Points are not clipped, only rejected: one outside any of the six planes
+ * is not drawn (draw_pipe_clip.c clip_point), and a point inside the volume
+ * whose pixel falls outside the framebuffer draws nothing.
+ */
+#include "pipeline/stages.h"
+
+#include "pipeline/color.h"
+
+#include <math.h>
+
+static int64_t iround_away(double v)
+{
+    return (int64_t)round(v);
+}
+
+static int64_t floor_div_subpixel(int64_t v)
+{
+    int64_t q = v / RAST_SUBPIXEL_ONE;
+    return (v % RAST_SUBPIXEL_ONE != 0 && v < 0) ? q - 1 : q;
+}
+
+rast_setup_result rast_setup_point(const rast_window_vertex *v, int fb_height, rast_setup_prim *out)
+{
+    if (!isfinite(v->x) || !isfinite(v->y) || fabs(v->x) > RAST_MAX_WINDOW_COORD ||
+        fabs(v->y) > RAST_MAX_WINDOW_COORD) {
+        return RAST_SETUP_OUT_OF_RANGE;
+    }
+    double y_down = (double)fb_height - v->y;
+    int64_t px = floor_div_subpixel(iround_away(v->x * RAST_SUBPIXEL_ONE));
+    int64_t py_down = floor_div_subpixel(iround_away(y_down * RAST_SUBPIXEL_ONE) - 1);
+    int64_t row = (int64_t)fb_height - 1 - py_down;
+
+    out->edge_count = 0; /* the box is the whole point */
+    out->x0 = px;
+    out->x1 = px + 1;
+    out->y0 = row;
+    out->y1 = row + 1;
+    rast_shade_setup *s = &out->shade;
+    s->z = (rast_attr_plane){v->z, 0.0, 0.0};
+    s->oow = (rast_attr_plane){v->oow, 0.0, 0.0};
+    s->constant_mask = 0xfu;
+    rast_color_to_rgba8(v->color, s->constant);
+    for (int i = 0; i < 4; i++) {
+        s->cw[i] = (rast_attr_plane){0.0, 0.0, 0.0};
+    }
+    return RAST_SETUP_OK;
+}

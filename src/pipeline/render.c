@@ -1,0 +1,452 @@
+/*
+ * rast_render: the whole pipeline over a scene (see rast/pipeline.h).
+ *
+ * The framebuffer is cleared to the background (each channel
+ * round(c . 255)) with depth 0, then every object is drawn in order, in
+ * three passes that hand their results one way:
+ *   1. vertex: every vertex to clip coordinates, and its clip code;
+ *   2. clip: primitives assembled from the indices; those inside the volume
+ *      go on as they are, the others are clipped (new vertices appended);
+ *      every vertex that is drawn is divided by w and taken through T;
+ *   3. raster: each primitive is set up and rasterised into the image.
+ * The work buffers grow as needed and are reused from object to object:
+ * nothing is allocated per primitive.
+ */
+#include "pipeline/stages.h"
+
+#include "pipeline/color.h"
+#include "pipeline/depth.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+typedef struct work {
+    rast_clip_vertex *clip;
+    unsigned *code;
+    size_t clip_cap, code_cap;
+    rast_window_vertex *win;
+    size_t win_cap, win_count;
+    uint32_t *prim;
+    size_t prim_cap, prim_count;
+} work;
+
+typedef struct render_ctx {
+    const rast_scene *scene;
+    rast_framebuffer *fb;
+    rast_render_stats *stats;
+    rast_raster_target target;
+    rast_trace_state trace;
+    bool tracing;
+    work w;
+} render_ctx;
+
+static double now_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
+}
+
+static rast_status fail_obj(rast_error *err, rast_status st, const rast_object *obj,
+                            const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 5)))
+#endif
+    ;
+
+static rast_status fail_obj(rast_error *err, rast_status st, const rast_object *obj,
+                            const char *fmt, ...)
+{
+    char msg[RAST_ERROR_MAX];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    if (obj != NULL && obj->loc.file != NULL) {
+        return rast_error_at(err, st, obj->loc.file, obj->loc.line, obj->loc.col, "%s", msg);
+    }
+    return rast_error_set(err, st, "error: %s", msg);
+}
+
+/* Room for `need` elements of `size` bytes in the block `old` holding *cap:
+ * *out is the (possibly moved) block. Grows geometrically. */
+static rast_status grow(void *old, size_t *cap, size_t need, size_t size, void **out,
+                        rast_error *err)
+{
+    *out = old;
+    if (need <= *cap) {
+        return RAST_OK;
+    }
+    size_t n = *cap < 64 ? 64 : *cap;
+    while (n < need) {
+        n = n > SIZE_MAX / 2 ? need : n * 2;
+    }
+    void *q = n > SIZE_MAX / size ? NULL : realloc(old, n * size);
+    if (q == NULL) {
+        return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the pipeline");
+    }
+    *out = q;
+    *cap = n;
+    return RAST_OK;
+}
+
+static rast_status reserve_clip(work *w, size_t n, rast_error *err)
+{
+    void *p = NULL;
+    rast_status st = grow(w->clip, &w->clip_cap, n, sizeof *w->clip, &p, err);
+    w->clip = p;
+    if (st == RAST_OK) {
+        st = grow(w->code, &w->code_cap, n, sizeof *w->code, &p, err);
+        w->code = p;
+    }
+    return st;
+}
+
+static rast_status reserve_win(work *w, size_t n, rast_error *err)
+{
+    void *p = NULL;
+    rast_status st = grow(w->win, &w->win_cap, n, sizeof *w->win, &p, err);
+    w->win = p;
+    return st;
+}
+
+static void work_free(work *w)
+{
+    free(w->clip);
+    free(w->code);
+    free(w->win);
+    free(w->prim);
+    memset(w, 0, sizeof *w);
+}
+
+static rast_status push_prim(work *w, const uint32_t *idx, size_t n, rast_error *err)
+{
+    void *p = NULL;
+    rast_status st = grow(w->prim, &w->prim_cap, w->prim_count + n, sizeof *w->prim, &p, err);
+    w->prim = p;
+    if (st == RAST_OK) {
+        memcpy(w->prim + w->prim_count, idx, n * sizeof *idx);
+        w->prim_count += n;
+    }
+    return st;
+}
+
+/* Divide and map n clipped vertices to new window vertices; *first is the
+ * index of the first. false when one cannot be divided (then none is kept). */
+static rast_status append_window(render_ctx *c, const rast_clip_vertex *v, size_t n,
+                                 const rast_mat4 *t, uint32_t *first, bool *ok, rast_error *err)
+{
+    work *w = &c->w;
+    if (w->win_count + n > UINT32_MAX) {
+        return rast_error_set(err, RAST_ELIMIT, "error: too many clipped vertices");
+    }
+    rast_status st = reserve_win(w, w->win_count + n, err);
+    if (st != RAST_OK) {
+        return st;
+    }
+    *ok = true;
+    for (size_t i = 0; i < n; i++) {
+        if (rast_viewport_stage(&v[i], t, &w->win[w->win_count + i]) != RAST_OK) {
+            *ok = false;
+            return RAST_OK;
+        }
+    }
+    *first = (uint32_t)w->win_count;
+    w->win_count += n;
+    return RAST_OK;
+}
+
+static size_t prim_size(rast_primitive p)
+{
+    return p == RAST_TRIANGLES ? 3 : p == RAST_LINES ? 2 : 1;
+}
+
+static rast_status check_mesh(const rast_object *obj, rast_error *err)
+{
+    const rast_mesh *m = &obj->mesh;
+    size_t per = prim_size(m->primitive);
+    if (m->index_count % per != 0) {
+        return fail_obj(err, RAST_EINVAL, obj, "%zu indices do not make whole %s", m->index_count,
+                        per == 3   ? "triangles"
+                        : per == 2 ? "lines"
+                                   : "points");
+    }
+    if (m->vertex_count > UINT32_MAX || (m->vertex_count > 0 && m->positions == NULL) ||
+        (m->index_count > 0 && m->indices == NULL)) {
+        return fail_obj(err, RAST_EINVAL, obj, "malformed mesh");
+    }
+    for (size_t i = 0; i < m->index_count; i++) {
+        if (m->indices[i] >= m->vertex_count) {
+            return fail_obj(err, RAST_EINVAL, obj, "index %u is past the %zu vertices",
+                            (unsigned)m->indices[i], m->vertex_count);
+        }
+    }
+    return RAST_OK;
+}
+
+/* Pass 2 for one triangle that is not wholly inside. */
+static rast_status clip_triangle(render_ctx *c, const rast_object *obj, const uint32_t *idx,
+                                 unsigned planes, const rast_mat4 *t, rast_error *err)
+{
+    const work *w = &c->w;
+    rast_clip_vertex in[3] = {w->clip[idx[0]], w->clip[idx[1]], w->clip[idx[2]]};
+    rast_clip_vertex poly[RAST_CLIP_MAX_VERTICES];
+    size_t n = rast_clip_polygon(in, planes, poly);
+    if (n < 3) {
+        return RAST_OK;
+    }
+    if (obj->shading == RAST_SHADE_FLAT) {
+        /* The fan's provoking vertex is poly[0]: give it the triangle's. */
+        poly[0].color = in[2].color;
+    }
+    uint32_t first = 0;
+    bool ok = false;
+    rast_status st = append_window(c, poly, n, t, &first, &ok, err);
+    for (size_t k = 2; st == RAST_OK && ok && k < n; k++) {
+        uint32_t tri[3] = {first + (uint32_t)k - 1, first + (uint32_t)k, first};
+        st = push_prim(&c->w, tri, 3, err);
+    }
+    return st;
+}
+
+static rast_status clip_line(render_ctx *c, const rast_object *obj, const uint32_t *idx,
+                             const rast_mat4 *t, rast_error *err)
+{
+    const work *w = &c->w;
+    rast_clip_vertex out[2];
+    if (!rast_clip_segment(&w->clip[idx[0]], &w->clip[idx[1]], w->code[idx[0]], w->code[idx[1]],
+                           out)) {
+        return RAST_OK;
+    }
+    if (obj->shading == RAST_SHADE_FLAT) {
+        out[1].color = w->clip[idx[1]].color;
+    }
+    uint32_t first = 0;
+    bool ok = false;
+    rast_status st = append_window(c, out, 2, t, &first, &ok, err);
+    if (st == RAST_OK && ok) {
+        uint32_t seg[2] = {first, first + 1};
+        st = push_prim(&c->w, seg, 2, err);
+    }
+    return st;
+}
+
+/* Pass 2: primitives in, primitives inside the volume out. */
+static rast_status clip_pass(render_ctx *c, const rast_object *obj, const rast_mat4 *t,
+                             rast_error *err)
+{
+    const rast_mesh *m = &obj->mesh;
+    work *w = &c->w;
+    size_t per = prim_size(m->primitive);
+    size_t count = m->index_count / per;
+    rast_status st = RAST_OK;
+    for (size_t p = 0; st == RAST_OK && p < count; p++) {
+        const uint32_t *idx = m->indices + p * per;
+        unsigned any = 0, all = ~0u;
+        for (size_t k = 0; k < per; k++) {
+            any |= w->code[idx[k]];
+            all &= w->code[idx[k]];
+        }
+        if (m->primitive == RAST_TRIANGLES) {
+            c->stats->triangles_in++;
+        } else if (m->primitive == RAST_LINES) {
+            c->stats->lines_in++;
+        } else {
+            c->stats->points_in++;
+        }
+        if (any == 0) {
+            st = push_prim(w, idx, per, err); /* trivially inside */
+            continue;
+        }
+        if (m->primitive == RAST_TRIANGLES) {
+            c->stats->triangles_clipped++;
+        }
+        if ((any & RAST_CLIP_DEGENERATE) != 0 || (all & RAST_CLIP_PLANES_MASK) != 0 ||
+            m->primitive == RAST_POINTS) {
+            continue; /* wholly outside one plane, or not drawable */
+        }
+        if (m->primitive == RAST_TRIANGLES) {
+            st = clip_triangle(c, obj, idx, any, t, err);
+        } else {
+            st = clip_line(c, obj, idx, t, err);
+        }
+    }
+    return st;
+}
+
+/* Pass 3. */
+static void raster_pass(render_ctx *c, const rast_object *obj)
+{
+    const rast_mesh *m = &obj->mesh;
+    const work *w = &c->w;
+    rast_rect all = {0, 0, c->fb->width, c->fb->height};
+    size_t per = prim_size(m->primitive);
+    rast_setup_prim prim;
+    c->target.depth_test = obj->depth_test;
+    for (size_t p = 0; p + per <= w->prim_count; p += per) {
+        const uint32_t *idx = w->prim + p;
+        rast_setup_result r;
+        if (m->primitive == RAST_TRIANGLES) {
+            const rast_window_vertex *v[3] = {&w->win[idx[0]], &w->win[idx[1]], &w->win[idx[2]]};
+            r = rast_setup_triangle(v, obj->cull, obj->shading, &prim);
+            if (r == RAST_SETUP_CULLED || r == RAST_SETUP_EMPTY) {
+                c->stats->triangles_culled++;
+            }
+        } else if (m->primitive == RAST_LINES) {
+            r = rast_setup_line(&w->win[idx[0]], &w->win[idx[1]], obj->shading, c->fb->height,
+                                &prim);
+        } else {
+            r = rast_setup_point(&w->win[idx[0]], c->fb->height, &prim);
+        }
+        if (r != RAST_SETUP_OK) {
+            continue;
+        }
+        rast_raster_prim(&prim, &c->target, all);
+        if (m->primitive == RAST_TRIANGLES) {
+            c->stats->triangles_drawn++;
+        } else if (m->primitive == RAST_LINES) {
+            c->stats->lines_drawn++;
+        } else {
+            c->stats->points_drawn++;
+        }
+    }
+}
+
+static rast_status render_object(render_ctx *c, size_t index, rast_error *err)
+{
+    const rast_object *obj = &c->scene->objects[index];
+    rast_object_matrices mats;
+    rast_status st = rast_object_matrices_of(c->scene, index, &mats, err);
+    if (st == RAST_OK) {
+        st = check_mesh(obj, err);
+    }
+    if (st != RAST_OK) {
+        return st;
+    }
+    if (c->tracing && !c->trace.stopped) {
+        rast_trace_object(&c->trace, c->scene, index, &mats);
+    }
+    const rast_mesh *m = &obj->mesh;
+    work *w = &c->w;
+
+    double t0 = now_ms();
+    rast_mat4 to_clip = rast_object_clip_matrix(&mats);
+    st = reserve_clip(w, m->vertex_count, err);
+    if (st != RAST_OK) {
+        return st;
+    }
+    rast_vertex_stage(m, &to_clip, w->clip);
+    for (size_t i = 0; i < m->vertex_count; i++) {
+        w->code[i] = rast_clip_code(w->clip[i].clip);
+    }
+    double t1 = now_ms();
+
+    /* Window coordinates of the vertices inside the volume; clipped
+     * primitives append their own vertices after these. */
+    st = reserve_win(w, m->vertex_count, err);
+    if (st != RAST_OK) {
+        return st;
+    }
+    for (size_t i = 0; i < m->vertex_count; i++) {
+        if (w->code[i] == 0 && rast_viewport_stage(&w->clip[i], &mats.t, &w->win[i]) != RAST_OK) {
+            w->code[i] = RAST_CLIP_DEGENERATE;
+        }
+    }
+    w->win_count = m->vertex_count;
+    w->prim_count = 0;
+    st = clip_pass(c, obj, &mats.t, err);
+    if (st != RAST_OK) {
+        return st;
+    }
+    double t2 = now_ms();
+
+    raster_pass(c, obj);
+    double t3 = now_ms();
+    c->stats->ms_vertex += t1 - t0;
+    c->stats->ms_clip += t2 - t1;
+    c->stats->ms_raster += t3 - t2;
+    return RAST_OK;
+}
+
+static rast_status check_inputs(const rast_scene *scene, const rast_framebuffer *fb,
+                                rast_error *err)
+{
+    if (scene == NULL || fb == NULL || fb->rgba == NULL || fb->depth == NULL) {
+        return rast_error_set(err, RAST_EINVAL, "error: nothing to render into");
+    }
+    if (fb->width != scene->width || fb->height != scene->height) {
+        return rast_error_set(err, RAST_EINVAL,
+                              "error: the framebuffer is %dx%d but the scene is %dx%d", fb->width,
+                              fb->height, scene->width, scene->height);
+    }
+    if (scene->object_count > 0 && scene->objects == NULL) {
+        return rast_error_set(err, RAST_EINVAL, "error: the scene lists objects it does not hold");
+    }
+    const rast_viewport *vp = &scene->viewport;
+    if (!isfinite(vp->x0) || !isfinite(vp->y0) || !isfinite(vp->w) || !isfinite(vp->h)) {
+        return rast_error_set(err, RAST_EINVAL, "error: the viewport is not finite");
+    }
+    /* Every vertex drawn lies inside the viewport, so this bounds the window
+     * coordinates setup has to hold in integers. */
+    if (fabs(vp->x0) + fabs(vp->w) / 2 > RAST_MAX_WINDOW_COORD ||
+        fabs(vp->y0) + fabs(vp->h) / 2 > RAST_MAX_WINDOW_COORD) {
+        return rast_error_set(err, RAST_ELIMIT,
+                              "error: the viewport reaches past %.0f pixels from the origin",
+                              RAST_MAX_WINDOW_COORD);
+    }
+    if (!rast_depth_range_valid(vp->zr)) {
+        return rast_error_set(err, RAST_EINVAL,
+                              "error: the depth range ZR = %g must be positive and below 2^32",
+                              vp->zr);
+    }
+    return RAST_OK;
+}
+
+rast_status rast_render(const rast_scene *scene, rast_framebuffer *fb,
+                        const rast_render_options *options, rast_render_stats *stats,
+                        rast_error *err)
+{
+    rast_render_stats local;
+    if (stats == NULL) {
+        stats = &local;
+    }
+    memset(stats, 0, sizeof *stats);
+    rast_status st = check_inputs(scene, fb, err);
+    if (st != RAST_OK) {
+        return st;
+    }
+    double start = now_ms();
+    render_ctx c;
+    memset(&c, 0, sizeof c);
+    c.scene = scene;
+    c.fb = fb;
+    c.stats = stats;
+    c.target.fb = fb;
+    c.target.zr = scene->viewport.zr;
+    if (options != NULL && options->trace != NULL) {
+        c.tracing = true;
+        c.trace.out = options->trace;
+        c.trace.limit = options->trace_all     ? SIZE_MAX
+                        : options->trace_limit ? options->trace_limit
+                                               : 300;
+    }
+
+    uint8_t background[4];
+    rast_color_to_rgba8(scene->background, background);
+    rast_framebuffer_clear(fb, background, RAST_DEPTH_CLEAR);
+
+    for (size_t i = 0; st == RAST_OK && i < scene->object_count; i++) {
+        st = render_object(&c, i, err);
+        if (st == RAST_OK && options != NULL && options->progress != NULL) {
+            options->progress(options->progress_context, i + 1, scene->object_count);
+        }
+    }
+    work_free(&c.w);
+    stats->pixels_tested = c.target.pixels_tested;
+    stats->pixels_written = c.target.pixels_written;
+    stats->ms_total = now_ms() - start;
+    return st;
+}

@@ -1,0 +1,191 @@
+/*
+ * Triangle setup: from three window vertices to edge functions and
+ * interpolation planes, with llvmpipe's rules (src/gallium/drivers/llvmpipe/
+ * lp_setup_tri.c, calc_fixed_position and do_triangle_ccw; lp_state_setup.c
+ * for the planes). docs/pipeline.md derives each rule.
+ *
+ * Snapping. Pixel centres are at +1/2 (GL's half_pixel_center); llvmpipe
+ * subtracts 1/2 and scales by 256 (8 sub-pixel bits), rounding to nearest
+ * with ties to even (SSE cvtps2dq). A snapped coordinate therefore counts
+ * 1/256 pixel from the centre of pixel 0, and pixel (px, py) is sampled at
+ * (256 px, 256 py).
+ *
+ * Area and facing. The snapped signed area, counter-clockwise positive with
+ * y up, decides everything: zero draws nothing; its sign is the face (GL's
+ * default glFrontFace(GL_CCW): counter-clockwise is the front); culling
+ * compares the two. A clockwise triangle that survives is turned round by
+ * swapping its first two vertices, which keeps the provoking vertex last.
+ *
+ * The fill rule. For a counter-clockwise polygon a pixel centre P is inside
+ * the directed edge A -> B when cross(B - A, P - A) > 0. On the edge
+ * (cross = 0) it belongs to the edge only if the edge goes down (a left
+ * edge of the triangle: walking it, the interior lies towards +x) or is
+ * horizontal going right (a bottom edge, y up). The edge constant carries a
+ * +1 for those edges, so the test is E > 0 everywhere. This is llvmpipe's
+ * rule (the "c++ for dcdx < 0, and for dcdx == 0 with dcdy < 0 under
+ * bottom_edge_rule") carried over from its y-down raster to our y-up one:
+ * OSMesa draws into a y-down surface with the viewport flipped and
+ * bottom_edge_rule set, so that the GL-bottom edges own their pixels. Two
+ * triangles sharing an edge walk it in opposite directions, so exactly one
+ * of them owns the centres on it: every pixel is drawn once.
+ *
+ * Planes. Depth, 1/w and colour/w are fitted as a0 + dadx px + dady py
+ * through the three unsnapped window positions (llvmpipe does the same in
+ * lp_state_setup.c, origin at the centre of pixel 0).
+ */
+#include "pipeline/stages.h"
+
+#include "pipeline/color.h"
+
+#include <math.h>
+
+int64_t rast_snap(double coord)
+{
+    return (int64_t)rast_round_half_even((coord - 0.5) * RAST_SUBPIXEL_ONE);
+}
+
+int64_t rast_snapped_area(const int64_t x[3], const int64_t y[3])
+{
+    return (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+}
+
+/* floor(v / 256) for any sign (>> on a negative value is not portable C). */
+static int64_t floor_div_subpixel(int64_t v)
+{
+    int64_t q = v / RAST_SUBPIXEL_ONE;
+    return (v % RAST_SUBPIXEL_ONE != 0 && v < 0) ? q - 1 : q;
+}
+
+void rast_setup_edges(const int64_t *x, const int64_t *y, int n, rast_setup_prim *out)
+{
+    int64_t minx = x[0], maxx = x[0], miny = y[0], maxy = y[0];
+    for (int i = 0; i < n; i++) {
+        int j = (i + 1) % n;
+        int64_t dx = x[j] - x[i], dy = y[j] - y[i];
+        /* Left edges (going down) and bottom edges (horizontal, going right)
+         * keep the centres on them. */
+        int64_t bias = (dy < 0 || (dy == 0 && dx > 0)) ? 1 : 0;
+        out->edge[i].a = -dy * RAST_SUBPIXEL_ONE;
+        out->edge[i].b = dx * RAST_SUBPIXEL_ONE;
+        out->edge[i].c = dy * x[i] - dx * y[i] + bias;
+        minx = x[i] < minx ? x[i] : minx;
+        maxx = x[i] > maxx ? x[i] : maxx;
+        miny = y[i] < miny ? y[i] : miny;
+        maxy = y[i] > maxy ? y[i] : maxy;
+    }
+    out->edge_count = n;
+    /* Pixels whose centre can pass: 256 px in [min, max). The fill rule
+     * never keeps a centre on the rightmost or topmost boundary. */
+    out->x0 = floor_div_subpixel(minx);
+    out->x1 = floor_div_subpixel(maxx - 1) + 1;
+    out->y0 = floor_div_subpixel(miny);
+    out->y1 = floor_div_subpixel(maxy - 1) + 1;
+}
+
+static bool coord_ok(double c)
+{
+    return isfinite(c) && fabs(c) <= RAST_MAX_WINDOW_COORD;
+}
+
+/* The plane through (x_i, y_i, a_i), i = 0..2, evaluated at pixel centres,
+ * as llvmpipe's calc_coef4 writes it. */
+typedef struct plane_fit {
+    double dx01, dy01, dx20, dy20, ooa, x0c, y0c;
+} plane_fit;
+
+static bool plane_fit_init(const rast_window_vertex *const v[3], plane_fit *f)
+{
+    f->dx01 = v[0]->x - v[1]->x;
+    f->dy01 = v[0]->y - v[1]->y;
+    f->dx20 = v[2]->x - v[0]->x;
+    f->dy20 = v[2]->y - v[0]->y;
+    f->ooa = 1.0 / (f->dx01 * f->dy20 - f->dy01 * f->dx20);
+    f->x0c = v[0]->x - 0.5;
+    f->y0c = v[0]->y - 0.5;
+    return isfinite(f->ooa);
+}
+
+static rast_attr_plane plane_through(const plane_fit *f, double a0, double a1, double a2)
+{
+    double da01 = a0 - a1, da20 = a2 - a0;
+    rast_attr_plane p;
+    p.dadx = (da01 * f->dy20 - da20 * f->dy01) * f->ooa;
+    p.dady = (da20 * f->dx01 - da01 * f->dx20) * f->ooa;
+    p.a0 = a0 - (p.dadx * f->x0c + p.dady * f->y0c);
+    return p;
+}
+
+static rast_attr_plane plane_constant(double a)
+{
+    rast_attr_plane p = {a, 0.0, 0.0};
+    return p;
+}
+
+static double channel(const rast_color *c, int i)
+{
+    return i == 0 ? c->r : i == 1 ? c->g : i == 2 ? c->b : c->a;
+}
+
+static void shade_triangle(const rast_window_vertex *const v[3], bool flat, rast_shade_setup *s)
+{
+    plane_fit f;
+    /* A triangle with area after snapping can have none before it (three
+     * nearly collinear points); it then takes its provoking vertex's values
+     * everywhere instead of dividing by zero. */
+    bool fitted = plane_fit_init(v, &f);
+    s->constant_mask = 0;
+    for (int i = 0; i < 4; i++) {
+        double c0 = channel(&v[0]->color, i), c1 = channel(&v[1]->color, i),
+               c2 = channel(&v[2]->color, i);
+        if (flat || !fitted || (c0 == c1 && c1 == c2)) {
+            s->constant_mask |= 1u << i;
+            s->constant[i] = rast_unorm8(c2);
+            s->cw[i] = plane_constant(c2);
+        } else {
+            s->cw[i] = plane_through(&f, c0 * v[0]->oow, c1 * v[1]->oow, c2 * v[2]->oow);
+        }
+    }
+    if (fitted) {
+        s->z = plane_through(&f, v[0]->z, v[1]->z, v[2]->z);
+        s->oow = plane_through(&f, v[0]->oow, v[1]->oow, v[2]->oow);
+    } else {
+        s->z = plane_constant(v[2]->z);
+        s->oow = plane_constant(v[2]->oow);
+    }
+}
+
+rast_setup_result rast_setup_triangle(const rast_window_vertex *const v[3], rast_cull cull,
+                                      rast_shading shading, rast_setup_prim *out)
+{
+    int64_t x[3], y[3];
+    for (int i = 0; i < 3; i++) {
+        if (!coord_ok(v[i]->x) || !coord_ok(v[i]->y)) {
+            return RAST_SETUP_OUT_OF_RANGE;
+        }
+        x[i] = rast_snap(v[i]->x);
+        y[i] = rast_snap(v[i]->y);
+    }
+    int64_t area = rast_snapped_area(x, y);
+    if (area == 0) {
+        return RAST_SETUP_EMPTY;
+    }
+    bool front = area > 0;
+    if ((cull == RAST_CULL_BACK && !front) || (cull == RAST_CULL_FRONT && front)) {
+        return RAST_SETUP_CULLED;
+    }
+    const rast_window_vertex *o[3] = {v[0], v[1], v[2]};
+    if (!front) {
+        /* Turn it counter-clockwise; v[2] stays the provoking vertex. */
+        int64_t t = x[0];
+        x[0] = x[1];
+        x[1] = t;
+        t = y[0];
+        y[0] = y[1];
+        y[1] = t;
+        o[0] = v[1];
+        o[1] = v[0];
+    }
+    rast_setup_edges(x, y, 3, out);
+    shade_triangle(o, shading == RAST_SHADE_FLAT, &out->shade);
+    return RAST_SETUP_OK;
+}

@@ -1,0 +1,231 @@
+/*
+ * pipeline/stages.h - the stages of the pipeline, one module each, for the
+ * renderer (render.c) and for the tests that drive a stage on its own.
+ *
+ *   vertex.c    object -> world -> eye -> clip: P . (M_model M_view S_fov N)
+ *   clip.c      the six planes -w <= x, y, z <= w (notes §3.2.4)
+ *   viewport.c  the divide by w, then T: window pixels (y up), z in [0, ZR]
+ *   setup.c     snap to 1/256 pixel, area, culling, edge functions, planes
+ *   line.c      a line as llvmpipe draws it: a 1-pixel-wide quad
+ *   point.c     a point as llvmpipe draws it: the pixel holding it
+ *   raster.c    walk the pixels of one primitive in one rectangle, in blocks
+ *   depth.c     depth quantisation and the test (larger is nearer)
+ *   color.c     colour to 8 bits per channel
+ *
+ * Data flows one way: clip vertices -> window vertices -> a set-up primitive
+ * -> pixels. docs/pipeline.md gives each stage's rules and the OpenGL /
+ * llvmpipe facts behind them.
+ */
+#ifndef RAST_PIPELINE_STAGES_H
+#define RAST_PIPELINE_STAGES_H
+
+#include "rast/image.h"
+#include "rast/mat.h"
+#include "rast/pipeline.h"
+#include "rast/scene.h"
+#include "rast/status.h"
+#include "rast/vec.h"
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+
+/* ---- vertex.c -------------------------------------------------------- */
+
+/* A vertex in clip coordinates, with its colour (clamped to [0, 1] as GL
+ * clamps vertex colours). */
+typedef struct rast_clip_vertex {
+    rast_vec4 clip;
+    rast_color color;
+} rast_clip_vertex;
+
+/* M_model . M_view . S_fov . N: object coordinates straight to clip. */
+rast_mat4 rast_object_clip_matrix(const rast_object_matrices *m);
+/* Every component clamped to [0, 1]; NaN becomes 0. */
+rast_color rast_color_clamp(rast_color c);
+/* out[i] = (positions[i], 1) . clip_matrix with the clamped colour, for every
+ * vertex of the mesh. */
+void rast_vertex_stage(const rast_mesh *mesh, const rast_mat4 *clip_matrix, rast_clip_vertex *out);
+
+/* ---- clip.c ---------------------------------------------------------- */
+
+/* The six planes, in the order the clipper visits them (Mesa's order, so
+ * that a polygon clipped by several planes comes out with the same vertices
+ * in the same order). With the notes' N the near plane z = -n lands on
+ * z' = +w and the far plane on z' = -w. */
+typedef enum rast_clip_plane {
+    RAST_PLANE_RIGHT,  /* inside: w - x >= 0 */
+    RAST_PLANE_LEFT,   /* inside: w + x >= 0 */
+    RAST_PLANE_TOP,    /* inside: w - y >= 0 */
+    RAST_PLANE_BOTTOM, /* inside: w + y >= 0 */
+    RAST_PLANE_FAR,    /* inside: w + z >= 0 */
+    RAST_PLANE_NEAR,   /* inside: w - z >= 0 */
+    RAST_PLANE_COUNT
+} rast_clip_plane;
+
+/* Not a plane: a vertex no divide can handle (a non-finite coordinate, or
+ * w <= 0 while inside all six planes, which only x = y = z = w = 0 is). */
+#define RAST_CLIP_DEGENERATE  (1u << RAST_PLANE_COUNT)
+#define RAST_CLIP_PLANES_MASK ((1u << RAST_PLANE_COUNT) - 1u)
+
+/* Room for a triangle clipped by six planes (each adds at most one vertex). */
+#define RAST_CLIP_MAX_VERTICES 16
+
+/* The signed distance-like value of the plane at c; inside when >= 0. */
+double rast_clip_distance(rast_vec4 c, rast_clip_plane plane);
+/* Bit p set for each plane p the point fails, plus RAST_CLIP_DEGENERATE. */
+unsigned rast_clip_code(rast_vec4 c);
+/* "left (x < -w)", ... for the trace. */
+const char *rast_clip_plane_name(rast_clip_plane plane);
+
+/* Sutherland-Hodgman against each plane in `planes` (a mask of plane bits),
+ * in plane order. Returns the number of polygon vertices in out (0 when
+ * nothing is left); the polygon is convex and keeps the triangle's winding.
+ * Triangulate it as the fan (out[i-1], out[i], out[0]), i = 2 .. n-1. */
+size_t rast_clip_polygon(const rast_clip_vertex in[3], unsigned planes,
+                         rast_clip_vertex out[RAST_CLIP_MAX_VERTICES]);
+
+/* Clip the segment a-b (with clip codes code_a, code_b) against every plane
+ * either fails. Returns false when nothing is left; otherwise out[0], out[1]
+ * are the ends (an end inside the volume is copied unchanged). */
+bool rast_clip_segment(const rast_clip_vertex *a, const rast_clip_vertex *b, unsigned code_a,
+                       unsigned code_b, rast_clip_vertex out[2]);
+
+/* ---- viewport.c ------------------------------------------------------ */
+
+/* A vertex in window coordinates: pixels with y up and the origin at the
+ * lower left of the image, depth z in [0, ZR] (T's z), and 1/w for
+ * perspective-correct interpolation. */
+typedef struct rast_window_vertex {
+    double x, y, z;
+    double oow;
+    rast_color color;
+} rast_window_vertex;
+
+/* (x/w, y/w, z/w): the point in the notes' cube. RAST_EDEGENERATE unless
+ * w > 0 and the result is finite (no division by zero, ever). */
+rast_status rast_perspective_divide(rast_vec4 clip, rast_vec3 *cube);
+/* The divide, then (cube, 1) . T. RAST_EDEGENERATE as above. */
+rast_status rast_viewport_stage(const rast_clip_vertex *v, const rast_mat4 *t,
+                                rast_window_vertex *out);
+
+/* ---- setup.c --------------------------------------------------------- */
+
+/* Vertices are snapped to 1/2^8 of a pixel, as llvmpipe does. */
+#define RAST_SUBPIXEL_BITS 8
+#define RAST_SUBPIXEL_ONE  (1 << RAST_SUBPIXEL_BITS)
+/* Window coordinates beyond this many pixels are refused by setup, which
+ * keeps every edge function inside 64-bit integers. */
+#define RAST_MAX_WINDOW_COORD 2097152.0 /* 2^21 */
+
+/* E(px, py) = c + a px + b py at the centre of pixel (px, py); the pixel is
+ * inside the edge when E > 0 (the fill rule lives in c). */
+typedef struct rast_edge {
+    int64_t c, a, b;
+} rast_edge;
+
+/* An attribute affine in screen space: value = a0 + dadx px + dady py at the
+ * centre of pixel (px, py). */
+typedef struct rast_attr_plane {
+    double a0, dadx, dady;
+} rast_attr_plane;
+
+/* What a covered pixel gets. Colours are perspective-correct: cw[i] holds
+ * colour / w and oow holds 1 / w, both affine in screen space; the pixel's
+ * colour is cw / oow. Channels that cannot vary (flat shading, or the same
+ * value at every vertex) are precomputed in `constant`. */
+typedef struct rast_shade_setup {
+    rast_attr_plane z;
+    rast_attr_plane oow;
+    rast_attr_plane cw[4];
+    unsigned constant_mask; /* bit i: channel i (r, g, b, a) is constant */
+    uint8_t constant[4];
+} rast_shade_setup;
+
+/* A primitive ready for the rasteriser: the pixels whose centres are inside
+ * all edges, within the bounding box [x0, x1) x [y0, y1). */
+typedef struct rast_setup_prim {
+    int edge_count; /* 3 for a triangle, 4 for a line, 0 for a point */
+    rast_edge edge[4];
+    int64_t x0, y0, x1, y1;
+    rast_shade_setup shade;
+} rast_setup_prim;
+
+typedef enum rast_setup_result {
+    RAST_SETUP_OK,
+    RAST_SETUP_CULLED,      /* the face culling removed it */
+    RAST_SETUP_EMPTY,       /* zero area after snapping: nothing to draw */
+    RAST_SETUP_OUT_OF_RANGE /* a coordinate beyond RAST_MAX_WINDOW_COORD or not finite */
+} rast_setup_result;
+
+/* round(256 (coord - 1/2)) with ties to even: the window coordinate in
+ * 1/256 pixel, measured from the centre of pixel 0. */
+int64_t rast_snap(double coord);
+/* The counter-clockwise test and the face: positive area (y up) is
+ * counter-clockwise, GL's default front face. */
+int64_t rast_snapped_area(const int64_t x[3], const int64_t y[3]);
+/* Edge functions for the polygon with snapped corners (x[i], y[i]) taken in
+ * order, and its bounding box. Inside means E > 0 for every edge; a pixel
+ * centre exactly on an edge belongs to it when the edge is a left edge
+ * (going down) or a bottom edge (horizontal, going right). */
+void rast_setup_edges(const int64_t *x, const int64_t *y, int n, rast_setup_prim *out);
+/* Triangle setup: snap, area, culling, edges, shading planes. v[2] is the
+ * provoking vertex (flat shading takes its colour). */
+rast_setup_result rast_setup_triangle(const rast_window_vertex *const v[3], rast_cull cull,
+                                      rast_shading shading, rast_setup_prim *out);
+
+/* ---- line.c / point.c ------------------------------------------------ */
+
+/* A width-1 line as llvmpipe draws it (diamond-exit approximation). The
+ * framebuffer height is needed because llvmpipe works with y down. b is the
+ * provoking vertex. */
+rast_setup_result rast_setup_line(const rast_window_vertex *a, const rast_window_vertex *b,
+                                  rast_shading shading, int fb_height, rast_setup_prim *out);
+/* A size-1 point: the one pixel holding it. */
+rast_setup_result rast_setup_point(const rast_window_vertex *v, int fb_height,
+                                   rast_setup_prim *out);
+
+/* ---- raster.c -------------------------------------------------------- */
+
+/* A rectangle of pixels [x0, x1) x [y0, y1). */
+typedef struct rast_rect {
+    int x0, y0, x1, y1;
+} rast_rect;
+
+/* Where fragments go, and what happened to them. */
+typedef struct rast_raster_target {
+    rast_framebuffer *fb;
+    bool depth_test;
+    double zr;
+    /* Test hook: when not NULL, coverage[y * width + x] counts how many
+     * primitives covered the pixel (before any depth test). */
+    uint32_t *coverage;
+    uint64_t pixels_tested;  /* covered pixels that reached the depth test */
+    uint64_t pixels_written; /* those that passed and were written */
+} rast_raster_target;
+
+/* Shade every pixel of p inside `region` (clipped to the framebuffer). */
+void rast_raster_prim(const rast_setup_prim *p, rast_raster_target *t, rast_rect region);
+
+/* ---- trace.c --------------------------------------------------------- */
+
+/* The teaching trace: per object its matrices, per vertex its coordinates
+ * after every stage. At most `limit` vertices are printed (all of them when
+ * limit is SIZE_MAX); past it the trace says so once and stops. */
+typedef struct rast_trace_state {
+    FILE *out;
+    size_t limit;
+    size_t printed;
+    bool stopped;
+} rast_trace_state;
+
+void rast_trace_object(rast_trace_state *ts, const rast_scene *scene, size_t index,
+                       const rast_object_matrices *m);
+/* A 4x4 matrix as the notes print it, row by row. */
+void rast_trace_matrix(FILE *out, const char *name, const rast_mat4 *m);
+/* A number to at most four decimals, trailing zeros dropped ("-0.6667",
+ * "1", "0.0769"); buf holds at least 32 characters. */
+const char *rast_trace_number(double v, char *buf, size_t size);
+
+#endif

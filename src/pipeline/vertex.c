@@ -1,0 +1,42 @@
+/*
+ * The vertex stage (notes §2.5, §3.2.4): object -> world -> eye -> clip.
+ *
+ * With row vectors a vertex P goes through P . M_model (world), . M_view
+ * (eye), . S_fov . N (clip). The four matrices are multiplied once per
+ * object, so each vertex costs one 4x4 product; the trace (trace.c) applies
+ * them one at a time to show every stage.
+ */
+#include "pipeline/stages.h"
+
+rast_mat4 rast_object_clip_matrix(const rast_object_matrices *m)
+{
+    rast_mat4 chain[4] = {m->model, m->view, m->fov, m->n};
+    return rast_mat4_chain(chain, 4);
+}
+
+static double clamp01(double v)
+{
+    /* Written so that NaN fails both tests and lands on 0. */
+    if (v >= 1.0) {
+        return 1.0;
+    }
+    return v > 0.0 ? v : 0.0;
+}
+
+rast_color rast_color_clamp(rast_color c)
+{
+    /* GL clamps vertex colours to [0, 1] (GL_CLAMP_VERTEX_COLOR is on in the
+     * compatibility profile the reference renderer uses). */
+    rast_color out = {clamp01(c.r), clamp01(c.g), clamp01(c.b), clamp01(c.a)};
+    return out;
+}
+
+void rast_vertex_stage(const rast_mesh *mesh, const rast_mat4 *clip_matrix, rast_clip_vertex *out)
+{
+    for (size_t i = 0; i < mesh->vertex_count; i++) {
+        out[i].clip = rast_vec4_mul_mat4(rast_vec4_point(mesh->positions[i]), *clip_matrix);
+        /* Without colours every vertex is white, GL's initial current colour. */
+        rast_color c = {1.0, 1.0, 1.0, 1.0};
+        out[i].color = mesh->colors != NULL ? rast_color_clamp(mesh->colors[i]) : c;
+    }
+}

@@ -1,0 +1,249 @@
+/* Lines and points of width / size 1 as llvmpipe draws them: lines by the
+ * diamond-exit approximation of lp_setup_line.c, points as the pixel that
+ * holds them (lp_setup_point.c, legacy points). */
+#include "check.h"
+#include "scene_build.h"
+
+#include "pipeline/color.h"
+#include "pipeline/stages.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct canvas {
+    rast_framebuffer fb;
+    uint32_t *cov;
+    rast_raster_target t;
+} canvas;
+
+static void canvas_init(canvas *c, int w, int h)
+{
+    rast_error err;
+    assert_ok(rast_framebuffer_init(&c->fb, w, h, &err));
+    c->cov = calloc((size_t)w * (size_t)h, sizeof *c->cov);
+    assert_non_null(c->cov);
+    memset(&c->t, 0, sizeof c->t);
+    c->t.fb = &c->fb;
+    c->t.zr = 16777215.0;
+    c->t.coverage = c->cov;
+}
+
+static void canvas_free(canvas *c)
+{
+    rast_framebuffer_free(&c->fb);
+    free(c->cov);
+}
+
+static uint32_t cov(const canvas *c, int x, int y)
+{
+    return c->cov[(size_t)y * (size_t)c->fb.width + (size_t)x];
+}
+
+static rast_window_vertex wv(double x, double y)
+{
+    rast_window_vertex v = {x, y, 1000.0, 1.0, {1, 1, 1, 1}};
+    return v;
+}
+
+static void line(canvas *c, rast_window_vertex a, rast_window_vertex b, rast_shading shading)
+{
+    rast_setup_prim p;
+    rast_rect all = {0, 0, c->fb.width, c->fb.height};
+    if (rast_setup_line(&a, &b, shading, c->fb.height, &p) == RAST_SETUP_OK) {
+        rast_raster_prim(&p, &c->t, all);
+    }
+}
+
+static void point(canvas *c, double x, double y)
+{
+    rast_setup_prim p;
+    rast_rect all = {0, 0, c->fb.width, c->fb.height};
+    rast_window_vertex v = wv(x, y);
+    assert_int_equal(rast_setup_point(&v, c->fb.height, &p), RAST_SETUP_OK);
+    rast_raster_prim(&p, &c->t, all);
+}
+
+/* The pixels covered, as a set of (x, y) pairs in a string "x,y x,y ...". */
+static void expect_pixels(const canvas *c, const int (*px)[2], size_t n)
+{
+    size_t total = 0;
+    for (int y = 0; y < c->fb.height; y++) {
+        for (int x = 0; x < c->fb.width; x++) {
+            total += cov(c, x, y);
+        }
+    }
+    for (size_t i = 0; i < n; i++) {
+        assert_int_equal(cov(c, px[i][0], px[i][1]), 1);
+    }
+    assert_int_equal(total, n);
+}
+
+static void horizontal_line_drops_its_last_pixel(void **state)
+{
+    (void)state;
+    canvas c;
+    canvas_init(&c, 8, 8);
+    line(&c, wv(0.5, 2.5), wv(5.5, 2.5), RAST_SHADE_SMOOTH);
+    const int want[5][2] = {{0, 2}, {1, 2}, {2, 2}, {3, 2}, {4, 2}};
+    expect_pixels(&c, want, 5);
+    canvas_free(&c);
+    /* Drawn the other way it keeps its (new) first pixel instead. */
+    canvas_init(&c, 8, 8);
+    line(&c, wv(5.5, 2.5), wv(0.5, 2.5), RAST_SHADE_SMOOTH);
+    const int back[5][2] = {{1, 2}, {2, 2}, {3, 2}, {4, 2}, {5, 2}};
+    expect_pixels(&c, back, 5);
+    canvas_free(&c);
+}
+
+static void vertical_line(void **state)
+{
+    (void)state;
+    canvas c;
+    canvas_init(&c, 8, 8);
+    line(&c, wv(2.5, 0.5), wv(2.5, 5.5), RAST_SHADE_SMOOTH);
+    const int want[5][2] = {{2, 0}, {2, 1}, {2, 2}, {2, 3}, {2, 4}};
+    expect_pixels(&c, want, 5);
+    canvas_free(&c);
+}
+
+static void diagonal_line(void **state)
+{
+    (void)state;
+    canvas c;
+    canvas_init(&c, 8, 8);
+    line(&c, wv(0.5, 0.5), wv(4.5, 4.5), RAST_SHADE_SMOOTH);
+    const int want[4][2] = {{0, 0}, {1, 1}, {2, 2}, {3, 3}};
+    expect_pixels(&c, want, 4);
+    canvas_free(&c);
+}
+
+static void joined_lines_share_no_pixel(void **state)
+{
+    (void)state;
+    canvas c;
+    canvas_init(&c, 12, 8);
+    line(&c, wv(0.5, 2.5), wv(3.5, 2.5), RAST_SHADE_SMOOTH);
+    line(&c, wv(3.5, 2.5), wv(6.5, 2.5), RAST_SHADE_SMOOTH);
+    line(&c, wv(6.5, 2.5), wv(9.5, 5.5), RAST_SHADE_SMOOTH);
+    for (int i = 0; i < 12 * 8; i++) {
+        assert_true(c.cov[i] <= 1);
+    }
+    canvas_free(&c);
+}
+
+static void zero_length_line_draws_nothing(void **state)
+{
+    (void)state;
+    canvas c;
+    canvas_init(&c, 8, 8);
+    rast_setup_prim p;
+    rast_window_vertex a = wv(3.2, 3.7);
+    assert_int_equal(rast_setup_line(&a, &a, RAST_SHADE_SMOOTH, 8, &p), RAST_SETUP_EMPTY);
+    canvas_free(&c);
+}
+
+static void line_colour_along_the_major_axis(void **state)
+{
+    (void)state;
+    canvas c;
+    canvas_init(&c, 12, 4);
+    rast_window_vertex a = wv(0.5, 1.5), b = wv(8.5, 1.5);
+    a.color = (rast_color){0, 0, 0, 1};
+    b.color = (rast_color){1, 0, 0, 1};
+    line(&c, a, b, RAST_SHADE_SMOOTH);
+    for (int x = 0; x < 8; x++) {
+        assert_int_equal(cov(&c, x, 1), 1);
+        assert_int_equal(c.fb.rgba[4 * (12 + x)], rast_unorm8(x / 8.0));
+    }
+    canvas_free(&c);
+    /* Flat: the last vertex's colour. */
+    canvas_init(&c, 12, 4);
+    line(&c, a, b, RAST_SHADE_FLAT);
+    for (int x = 0; x < 8; x++) {
+        assert_int_equal(c.fb.rgba[4 * (12 + x)], 255);
+    }
+    canvas_free(&c);
+}
+
+static void points_take_the_pixel_holding_them(void **state)
+{
+    (void)state;
+    canvas c;
+    canvas_init(&c, 8, 8);
+    point(&c, 3.5, 2.5);
+    const int one[1][2] = {{3, 2}};
+    expect_pixels(&c, one, 1);
+    canvas_free(&c);
+
+    canvas_init(&c, 8, 8);
+    point(&c, 3.0, 2.0); /* on the corner: the pixel above and to the right */
+    expect_pixels(&c, one, 1);
+    canvas_free(&c);
+
+    canvas_init(&c, 8, 8);
+    point(&c, 2.999, 1.999); /* within 1/512 of the corner: snapped onto it */
+    expect_pixels(&c, one, 1);
+    canvas_free(&c);
+
+    canvas_init(&c, 8, 8);
+    point(&c, 2.99, 1.99);
+    const int below[1][2] = {{2, 1}};
+    expect_pixels(&c, below, 1);
+    canvas_free(&c);
+
+    canvas_init(&c, 8, 8);
+    point(&c, 8.0, 3.5); /* on the image's right border: pixel 8 is outside */
+    assert_int_equal(c.t.pixels_tested, 0);
+    canvas_free(&c);
+}
+
+static void render_clips_lines_and_rejects_points(void **state)
+{
+    (void)state;
+    rast_scene s;
+    scene_build_init(&s, 16, 16);
+    /* Eye coordinates: the default camera looks down -z. */
+    rast_vec3 pts[3] = {{0, 0.1, -2}, {5, 0.1, -2}, {0, 0, -20}};
+    uint32_t pidx[3] = {0, 1, 2};
+    assert_non_null(scene_build_add(&s, RAST_POINTS, 3, pts, NULL, 3, pidx));
+    rast_vec3 seg[2] = {{0, 0.1, -2}, {10, 0.1, -2}};
+    uint32_t lidx[2] = {0, 1};
+    assert_non_null(scene_build_add(&s, RAST_LINES, 2, seg, NULL, 2, lidx));
+    rast_framebuffer fb;
+    rast_error err;
+    assert_ok(rast_framebuffer_init(&fb, 16, 16, &err));
+    rast_render_stats st;
+    assert_ok(rast_render(&s, &fb, NULL, &st, &err));
+    assert_int_equal(st.points_in, 3);
+    assert_int_equal(st.points_drawn, 1); /* right of x = w, beyond far: gone */
+    assert_int_equal(st.lines_in, 1);
+    assert_int_equal(st.lines_drawn, 1);
+    /* The line runs along row 8 from the centre to the right border. */
+    for (int x = 8; x < 15; x++) {
+        assert_int_equal(fb.rgba[4 * (8 * 16 + x)], 255);
+    }
+    for (int y = 0; y < 16; y++) {
+        for (int x = 0; x < 16; x++) {
+            if (y != 8) {
+                assert_int_equal(fb.rgba[4 * (y * 16 + x)], 0);
+            }
+        }
+    }
+    rast_framebuffer_free(&fb);
+    scene_build_free(&s);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(horizontal_line_drops_its_last_pixel),
+        cmocka_unit_test(vertical_line),
+        cmocka_unit_test(diagonal_line),
+        cmocka_unit_test(joined_lines_share_no_pixel),
+        cmocka_unit_test(zero_length_line_draws_nothing),
+        cmocka_unit_test(line_colour_along_the_major_axis),
+        cmocka_unit_test(points_take_the_pixel_holding_them),
+        cmocka_unit_test(render_clips_lines_and_rejects_points),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

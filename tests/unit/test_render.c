@@ -1,0 +1,303 @@
+/* rast_render end to end: known pixels of small scenes, the statistics, and
+ * the teaching trace of the notes' §3.2.4 example. */
+#include "check.h"
+#include "scene_build.h"
+
+#include "rast/pipeline.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const uint8_t *px(const rast_framebuffer *fb, int x, int y)
+{
+    return fb->rgba + 4 * ((size_t)y * (size_t)fb->width + (size_t)x);
+}
+
+static void expect_rgb(const rast_framebuffer *fb, int x, int y, int r, int g, int b)
+{
+    const uint8_t *p = px(fb, x, y);
+    if (p[0] != r || p[1] != g || p[2] != b) {
+        fail_msg("pixel (%d, %d) is (%d, %d, %d), expected (%d, %d, %d)", x, y, p[0], p[1], p[2], r,
+                 g, b);
+    }
+}
+
+/* A square of side 2 at distance d in front of the default camera. */
+static rast_object *add_square(rast_scene *s, double d, double half, rast_color c)
+{
+    rast_vec3 pos[4] = {{-half, -half, -d}, {half, -half, -d}, {half, half, -d}, {-half, half, -d}};
+    rast_color col[4] = {c, c, c, c};
+    uint32_t idx[6] = {0, 1, 2, 0, 2, 3};
+    return scene_build_add(s, RAST_TRIANGLES, 4, pos, col, 6, idx);
+}
+
+static void square_in_front_of_the_camera(void **state)
+{
+    (void)state;
+    rast_scene s;
+    scene_build_init(&s, 16, 16);
+    s.background = (rast_color){0, 0, 1, 1};
+    /* At distance 2 the view is 4 wide (x = ±z): a square of side 2 covers
+     * the middle half of the image, pixels 4..11. */
+    add_square(&s, 2, 1, (rast_color){1, 0, 0, 1});
+    rast_framebuffer fb;
+    rast_error err;
+    assert_ok(rast_framebuffer_init(&fb, 16, 16, &err));
+    rast_render_stats st;
+    assert_ok(rast_render(&s, &fb, NULL, &st, &err));
+    for (int y = 0; y < 16; y++) {
+        for (int x = 0; x < 16; x++) {
+            bool in = x >= 4 && x < 12 && y >= 4 && y < 12;
+            expect_rgb(&fb, x, y, in ? 255 : 0, 0, in ? 0 : 255);
+        }
+    }
+    assert_int_equal(px(&fb, 0, 0)[3], 255);
+    assert_int_equal(st.triangles_in, 2);
+    assert_int_equal(st.triangles_clipped, 0);
+    assert_int_equal(st.triangles_culled, 0);
+    assert_int_equal(st.triangles_drawn, 2);
+    assert_int_equal(st.pixels_tested, 64);
+    assert_int_equal(st.pixels_written, 64);
+    assert_true(st.ms_total >= 0 && st.ms_raster >= 0);
+    /* Depth: z = -2 with n = 1, f = 10 is z' = ((f+n)z + 2fn)/(f-n)/(-z). */
+    double zc = ((11.0 * -2 + 20.0) / 9.0) / 2.0;
+    uint32_t want = (uint32_t)(zc * SCENE_BUILD_ZR / 2 + SCENE_BUILD_ZR / 2 + 0.5);
+    assert_true(abs((int)fb.depth[8 * 16 + 8] - (int)want) <= 1);
+    assert_int_equal(fb.depth[0], 0);
+    rast_framebuffer_free(&fb);
+    scene_build_free(&s);
+}
+
+static void nearer_square_wins_in_any_order(void **state)
+{
+    (void)state;
+    for (int order = 0; order < 2; order++) {
+        rast_scene s;
+        scene_build_init(&s, 16, 16);
+        if (order == 0) {
+            add_square(&s, 3, 1, (rast_color){1, 0, 0, 1}); /* far, small on screen */
+            add_square(&s, 2, 0.5, (rast_color){0, 1, 0, 1});
+        } else {
+            add_square(&s, 2, 0.5, (rast_color){0, 1, 0, 1});
+            add_square(&s, 3, 1, (rast_color){1, 0, 0, 1});
+        }
+        rast_framebuffer fb;
+        rast_error err;
+        assert_ok(rast_framebuffer_init(&fb, 16, 16, &err));
+        assert_ok(rast_render(&s, &fb, NULL, NULL, &err));
+        expect_rgb(&fb, 8, 8, 0, 255, 0); /* the nearer green one */
+        expect_rgb(&fb, 5, 8, 255, 0, 0); /* red shows around it */
+        rast_framebuffer_free(&fb);
+        scene_build_free(&s);
+    }
+}
+
+static void back_faces_culled(void **state)
+{
+    (void)state;
+    rast_scene s;
+    scene_build_init(&s, 16, 16);
+    rast_object *o = add_square(&s, 2, 1, (rast_color){1, 1, 1, 1});
+    o->cull = RAST_CULL_BACK;
+    /* Seen from behind (turned half a turn about y) both triangles are back
+     * faces. */
+    scene_build_xform(o, scene_build_translate(0, 0, 2));
+    scene_build_xform(o, scene_build_rotate_y(180));
+    scene_build_xform(o, scene_build_translate(0, 0, -2));
+    rast_framebuffer fb;
+    rast_error err;
+    assert_ok(rast_framebuffer_init(&fb, 16, 16, &err));
+    rast_render_stats st;
+    assert_ok(rast_render(&s, &fb, NULL, &st, &err));
+    assert_int_equal(st.triangles_culled, 2);
+    assert_int_equal(st.triangles_drawn, 0);
+    expect_rgb(&fb, 8, 8, 0, 0, 0);
+    s.objects[0].cull = RAST_CULL_FRONT;
+    assert_ok(rast_render(&s, &fb, NULL, &st, &err));
+    assert_int_equal(st.triangles_drawn, 2);
+    expect_rgb(&fb, 8, 8, 255, 255, 255);
+    rast_framebuffer_free(&fb);
+    scene_build_free(&s);
+}
+
+static void clipped_and_behind_the_eye(void **state)
+{
+    (void)state;
+    rast_scene s;
+    scene_build_init(&s, 16, 16);
+    /* One triangle through the near plane, one behind the eye. */
+    rast_vec3 pos[6] = {{-1, -1, -3}, {1, -1, -3}, {0, 1, 2}, {-1, -1, 1}, {1, -1, 1}, {0, 1, 3}};
+    uint32_t idx[6] = {0, 1, 2, 3, 4, 5};
+    scene_build_add(&s, RAST_TRIANGLES, 6, pos, NULL, 6, idx);
+    rast_framebuffer fb;
+    rast_error err;
+    assert_ok(rast_framebuffer_init(&fb, 16, 16, &err));
+    rast_render_stats st;
+    assert_ok(rast_render(&s, &fb, NULL, &st, &err));
+    assert_int_equal(st.triangles_in, 2);
+    assert_int_equal(st.triangles_clipped, 2);
+    assert_true(st.triangles_drawn >= 1); /* the pieces of the first */
+    assert_true(st.pixels_written > 0);
+    expect_rgb(&fb, 8, 5, 255, 255, 255); /* between y 5.33 and the near cut at 6.4 */
+    rast_framebuffer_free(&fb);
+    scene_build_free(&s);
+}
+
+static void errors_are_reported(void **state)
+{
+    (void)state;
+    rast_scene s;
+    scene_build_init(&s, 16, 16);
+    rast_vec3 pos[3] = {{0, 0, -2}, {1, 0, -2}, {0, 1, -2}};
+    uint32_t idx[3] = {0, 1, 7};
+    rast_object *o = scene_build_add(&s, RAST_TRIANGLES, 3, pos, NULL, 3, idx);
+    o->loc = (rast_source_loc){"x.scene", 4, 1};
+    rast_framebuffer fb;
+    rast_error err = {0};
+    assert_ok(rast_framebuffer_init(&fb, 8, 8, &err));
+    assert_int_equal(rast_render(&s, &fb, NULL, NULL, &err), RAST_EINVAL); /* size */
+    rast_framebuffer_free(&fb);
+    assert_ok(rast_framebuffer_init(&fb, 16, 16, &err));
+    assert_int_equal(rast_render(&s, &fb, NULL, NULL, &err), RAST_EINVAL);
+    assert_non_null(strstr(err.message, "x.scene:4:1: error: index 7"));
+    s.objects[0].mesh.indices[2] = 2;
+    s.camera.near_plane = -1;
+    assert_int_equal(rast_render(&s, &fb, NULL, NULL, &err), RAST_EINVAL);
+    s.camera.near_plane = 1;
+    s.viewport.zr = 0;
+    assert_int_equal(rast_render(&s, &fb, NULL, NULL, &err), RAST_EINVAL);
+    s.viewport.zr = SCENE_BUILD_ZR;
+    s.viewport.w = 1e9;
+    assert_int_equal(rast_render(&s, &fb, NULL, NULL, &err), RAST_ELIMIT);
+    s.viewport.w = 16;
+    assert_ok(rast_render(&s, &fb, NULL, NULL, &err));
+    rast_framebuffer_free(&fb);
+    scene_build_free(&s);
+}
+
+static void progress(void *ctx, size_t done, size_t total)
+{
+    size_t *calls = ctx;
+    calls[0]++;
+    calls[1] = done;
+    calls[2] = total;
+}
+
+static void progress_is_reported(void **state)
+{
+    (void)state;
+    rast_scene s;
+    scene_build_init(&s, 8, 8);
+    add_square(&s, 2, 1, (rast_color){1, 1, 1, 1});
+    add_square(&s, 3, 1, (rast_color){1, 1, 1, 1});
+    rast_framebuffer fb;
+    rast_error err;
+    assert_ok(rast_framebuffer_init(&fb, 8, 8, &err));
+    size_t calls[3] = {0, 0, 0};
+    rast_render_options opt = {0};
+    opt.progress = progress;
+    opt.progress_context = calls;
+    assert_ok(rast_render(&s, &fb, &opt, NULL, &err));
+    assert_int_equal(calls[0], 2);
+    assert_int_equal(calls[1], 2);
+    assert_int_equal(calls[2], 2);
+    rast_framebuffer_free(&fb);
+    scene_build_free(&s);
+}
+
+static char *trace_of(rast_scene *s, size_t limit, bool all)
+{
+    char *text = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&text, &len);
+    assert_non_null(f);
+    rast_framebuffer fb;
+    rast_error err;
+    assert_ok(rast_framebuffer_init(&fb, s->width, s->height, &err));
+    rast_render_options opt = {0};
+    opt.trace = f;
+    opt.trace_limit = limit;
+    opt.trace_all = all;
+    assert_ok(rast_render(s, &fb, &opt, NULL, &err));
+    fclose(f);
+    rast_framebuffer_free(&fb);
+    return text;
+}
+
+static void expect_text(const char *text, const char *want)
+{
+    if (strstr(text, want) == NULL) {
+        fail_msg("trace lacks \"%s\" in:\n%s", want, text);
+    }
+}
+
+static void ch3_notes_example_trace(void **state)
+{
+    (void)state;
+    /* Notes §3.2.4: the frustum z = -2 .. -4, identity camera. */
+    rast_scene s;
+    scene_build_init(&s, 100, 100);
+    s.camera.near_plane = 2;
+    s.camera.far_plane = 4;
+    rast_vec3 pts[3] = {{3, -2, -3}, {-2.4, 0.5, -2.6}, {1, 3.5, 0.5}};
+    uint32_t idx[3] = {0, 1, 2};
+    scene_build_add(&s, RAST_POINTS, 3, pts, NULL, 3, idx);
+    char *t = trace_of(&s, 0, false);
+    expect_text(t, "N =\n  (         1         0         0         0 )\n"
+                   "  (         0         1         0         0 )\n"
+                   "  (         0         0         3        -1 )\n"
+                   "  (         0         0         8         0 )\n");
+    /* (i): clip (3, -2, -1, 3), on the right boundary, inside. */
+    expect_text(t, "vertex 0\n  object  (3, -2, -3, 1)\n  world   (3, -2, -3, 1)\n"
+                   "  eye     (3, -2, -3, 1)\n  clip    (3, -2, -1, 3)\n"
+                   "  inside all six planes -w <= x, y, z <= w\n"
+                   "  cube    (1, -0.6667, -0.3333)\n  window  (100, 16.6667, 5592405)\n");
+    expect_text(t, "pixel   (100, 16), depth 5592405 (outside the image)");
+    /* (ii): the notes' (-0.923, 0.192, 0.077). */
+    expect_text(t, "clip    (-2.4, 0.5, 0.2, 2.6)");
+    expect_text(t, "cube    (-0.9231, 0.1923, 0.0769)");
+    expect_text(t, "pixel   (3, 59), depth ");
+    /* (iii): behind the eye, outside. */
+    expect_text(t, "clip    (1, 3.5, 9.5, -0.5)\n"
+                   "  fails   right (x > w), top (y > w), near (z > w)\n"
+                   "  cube    (-2, -7, -19)\n"
+                   "  outside the volume");
+    free(t);
+    scene_build_free(&s);
+}
+
+static void trace_stops_at_its_limit(void **state)
+{
+    (void)state;
+    rast_scene s;
+    scene_build_init(&s, 8, 8);
+    add_square(&s, 2, 1, (rast_color){1, 1, 1, 1});
+    add_square(&s, 3, 1, (rast_color){1, 1, 1, 1});
+    char *t = trace_of(&s, 3, false);
+    expect_text(t, "vertex 2\n");
+    assert_null(strstr(t, "vertex 3\n"));
+    assert_null(strstr(t, "object 1"));
+    expect_text(t, "trace: stopped after 3 vertices");
+    free(t);
+    t = trace_of(&s, 3, true);
+    expect_text(t, "object 1");
+    assert_null(strstr(t, "stopped"));
+    free(t);
+    scene_build_free(&s);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(square_in_front_of_the_camera),
+        cmocka_unit_test(nearer_square_wins_in_any_order),
+        cmocka_unit_test(back_faces_culled),
+        cmocka_unit_test(clipped_and_behind_the_eye),
+        cmocka_unit_test(errors_are_reported),
+        cmocka_unit_test(progress_is_reported),
+        cmocka_unit_test(ch3_notes_example_trace),
+        cmocka_unit_test(trace_stops_at_its_limit),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
