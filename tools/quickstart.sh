@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # rast quick start: install what is missing, build, then run or test.
 #
-#   tools/quickstart.sh run    build in Release and run the main job
+#   tools/quickstart.sh run    build in Release and render the default scene to
+#                              build/release/default.png
 #   tools/quickstart.sh test   build, then run the whole suite through ctest,
 #                              in the Release and in the sanitizer build
 #
@@ -54,7 +55,7 @@ case "$mode" in
 run)
     build release
     ./build/release/bin/rast --version
-    ./build/release/bin/notes_example
+    ./build/release/bin/rast render -o build/release/default.png
     ;;
 test)
     build sanitize

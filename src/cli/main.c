@@ -6,6 +6,8 @@
  *
  * Exit codes: 0 ok, 1 scene or render error, 2 usage.
  */
+#include "cli.h"
+
 #include <stdio.h>
 #include <string.h>
 
@@ -16,11 +18,17 @@ static const char usage_text[] =
     "perspective matrix N, clipping against the cube |x|,|y|,|z| <= 1, the viewport\n"
     "matrix T and a z-buffer.\n"
     "\n"
+    "commands:\n"
+    "  render [SCENE] -o OUT.png   render a scene file (or the default scene) to PNG\n"
+    "\n"
     "options:\n"
     "  -h, --help     show this help and exit\n"
-    "  -V, --version  print the version and exit\n";
+    "  -V, --version  print the version and exit\n"
+    "\n"
+    "`rast render --help` lists the render options. Exit codes: 0 ok, 1 scene or\n"
+    "render error, 2 usage.\n";
 
-static void usage(FILE *out)
+void cli_usage(FILE *out)
 {
     fputs(usage_text, out);
 }
@@ -28,19 +36,22 @@ static void usage(FILE *out)
 int main(int argc, char **argv)
 {
     if (argc < 2) {
-        usage(stderr);
-        return 2;
+        cli_usage(stderr);
+        return EXIT_USAGE;
     }
     const char *arg = argv[1];
     if (strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0) {
-        usage(stdout);
-        return 0;
+        cli_usage(stdout);
+        return EXIT_OK;
     }
     if (strcmp(arg, "-V") == 0 || strcmp(arg, "--version") == 0) {
         printf("rast %s\n", RAST_VERSION_STRING);
-        return 0;
+        return EXIT_OK;
+    }
+    if (strcmp(arg, "render") == 0) {
+        return cli_render(argc - 1, argv + 1);
     }
     fprintf(stderr, "rast: unknown option or command '%s'\n\n", arg);
-    usage(stderr);
-    return 2;
+    cli_usage(stderr);
+    return EXIT_USAGE;
 }

@@ -1,0 +1,177 @@
+/* The arguments of `rast render`, checked before any work starts. */
+#include "cli.h"
+
+#include "rast/scene.h"
+
+#include <stdarg.h>
+#include <string.h>
+
+static const char render_usage_text[] =
+    "usage: rast render [SCENE] -o OUT.png [options]\n"
+    "\n"
+    "Render SCENE (a .scene file; - reads standard input; none renders the\n"
+    "embedded default scene) to the PNG file OUT.png.\n"
+    "\n"
+    "options:\n"
+    "  -o, --output OUT.png   where to write the image (required)\n"
+    "  --size WxH             image size in pixels, overriding the scene's (1..16384)\n"
+    "  --depth-out D.png      also write the z-buffer as 16-bit grey, near bright\n"
+    "  --rgb                  write RGB instead of RGBA\n"
+    "  --stats                print counts and times per stage on stderr\n"
+    "  --trace                print every vertex's way through the pipeline (stdout)\n"
+    "  --trace-all            the same, however many vertices there are\n"
+    "  -q, --quiet            print nothing but errors\n"
+    "  -h, --help             show this help and exit\n"
+    "\n"
+    "A failed render writes nothing and leaves an existing OUT.png untouched.\n";
+
+void cli_render_usage(FILE *out)
+{
+    fputs(render_usage_text, out);
+}
+
+__attribute__((format(printf, 1, 2))) static bool usage_error(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fputs("rast render: ", stderr);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputs("\n\n", stderr);
+    cli_render_usage(stderr);
+    return false;
+}
+
+/* One dimension of --size: a whole number from 1 to RAST_MAX_IMAGE_SIZE. */
+static bool parse_dimension(const char *s, const char *end, int *out)
+{
+    if (s == end || end - s > 6) {
+        return false;
+    }
+    long v = 0;
+    for (const char *c = s; c < end; c++) {
+        if (*c < '0' || *c > '9') {
+            return false;
+        }
+        v = v * 10 + (*c - '0');
+    }
+    if (v < 1 || v > RAST_MAX_IMAGE_SIZE) {
+        return false;
+    }
+    *out = (int)v;
+    return true;
+}
+
+static bool parse_size(const char *s, int *w, int *h)
+{
+    const char *x = strchr(s, 'x');
+    if (x == NULL) {
+        return false;
+    }
+    return parse_dimension(s, x, w) && parse_dimension(x + 1, x + strlen(x), h);
+}
+
+/* The value of an option that takes one: "--opt VALUE" or "--opt=VALUE". */
+static const char *option_value(int argc, char **argv, int *i, const char *name)
+{
+    const char *arg = argv[*i];
+    size_t n = strlen(name);
+    if (arg[n] == '=') {
+        return arg + n + 1;
+    }
+    if (*i + 1 >= argc) {
+        return NULL;
+    }
+    return argv[++*i];
+}
+
+static bool is_option(const char *arg, const char *name)
+{
+    size_t n = strlen(name);
+    return strncmp(arg, name, n) == 0 && (arg[n] == '\0' || arg[n] == '=');
+}
+
+static bool parse_flag(const char *arg, render_args *out)
+{
+    bool *flag = NULL;
+    if (strcmp(arg, "--stats") == 0) {
+        flag = &out->stats;
+    } else if (strcmp(arg, "--trace") == 0) {
+        flag = &out->trace;
+    } else if (strcmp(arg, "--trace-all") == 0) {
+        out->trace = true;
+        flag = &out->trace_all;
+    } else if (strcmp(arg, "-q") == 0 || strcmp(arg, "--quiet") == 0) {
+        flag = &out->quiet;
+    } else if (strcmp(arg, "--rgb") == 0) {
+        flag = &out->rgb;
+    }
+    if (flag != NULL) {
+        *flag = true;
+    }
+    return flag != NULL;
+}
+
+static bool parse_valued(int argc, char **argv, int *i, render_args *out, bool *handled)
+{
+    const char *arg = argv[*i];
+    const char *names[] = {"-o", "--output", "--size", "--depth-out"};
+    *handled = false;
+    for (size_t k = 0; k < sizeof names / sizeof names[0]; k++) {
+        if (!is_option(arg, names[k])) {
+            continue;
+        }
+        *handled = true;
+        const char *v = option_value(argc, argv, i, names[k]);
+        if (v == NULL || *v == '\0') {
+            return usage_error("option %s needs a value", names[k]);
+        }
+        if (k <= 1) {
+            out->output = v;
+        } else if (k == 2) {
+            if (!parse_size(v, &out->width, &out->height)) {
+                return usage_error("--size wants WxH with each from 1 to 16384, not '%s'", v);
+            }
+        } else {
+            out->depth_out = v;
+        }
+        return true;
+    }
+    return true;
+}
+
+args_result render_args_parse(int argc, char **argv, render_args *out)
+{
+    memset(out, 0, sizeof *out);
+    for (int i = 1; i < argc; i++) {
+        const char *arg = argv[i];
+        bool handled = false;
+        if (strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0) {
+            cli_render_usage(stdout);
+            return ARGS_HELP;
+        }
+        if (parse_flag(arg, out)) {
+            continue;
+        }
+        if (!parse_valued(argc, argv, &i, out, &handled)) {
+            return ARGS_BAD;
+        }
+        if (handled) {
+            continue;
+        }
+        if (arg[0] == '-' && arg[1] != '\0') {
+            usage_error("unknown option '%s'", arg);
+            return ARGS_BAD;
+        }
+        if (out->scene != NULL) {
+            usage_error("more than one scene given ('%s')", arg);
+            return ARGS_BAD;
+        }
+        out->scene = arg;
+    }
+    if (out->output == NULL) {
+        usage_error("%s", "no output file: give -o OUT.png");
+        return ARGS_BAD;
+    }
+    return ARGS_RUN;
+}

@@ -1,0 +1,157 @@
+/*
+ * rast render: scene file in, PNG out.
+ *
+ * The order of work is what keeps a failed render harmless: every argument is
+ * checked, the scene is parsed and rendered in memory, and only then are the
+ * PNG files written, each to a temporary file renamed over its target when
+ * complete (rast/image.h).
+ */
+#include "cli.h"
+
+#include "rast/image.h"
+#include "rast/pipeline.h"
+#include "rast/scene.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+
+/* Fail early, before any rendering, when the output's folder cannot take
+ * the file. */
+static bool folder_writable(const char *path)
+{
+    char dir[4096];
+    const char *slash = strrchr(path, '/');
+    if (slash == NULL) {
+        return access(".", W_OK) == 0;
+    }
+    size_t n = (size_t)(slash - path);
+    if (n == 0) {
+        n = 1; /* "/name" lives in "/" */
+    }
+    if (n >= sizeof dir) {
+        return false;
+    }
+    memcpy(dir, path, n);
+    dir[n] = '\0';
+    return access(dir, W_OK) == 0;
+}
+
+static bool check_outputs(const render_args *a)
+{
+    const char *paths[2] = {a->output, a->depth_out};
+    for (int i = 0; i < 2; i++) {
+        if (paths[i] != NULL && !folder_writable(paths[i])) {
+            fprintf(stderr, "rast: error: cannot write '%s': %s\n", paths[i], strerror(errno));
+            return false;
+        }
+    }
+    return true;
+}
+
+static rast_status load_scene(const render_args *a, rast_scene *scene, rast_error *err)
+{
+    if (a->scene == NULL) {
+        return rast_scene_load_default(scene, err);
+    }
+    return rast_scene_load_file(a->scene, scene, err);
+}
+
+/* --size replaces the scene's image size; a viewport the scene did not give
+ * follows the new size. */
+static void apply_size(const render_args *a, rast_scene *scene)
+{
+    if (a->width > 0) {
+        scene->width = a->width;
+        scene->height = a->height;
+        if (!scene->viewport_given) {
+            scene->viewport = rast_viewport_default(a->width, a->height);
+        }
+    }
+}
+
+static rast_status write_outputs(const render_args *a, const rast_scene *scene,
+                                 const rast_framebuffer *fb, rast_error *err)
+{
+    rast_png_format format = a->rgb ? RAST_PNG_RGB8 : RAST_PNG_RGBA8;
+    rast_status st = rast_png_write_rgba(a->output, fb->width, fb->height, fb->rgba, format, err);
+    if (st == RAST_OK && a->depth_out != NULL) {
+        st = rast_png_write_depth(a->depth_out, fb, scene->viewport.zr, err);
+    }
+    return st;
+}
+
+static rast_status render_scene(const render_args *a, rast_scene *scene, rast_error *err)
+{
+    rast_framebuffer fb;
+    rast_status st = rast_framebuffer_init(&fb, scene->width, scene->height, err);
+    if (st != RAST_OK) {
+        return st;
+    }
+    progress prog;
+    progress_begin(&prog, !a->quiet && !a->trace);
+    rast_render_options opt = {0};
+    opt.trace = a->trace ? stdout : NULL;
+    opt.trace_all = a->trace_all;
+    opt.progress = progress_update;
+    opt.progress_context = &prog;
+    rast_render_stats stats = {0};
+    st = rast_render(scene, &fb, &opt, &stats, err);
+    progress_end(&prog);
+    if (st == RAST_OK) {
+        st = write_outputs(a, scene, &fb, err);
+    }
+    if (st == RAST_OK && a->stats) {
+        report_stats(stderr, &stats);
+    }
+    rast_framebuffer_free(&fb);
+    return st;
+}
+
+/* Located messages already read `FILE:LINE:COL: error: ...`; others get the
+ * program's name in front. */
+static void report_error(rast_status st, const rast_error *err)
+{
+    const char *msg = err->message[0] ? err->message : rast_status_name(st);
+    if (strstr(msg, ": error: ") != NULL) {
+        fprintf(stderr, "%s\n", msg);
+    } else {
+        fprintf(stderr, "rast: error: %s\n", msg);
+    }
+}
+
+int cli_render(int argc, char **argv)
+{
+    render_args a;
+    switch (render_args_parse(argc, argv, &a)) {
+    case ARGS_HELP:
+        return EXIT_OK;
+    case ARGS_BAD:
+        return EXIT_USAGE;
+    case ARGS_RUN:
+        break;
+    }
+    if (!check_outputs(&a)) {
+        return EXIT_RENDER;
+    }
+    rast_error err = {0};
+    rast_scene scene;
+    int width = 0, height = 0;
+    rast_status st = load_scene(&a, &scene, &err);
+    if (st == RAST_OK) {
+        apply_size(&a, &scene);
+        width = scene.width;
+        height = scene.height;
+        st = render_scene(&a, &scene, &err);
+        rast_scene_free(&scene);
+    }
+    if (st != RAST_OK) {
+        report_error(st, &err);
+        return EXIT_RENDER;
+    }
+    if (!a.quiet) {
+        fprintf(stderr, "rast: wrote %s (%dx%d)\n", a.output, width, height);
+    }
+    return EXIT_OK;
+}
