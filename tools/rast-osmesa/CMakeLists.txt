@@ -1,0 +1,21 @@
+# rast-osmesa: the reference renderer. It reads a scene with rast's own parser
+# and draws it with OpenGL 1.x fixed-function calls through OSMesa (Mesa's
+# llvmpipe), rebuilding every transform with GL's own calls, so that rast's
+# mathematics is checked against an independent implementation
+# (docs/validation.md).
+#
+# rast-osmesa-probe: tiny raw-GL scenes that show what llvmpipe does at the
+# edges of its rules: fill rule, snapping, colour and depth conversion, points
+# and lines (docs/llvmpipe-facts.md). Not installed.
+#
+# libOSMesa carries the whole GL API itself, so no separate libGL is linked;
+# the headers come from <GL/gl.h> and <GL/osmesa.h>.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+add_executable(rast-osmesa main.c gl_scene.c)
+target_link_libraries(rast-osmesa PRIVATE rast::rast PkgConfig::OSMESA)
+rast_set_warnings(rast-osmesa)
+
+add_executable(rast-osmesa-probe probe.c)
+target_link_libraries(rast-osmesa-probe PRIVATE PkgConfig::OSMESA ${MATH_LIBRARY})
+rast_set_warnings(rast-osmesa-probe)

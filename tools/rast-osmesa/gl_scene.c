@@ -1,0 +1,672 @@
+/*
+ * gl_scene.c - a rast scene as OpenGL 1.x calls (gl_scene.h).
+ *
+ * How each piece of the notes' pipeline maps to GL is written out in
+ * docs/validation.md; the comments here say why each call sits where it does.
+ *
+ * The order of the calls, once and for all. GL keeps a current matrix C and
+ * each call multiplies it on the right: glFoo(...) makes C = C . Foo. A vertex
+ * v (a column) is drawn at C v = (... (Foo_1 (Foo_2 (... Foo_n v)))): the
+ * call issued last acts first. The notes write P' = P . M1 . M2 ... Mk with P
+ * a row, applying M1 first, and GL's matrix for the notes' M is its
+ * transpose, so (P . M1 ... Mk)^T = Mk^T ... M1^T P^T: the calls for
+ * M1 ... Mk are issued Mk first, M1 last. The whole chain of one object,
+ *     P . M1 ... Mk . L . V1 ... Vm . S_fov . N . T
+ * (model, look-at, view transforms, field of view, the notes' N, viewport),
+ * becomes: T as glViewport/glDepthRange; S_fov . N as the projection matrix;
+ * and the modelview matrix issued as Vm ... V1, L, Mk ... M1.
+ */
+#include "gl_scene.h"
+
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+
+#include <limits.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdbool.h>
+#include <stdint.h>
+#include <string.h>
+
+/* The largest value of a 24-bit depth buffer: the notes' ZR that fills it. */
+#define GL_SCENE_DEPTH_MAX 16777215.0
+
+/* GL_ARB_viewport_array (core in GL 4.1), for a viewport with fractional
+ * corners; <GL/gl.h> alone does not name it. */
+#ifndef GL_VIEWPORT_BOUNDS_RANGE
+#define GL_VIEWPORT_BOUNDS_RANGE 0x825D
+#endif
+
+/* Two directions count as parallel below this |v x u| of unit vectors: the
+ * scene format's rule for `align` (the same threshold rast uses). */
+#define GL_SCENE_PARALLEL_SIN 1e-12
+
+/* glVertexPointer and glColorPointer read the model's arrays directly. */
+_Static_assert(sizeof(rast_vec3) == 3 * sizeof(double), "rast_vec3 is three packed doubles");
+_Static_assert(sizeof(rast_color) == 4 * sizeof(double), "rast_color is four packed doubles");
+
+static const double rad_to_deg = 180.0 / 3.14159265358979323846;
+
+/* ---- small vector helpers, kept local so that nothing here leans on
+ * rast's own mathematics ---- */
+
+static rast_vec3 v3(double x, double y, double z)
+{
+    return (rast_vec3){x, y, z};
+}
+
+static double v3_dot(rast_vec3 a, rast_vec3 b)
+{
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+
+static rast_vec3 v3_cross(rast_vec3 a, rast_vec3 b)
+{
+    return v3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
+}
+
+static double v3_len(rast_vec3 a)
+{
+    return sqrt(v3_dot(a, a));
+}
+
+static rast_vec3 v3_scale(rast_vec3 a, double s)
+{
+    return v3(a.x * s, a.y * s, a.z * s);
+}
+
+static rast_vec3 v3_neg(rast_vec3 a)
+{
+    return v3(-a.x, -a.y, -a.z);
+}
+
+/* a / |a|; false when a is zero or not finite. */
+static bool v3_unit(rast_vec3 a, rast_vec3 *out)
+{
+    double n = v3_len(a);
+    if (!(n > 0.0) || !isfinite(n)) {
+        return false;
+    }
+    *out = v3_scale(a, 1.0 / n);
+    return true;
+}
+
+/* ---- errors ---- */
+
+static rast_status fail_at(rast_error *err, rast_status st, rast_source_loc loc, const char *fmt,
+                           ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 5)))
+#endif
+    ;
+
+static rast_status fail_at(rast_error *err, rast_status st, rast_source_loc loc, const char *fmt,
+                           ...)
+{
+    char msg[RAST_ERROR_MAX / 2];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    const char *file = loc.file != NULL ? loc.file : "<scene>";
+    return rast_error_at(err, st, file, loc.line > 0 ? loc.line : 1, loc.col > 0 ? loc.col : 1,
+                         "%s", msg);
+}
+
+/* A pending GL error, reported at loc when there is one. */
+static rast_status check_gl(const char *what, const rast_source_loc *loc, rast_error *err)
+{
+    GLenum e = glGetError();
+    if (e == GL_NO_ERROR) {
+        return RAST_OK;
+    }
+    while (glGetError() != GL_NO_ERROR) {
+    }
+    if (loc != NULL) {
+        return fail_at(err, RAST_EINVAL, *loc, "OpenGL error 0x%04x while %s", (unsigned)e, what);
+    }
+    return rast_error_set(err, RAST_EINVAL, "OpenGL error 0x%04x while %s", (unsigned)e, what);
+}
+
+/* ---- logged GL calls ---- */
+
+static void say(FILE *log, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+static void say(FILE *log, const char *fmt, ...)
+{
+    if (log == NULL) {
+        return;
+    }
+    va_list ap;
+    va_start(ap, fmt);
+    vfprintf(log, fmt, ap);
+    va_end(ap);
+}
+
+static void gl_translate(FILE *log, rast_vec3 t)
+{
+    say(log, "    glTranslated(%.9g, %.9g, %.9g)\n", t.x, t.y, t.z);
+    glTranslated(t.x, t.y, t.z);
+}
+
+static void gl_scale(FILE *log, rast_vec3 s)
+{
+    say(log, "    glScaled(%.9g, %.9g, %.9g)\n", s.x, s.y, s.z);
+    glScaled(s.x, s.y, s.z);
+}
+
+/* glRotated turns by the right-hand rule about the axis (which it
+ * normalises), exactly the sense of the notes' positive angles (§2.4, §2.6):
+ * GL's matrix is the transpose of the notes' R, as it is for every matrix. */
+static void gl_rotate(FILE *log, double deg, rast_vec3 axis)
+{
+    say(log, "    glRotated(%.9g, %.9g, %.9g, %.9g)\n", deg, axis.x, axis.y, axis.z);
+    glRotated(deg, axis.x, axis.y, axis.z);
+}
+
+static void gl_mult(FILE *log, const double m[16], const char *what)
+{
+    say(log,
+        "    glMultMatrixd(%s: %.9g %.9g %.9g %.9g | %.9g %.9g %.9g %.9g | %.9g %.9g %.9g %.9g "
+        "| %.9g %.9g %.9g %.9g)\n",
+        what, m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8], m[9], m[10], m[11], m[12],
+        m[13], m[14], m[15]);
+    glMultMatrixd(m);
+}
+
+/* ---- one scene transform ---- */
+
+/* A transform about a point: move the point to the origin, apply, move it
+ * back. The notes' row form is T_-p . X . T_p (T_-p first); in GL's order that
+ * is glTranslated(p), X, glTranslated(-p), the last call acting first. */
+static bool is_origin(rast_vec3 p)
+{
+    return p.x == 0.0 && p.y == 0.0 && p.z == 0.0;
+}
+
+/* Reflection in the plane through the origin with unit normal n: the
+ * Householder matrix I - 2 n n^T (a point loses twice its component along n).
+ * It is symmetric, so GL's column-major reading of the array does not
+ * matter. GL has no reflection call. */
+static void gl_reflect(FILE *log, rast_vec3 n)
+{
+    const double k[3] = {n.x, n.y, n.z};
+    double m[16] = {0};
+    for (int r = 0; r < 3; r++) {
+        for (int c = 0; c < 3; c++) {
+            m[c * 4 + r] = (r == c ? 1.0 : 0.0) - 2.0 * k[r] * k[c];
+        }
+    }
+    m[15] = 1.0;
+    gl_mult(log, m, "reflection I - 2nn^T");
+}
+
+/* A unit vector perpendicular to v, for the half turn that aligns v with -v:
+ * v crossed with the coordinate axis it is least aligned with (x, then y,
+ * then z on ties). The choice is the scene format's convention. */
+static rast_vec3 perpendicular(rast_vec3 v)
+{
+    double ax = fabs(v.x), ay = fabs(v.y), az = fabs(v.z);
+    rast_vec3 e = v3(0, 0, 1);
+    if (ax <= ay && ax <= az) {
+        e = v3(1, 0, 0);
+    } else if (ay <= az) {
+        e = v3(0, 1, 0);
+    }
+    rast_vec3 w = v3_cross(v, e);
+    return v3_scale(w, 1.0 / v3_len(w));
+}
+
+/* Chapter 2 tutorial 10: turn the direction v onto u, a rotation about
+ * v x u by the angle between them, done with glRotated. */
+static rast_status gl_align(FILE *log, const rast_xform *xf, rast_error *err)
+{
+    rast_vec3 v, u;
+    if (!v3_unit(xf->v, &v) || !v3_unit(xf->u, &u)) {
+        return fail_at(err, RAST_EDEGENERATE, xf->loc, "align: a zero or non-finite direction");
+    }
+    rast_vec3 axis = v3_cross(v, u);
+    double s = v3_len(axis), c = v3_dot(v, u);
+    if (s < GL_SCENE_PARALLEL_SIN) {
+        if (c > 0.0) {
+            say(log, "    (align: the directions are parallel, no call)\n");
+            return RAST_OK;
+        }
+        gl_rotate(log, 180.0, perpendicular(v));
+        return RAST_OK;
+    }
+    gl_rotate(log, atan2(s, c) * rad_to_deg, axis);
+    return RAST_OK;
+}
+
+/* Notes §6.1: p -> q p q^-1 with q = cos θ + I sin θ turns by 2θ about I.
+ * GL needs only the angle and the axis: 2 atan2(|(x, y, z)|, w), (x, y, z). */
+static rast_status gl_quaternion(FILE *log, const rast_xform *xf, rast_error *err)
+{
+    rast_quat q = xf->q;
+    double n = sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+    if (!(n > 0.0) || !isfinite(n)) {
+        return fail_at(err, RAST_EDEGENERATE, xf->loc, "quaternion: zero or not finite");
+    }
+    rast_vec3 axis = v3(q.x, q.y, q.z);
+    double s = v3_len(axis);
+    if (s == 0.0) {
+        say(log, "    (quaternion: a real quaternion, the identity, no call)\n");
+        return RAST_OK;
+    }
+    gl_rotate(log, 2.0 * atan2(s, q.w) * rad_to_deg, axis);
+    return RAST_OK;
+}
+
+/* The notes' row-vector matrix M, rows as written, is the transpose of the
+ * column-vector matrix GL wants, and glMultMatrixd reads its 16 numbers
+ * column by column. Reading the rows of M as columns IS the transpose, so
+ * M's entries go in row by row, a[4r + c] = M[r][c], exactly as written. */
+static rast_status gl_matrix(FILE *log, const rast_mat4 *m)
+{
+    double a[16];
+    for (int r = 0; r < 4; r++) {
+        for (int c = 0; c < 4; c++) {
+            a[4 * r + c] = m->m[r][c];
+        }
+    }
+    gl_mult(log, a, "the scene's matrix, its rows as GL's columns");
+    return RAST_OK;
+}
+
+static rast_status gl_xform(FILE *log, const rast_xform *xf, rast_error *err)
+{
+    rast_vec3 unit;
+    switch (xf->kind) {
+    case RAST_XF_TRANSLATE:
+        gl_translate(log, xf->v);
+        return RAST_OK;
+    case RAST_XF_SCALE:
+        if (!is_origin(xf->p)) {
+            gl_translate(log, xf->p);
+        }
+        gl_scale(log, xf->v);
+        if (!is_origin(xf->p)) {
+            gl_translate(log, v3_neg(xf->p));
+        }
+        return RAST_OK;
+    case RAST_XF_ROTATE_X:
+        gl_rotate(log, xf->angle_deg, v3(1, 0, 0));
+        return RAST_OK;
+    case RAST_XF_ROTATE_Y:
+        gl_rotate(log, xf->angle_deg, v3(0, 1, 0));
+        return RAST_OK;
+    case RAST_XF_ROTATE_Z:
+        gl_rotate(log, xf->angle_deg, v3(0, 0, 1));
+        return RAST_OK;
+    case RAST_XF_ROTATE_AXIS:
+        /* glRotate's axis runs through the origin: an axis through p is
+         * glTranslated(p) glRotated glTranslated(-p) (notes §2.6 (ii)). */
+        if (!v3_unit(xf->v, &unit)) {
+            return fail_at(err, RAST_EDEGENERATE, xf->loc, "rotate: the axis is the zero vector");
+        }
+        if (!is_origin(xf->p)) {
+            gl_translate(log, xf->p);
+        }
+        gl_rotate(log, xf->angle_deg, xf->v);
+        if (!is_origin(xf->p)) {
+            gl_translate(log, v3_neg(xf->p));
+        }
+        return RAST_OK;
+    case RAST_XF_REFLECT:
+        if (!v3_unit(xf->v, &unit)) {
+            return fail_at(err, RAST_EDEGENERATE, xf->loc,
+                           "reflect: the normal is the zero vector");
+        }
+        if (!is_origin(xf->p)) {
+            gl_translate(log, xf->p);
+        }
+        gl_reflect(log, unit);
+        if (!is_origin(xf->p)) {
+            gl_translate(log, v3_neg(xf->p));
+        }
+        return RAST_OK;
+    case RAST_XF_ALIGN:
+        return gl_align(log, xf, err);
+    case RAST_XF_QUATERNION:
+        return gl_quaternion(log, xf, err);
+    case RAST_XF_MATRIX:
+        return gl_matrix(log, &xf->m);
+    }
+    return fail_at(err, RAST_EINVAL, xf->loc, "unknown transform kind %d", (int)xf->kind);
+}
+
+/* ---- the camera ---- */
+
+/*
+ * World -> eye for an eye at `eye` looking at `at`, built from GL calls.
+ *
+ * The camera's frame in world coordinates: backward b = (eye - at)/|...|,
+ * right r = up x b normalised, up' = b x r; the eye looks down its -z axis.
+ * Its rotation C (columns r, up', b) factors as C = Ry(α) Rx(β) Rz(γ):
+ *   C e_z = b  gives  α = atan2(b.x, b.z), β = atan2(-b.y, hypot(b.x, b.z));
+ *   C e_x = r = cos γ Ry(α) e_x + sin γ Ry(α) Rx(β) e_y  gives γ.
+ * World -> eye is C^-1 . (translate by -eye) = Rz(-γ) Rx(-β) Ry(-α) T(-eye),
+ * issued in that order (the translation, issued last, acts first).
+ * Looking straight up or down (b.x = b.z = 0) leaves α = 0 and γ takes the
+ * whole turn about the view axis, so no direction is special.
+ */
+static rast_status gl_look_at(FILE *log, const rast_camera *cam, rast_error *err)
+{
+    rast_vec3 b, r;
+    if (!v3_unit(v3(cam->eye.x - cam->at.x, cam->eye.y - cam->at.y, cam->eye.z - cam->at.z), &b)) {
+        return fail_at(err, RAST_EDEGENERATE, cam->loc, "camera: the eye is at the target");
+    }
+    rast_vec3 side = v3_cross(cam->up, b);
+    double up_len = v3_len(cam->up);
+    if (!(up_len > 0.0) || v3_len(side) < 1e-9 * up_len || !v3_unit(side, &r)) {
+        return fail_at(err, RAST_EDEGENERATE, cam->loc,
+                       "camera: 'up' is zero or along the view direction");
+    }
+    double alpha = atan2(b.x, b.z);
+    double beta = atan2(-b.y, hypot(b.x, b.z));
+    rast_vec3 ex = v3(cos(alpha), 0.0, -sin(alpha));
+    rast_vec3 ey = v3(sin(beta) * sin(alpha), cos(beta), sin(beta) * cos(alpha));
+    double gamma = atan2(v3_dot(r, ey), v3_dot(r, ex));
+    say(log, "    (look-at eye (%.9g, %.9g, %.9g) at (%.9g, %.9g, %.9g) up (%.9g, %.9g, %.9g))\n",
+        cam->eye.x, cam->eye.y, cam->eye.z, cam->at.x, cam->at.y, cam->at.z, cam->up.x, cam->up.y,
+        cam->up.z);
+    gl_rotate(log, -gamma * rad_to_deg, v3(0, 0, 1));
+    gl_rotate(log, -beta * rad_to_deg, v3(1, 0, 0));
+    gl_rotate(log, -alpha * rad_to_deg, v3(0, 1, 0));
+    gl_translate(log, v3_neg(cam->eye));
+    return RAST_OK;
+}
+
+/* The modelview matrix of one object: Vm ... V1, L, Mk ... M1 (see the top). */
+static rast_status gl_modelview(FILE *log, const rast_scene *sc, const rast_object *obj,
+                                rast_error *err)
+{
+    const rast_camera *cam = &sc->camera;
+    say(log, "  glMatrixMode(GL_MODELVIEW)\n    glLoadIdentity()\n");
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    rast_status st = RAST_OK;
+    for (size_t i = cam->view_count; i-- > 0 && st == RAST_OK;) {
+        st = gl_xform(log, &cam->view[i], err);
+    }
+    if (st == RAST_OK && cam->has_look_at) {
+        st = gl_look_at(log, cam, err);
+    }
+    for (size_t i = obj->xform_count; i-- > 0 && st == RAST_OK;) {
+        st = gl_xform(log, &obj->xforms[i], err);
+    }
+    return st;
+}
+
+/*
+ * The projection: the notes' S_fov . N (§3.2.4) with glFrustum and one flip.
+ *
+ * glFrustum(l, r, b, t, n, f) gives x_c = 2n/(r-l) x, y_c = 2n/(t-b) y,
+ * w_c = -z, like the notes' N after S_fov when l = -r = -n a tan(fov/2) and
+ * b = -t = -n tan(fov/2) (just -n and n for the standard frustum x = ±z,
+ * y = ±z). But GL's z_c is -((f+n)/(f-n) z + 2fn/(f-n)), the negative of the
+ * notes' N: GL sends the near plane to z_ndc = -1, the notes to +1.
+ * glScaled(1, 1, -1) turns GL's z_c into the notes'. It must act AFTER the
+ * frustum, on clip coordinates, so it is issued BEFORE glFrustum; issued
+ * after, it would mirror the eye's z instead and show what is behind the
+ * camera. The clip test -w <= z_c <= w is symmetric, so the flip clips the
+ * same volume. With the notes' z, a larger depth is nearer: the depth test is
+ * GL_GREATER, the buffer is cleared to 0 (the far limit), exactly rast's
+ * z-buffer (rast/image.h).
+ */
+static void gl_projection(FILE *log, const rast_scene *sc)
+{
+    const rast_camera *cam = &sc->camera;
+    double n = cam->near_plane, f = cam->far_plane;
+    double sx = n, sy = n; /* the frustum's half-extents on the near plane */
+    if (cam->fov_deg > 0.0) {
+        double t = tan(cam->fov_deg / rad_to_deg / 2.0);
+        double aspect = cam->aspect > 0.0 ? cam->aspect : sc->viewport.w / sc->viewport.h;
+        sx = n * aspect * t;
+        sy = n * t;
+    }
+    say(log, "  glMatrixMode(GL_PROJECTION)\n    glLoadIdentity()\n");
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    gl_scale(log, v3(1.0, 1.0, -1.0));
+    say(log, "    glFrustum(%.9g, %.9g, %.9g, %.9g, %.9g, %.9g)\n", -sx, sx, -sy, sy, n, f);
+    glFrustum(-sx, sx, -sy, sy, n, f);
+}
+
+/* ---- the viewport (the notes' T) ---- */
+
+typedef void (*viewport_indexed_fn)(GLuint, GLfloat, GLfloat, GLfloat, GLfloat);
+
+static bool is_integer(double v)
+{
+    return v == floor(v) && fabs(v) < 1e9;
+}
+
+/*
+ * T(w, h, ZR, X0, Y0) scales by (w/2, h/2, ZR/2) and moves by
+ * (X0, Y0, ZR/2). GL's viewport maps x_ndc to x + (x_ndc + 1) w/2, so its
+ * corner is (X0 - w/2, Y0 - h/2). glViewport takes integers: when the corner
+ * and the size are whole numbers it is used as it is; otherwise the float
+ * viewport of GL_ARB_viewport_array (glViewportIndexedf), which llvmpipe
+ * honours to the subpixel (docs/llvmpipe-facts.md §7). Those floats are
+ * exact for values with at most 24 significant bits.
+ *
+ * Depth: the window z is near + (z_ndc + 1)/2 (far - near) for
+ * glDepthRange(near, far), stored times 2^24 - 1. glDepthRange(0,
+ * ZR/(2^24 - 1)) therefore stores T's z' = (z_ndc + 1) ZR/2. A ZR above
+ * 2^24 - 1 does not fit: the range is then the whole buffer, the order of
+ * depths (all that the test sees) stays the same, but the stored values
+ * are scaled by (2^24 - 1)/ZR.
+ */
+static rast_status gl_viewport(FILE *log, const rast_scene *sc, rast_error *err)
+{
+    const rast_viewport *vp = &sc->viewport;
+    double x = vp->x0 - vp->w / 2.0, y = vp->y0 - vp->h / 2.0;
+    GLint dims[2] = {0, 0};
+    GLfloat bounds[2] = {0.0f, 0.0f};
+    glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
+    glGetFloatv(GL_VIEWPORT_BOUNDS_RANGE, bounds);
+    if (!(vp->w > 0.0) || !(vp->h > 0.0) || vp->w > dims[0] || vp->h > dims[1]) {
+        return rast_error_set(err, RAST_ELIMIT,
+                              "the viewport's size %gx%g is outside what OpenGL takes (1..%d)",
+                              vp->w, vp->h, dims[0]);
+    }
+    if (bounds[1] > bounds[0] &&
+        (x < bounds[0] || y < bounds[0] || x > bounds[1] || y > bounds[1])) {
+        return rast_error_set(err, RAST_ELIMIT,
+                              "the viewport's corner (%g, %g) is outside what OpenGL takes "
+                              "(%g..%g)",
+                              x, y, (double)bounds[0], (double)bounds[1]);
+    }
+    if (is_integer(x) && is_integer(y) && is_integer(vp->w) && is_integer(vp->h)) {
+        say(log, "  glViewport(%d, %d, %d, %d)\n", (int)x, (int)y, (int)vp->w, (int)vp->h);
+        glViewport((GLint)x, (GLint)y, (GLsizei)vp->w, (GLsizei)vp->h);
+    } else {
+        OSMESAproc proc = OSMesaGetProcAddress("glViewportIndexedf");
+        if (proc == NULL) {
+            return rast_error_set(err, RAST_EINVAL,
+                                  "the viewport (%g, %g, %g, %g) is not in whole pixels and this "
+                                  "OpenGL has no glViewportIndexedf",
+                                  x, y, vp->w, vp->h);
+        }
+        viewport_indexed_fn viewport_indexed;
+        memcpy(&viewport_indexed, &proc, sizeof viewport_indexed);
+        say(log, "  glViewportIndexedf(0, %.9g, %.9g, %.9g, %.9g)\n", x, y, vp->w, vp->h);
+        viewport_indexed(0, (GLfloat)x, (GLfloat)y, (GLfloat)vp->w, (GLfloat)vp->h);
+    }
+    double far_range = vp->zr <= GL_SCENE_DEPTH_MAX ? vp->zr / GL_SCENE_DEPTH_MAX : 1.0;
+    say(log, "  glDepthRange(0, %.17g)%s\n", far_range,
+        vp->zr <= GL_SCENE_DEPTH_MAX ? "" : "   (ZR is above 2^24 - 1: depths scaled to fit)");
+    glDepthRange(0.0, far_range);
+    return check_gl("setting the viewport", NULL, err);
+}
+
+/* ---- per-object state and drawing ---- */
+
+static void gl_object_state(FILE *log, const rast_object *obj)
+{
+    bool flat = obj->shading == RAST_SHADE_FLAT;
+    say(log, "  glShadeModel(%s)\n", flat ? "GL_FLAT" : "GL_SMOOTH");
+    glShadeModel(flat ? GL_FLAT : GL_SMOOTH);
+    if (obj->cull == RAST_CULL_NONE) {
+        say(log, "  glDisable(GL_CULL_FACE)\n");
+        glDisable(GL_CULL_FACE);
+    } else {
+        bool back = obj->cull == RAST_CULL_BACK;
+        say(log, "  glEnable(GL_CULL_FACE) glFrontFace(GL_CCW) glCullFace(%s)\n",
+            back ? "GL_BACK" : "GL_FRONT");
+        glEnable(GL_CULL_FACE);
+        glFrontFace(GL_CCW);
+        glCullFace(back ? GL_BACK : GL_FRONT);
+    }
+    if (obj->depth_test) {
+        say(log, "  glEnable(GL_DEPTH_TEST) glDepthFunc(GL_GREATER)\n");
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_GREATER);
+        glDepthMask(GL_TRUE);
+    } else {
+        /* GL neither tests nor writes depth while the test is off. */
+        say(log, "  glDisable(GL_DEPTH_TEST)\n");
+        glDisable(GL_DEPTH_TEST);
+    }
+}
+
+static rast_status check_mesh(const rast_object *obj, size_t per, rast_error *err)
+{
+    const rast_mesh *m = &obj->mesh;
+    if (m->index_count % per != 0) {
+        return fail_at(err, RAST_EINVAL, obj->loc, "%s: %zu indices is not a multiple of %zu",
+                       obj->kind, m->index_count, per);
+    }
+    if (m->index_count > (size_t)INT_MAX || m->vertex_count > (size_t)INT_MAX) {
+        return fail_at(err, RAST_ELIMIT, obj->loc, "%s: too many vertices for OpenGL", obj->kind);
+    }
+    if (m->index_count > 0 && (m->positions == NULL || m->colors == NULL || m->indices == NULL)) {
+        return fail_at(err, RAST_EINVAL, obj->loc, "%s: the mesh has no vertices or colours",
+                       obj->kind);
+    }
+    for (size_t i = 0; i < m->index_count; i++) {
+        if (m->indices[i] >= m->vertex_count) {
+            return fail_at(err, RAST_EINVAL, obj->loc,
+                           "%s: index %u is out of range (%zu vertices)", obj->kind,
+                           (unsigned)m->indices[i], m->vertex_count);
+        }
+    }
+    return RAST_OK;
+}
+
+/* The mesh through vertex arrays: each vertex's position and colour go to
+ * GL as doubles (glVertex3d / glColor4d per vertex, in effect), the indices
+ * in the model's order, so the last vertex of each triangle or line is GL's
+ * provoking vertex for flat shading. */
+static rast_status gl_draw_mesh(FILE *log, const rast_object *obj, rast_error *err)
+{
+    const rast_mesh *m = &obj->mesh;
+    GLenum mode = GL_TRIANGLES;
+    size_t per = 3;
+    const char *name = "GL_TRIANGLES";
+    if (m->primitive == RAST_LINES) {
+        mode = GL_LINES;
+        per = 2;
+        name = "GL_LINES";
+    } else if (m->primitive == RAST_POINTS) {
+        mode = GL_POINTS;
+        per = 1;
+        name = "GL_POINTS";
+    }
+    rast_status st = check_mesh(obj, per, err);
+    if (st != RAST_OK || m->index_count == 0) {
+        return st;
+    }
+    say(log, "  glDrawElements(%s, %zu indices, %zu vertices)\n", name, m->index_count,
+        m->vertex_count);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glVertexPointer(3, GL_DOUBLE, (GLsizei)sizeof(rast_vec3), m->positions);
+    glColorPointer(4, GL_DOUBLE, (GLsizei)sizeof(rast_color), m->colors);
+    glDrawElements(mode, (GLsizei)m->index_count, GL_UNSIGNED_INT, m->indices);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    return RAST_OK;
+}
+
+rast_status gl_scene_load_matrices(const rast_scene *scene, size_t index, FILE *log,
+                                   rast_error *err)
+{
+    if (scene == NULL || index >= scene->object_count) {
+        return rast_error_set(err, RAST_EINVAL, "no object %zu in the scene", index + 1);
+    }
+    gl_projection(log, scene);
+    return gl_modelview(log, scene, &scene->objects[index], err);
+}
+
+static rast_status gl_object(FILE *log, const rast_scene *sc, size_t index, rast_error *err)
+{
+    const rast_object *obj = &sc->objects[index];
+    say(log, "object %zu '%s' (%s:%d:%d)\n", index + 1, obj->kind,
+        obj->loc.file != NULL ? obj->loc.file : "<scene>", obj->loc.line, obj->loc.col);
+    rast_status st = gl_scene_load_matrices(sc, index, log, err);
+    if (st == RAST_OK) {
+        gl_object_state(log, obj);
+        st = gl_draw_mesh(log, obj, err);
+    }
+    if (st == RAST_OK) {
+        st = check_gl("drawing it", &obj->loc, err);
+    }
+    return st;
+}
+
+/* What every object shares: no lighting, blending, dithering, smoothing or
+ * multisampling; points and lines one pixel wide; filled polygons. */
+static void gl_fixed_state(FILE *log)
+{
+    say(log, "glDisable(GL_LIGHTING GL_BLEND GL_DITHER GL_MULTISAMPLE GL_ALPHA_TEST "
+             "GL_SCISSOR_TEST GL_*_SMOOTH) glPointSize(1) glLineWidth(1)\n");
+    glDisable(GL_LIGHTING);
+    glDisable(GL_BLEND);
+    glDisable(GL_DITHER);
+    glDisable(GL_MULTISAMPLE);
+    glDisable(GL_ALPHA_TEST);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_POINT_SMOOTH);
+    glDisable(GL_LINE_SMOOTH);
+    glDisable(GL_POLYGON_SMOOTH);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glPointSize(1.0f);
+    glLineWidth(1.0f);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_TRUE);
+}
+
+rast_status gl_scene_draw(const rast_scene *scene, FILE *log, rast_error *err)
+{
+    if (scene == NULL) {
+        return rast_error_set(err, RAST_EINVAL, "no scene");
+    }
+    gl_fixed_state(log);
+    rast_status st = gl_viewport(log, scene, err);
+    if (st != RAST_OK) {
+        return st;
+    }
+    /* The clear ignores the viewport: the whole image gets the background,
+     * and depth 0, the far limit of the notes' z (near is larger). */
+    const rast_color *bg = &scene->background;
+    say(log, "glClearColor(%.9g, %.9g, %.9g, %.9g) glClearDepth(0) glClear(COLOR | DEPTH)\n", bg->r,
+        bg->g, bg->b, bg->a);
+    glClearColor((GLfloat)bg->r, (GLfloat)bg->g, (GLfloat)bg->b, (GLfloat)bg->a);
+    glClearDepth(0.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    for (size_t i = 0; i < scene->object_count && st == RAST_OK; i++) {
+        st = gl_object(log, scene, i, err);
+    }
+    if (st == RAST_OK) {
+        glFinish();
+        st = check_gl("finishing the picture", NULL, err);
+    }
+    return st;
+}

@@ -1,0 +1,326 @@
+/*
+ * rast-osmesa - the reference renderer: a rast scene drawn by OpenGL.
+ *
+ *     rast-osmesa [SCENE] -o OUT.png [--size WxH] [--rgb] [--depth-out D.png] [--verbose]
+ *
+ * It reads SCENE with rast's own parser (no SCENE: rast's embedded default
+ * scene; "-": standard input), draws it with OSMesa (Mesa's llvmpipe) using
+ * only OpenGL 1.x fixed-function calls (gl_scene.c), and writes the PNG the
+ * way `rast render` does: RGBA8 unless --rgb, the same --size rule. Compare
+ * the two pictures with rast-diff (docs/validation.md).
+ *
+ * Exit codes, as rast's: 0 ok, 1 scene or render error, 2 usage. A failed
+ * render writes nothing: the picture is written only when complete, and the
+ * writer replaces the file atomically.
+ */
+#include "gl_scene.h"
+
+#include "rast/image.h"
+#include "rast/scene.h"
+
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+
+#include <stdarg.h>
+#include <stdbool.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { EXIT_OK = 0, EXIT_RENDER = 1, EXIT_USAGE = 2 };
+
+static const char usage_text[] =
+    "usage: rast-osmesa [SCENE] -o OUT.png [options]\n"
+    "\n"
+    "Draw SCENE (a .scene file; - reads standard input; none draws the embedded\n"
+    "default scene) with OpenGL through OSMesa, as a reference for rast render.\n"
+    "\n"
+    "options:\n"
+    "  -o, --output OUT.png   where to write the image (required)\n"
+    "  --size WxH             image size in pixels, overriding the scene's (1..16384)\n"
+    "  --depth-out D.png      also write the depth buffer as 16-bit grey, near bright\n"
+    "  --rgb                  write RGB instead of RGBA\n"
+    "  -v, --verbose          print the renderer, Mesa's version, LP_NUM_THREADS and\n"
+    "                         every GL call that builds a transform, on stderr\n"
+    "  -h, --help             show this help and exit\n"
+    "\n"
+    "A failed render writes nothing and leaves an existing OUT.png untouched.\n";
+
+typedef struct osm_args {
+    const char *scene, *output, *depth_out;
+    int width, height;
+    bool rgb, verbose;
+} osm_args;
+
+typedef enum args_result { ARGS_RUN, ARGS_HELP, ARGS_BAD } args_result;
+
+static args_result usage_error(const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 1, 2)))
+#endif
+    ;
+
+static args_result usage_error(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fputs("rast-osmesa: ", stderr);
+    vfprintf(stderr, fmt, ap);
+    fputs("\n\n", stderr);
+    fputs(usage_text, stderr);
+    va_end(ap);
+    return ARGS_BAD;
+}
+
+/* One dimension of --size: a whole number from 1 to RAST_MAX_IMAGE_SIZE. */
+static bool parse_dimension(const char *s, size_t n, int *out)
+{
+    if (n == 0 || n > 6) {
+        return false;
+    }
+    long v = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (s[i] < '0' || s[i] > '9') {
+            return false;
+        }
+        v = v * 10 + (s[i] - '0');
+    }
+    if (v < 1 || v > RAST_MAX_IMAGE_SIZE) {
+        return false;
+    }
+    *out = (int)v;
+    return true;
+}
+
+static bool parse_size(const char *s, int *w, int *h)
+{
+    const char *x = strchr(s, 'x');
+    return x != NULL && parse_dimension(s, (size_t)(x - s), w) &&
+           parse_dimension(x + 1, strlen(x + 1), h);
+}
+
+/* "--opt VALUE" or "--opt=VALUE": the value, or NULL when missing. */
+static const char *option_value(int argc, char **argv, int *i, const char *name, bool *matched)
+{
+    const char *arg = argv[*i];
+    size_t n = strlen(name);
+    *matched = strncmp(arg, name, n) == 0 && (arg[n] == '\0' || arg[n] == '=');
+    if (!*matched) {
+        return NULL;
+    }
+    if (arg[n] == '=') {
+        return arg + n + 1;
+    }
+    return *i + 1 < argc ? argv[++*i] : NULL;
+}
+
+/* An option that takes a value; false with *bad set on a usage error. */
+static bool parse_valued(int argc, char **argv, int *i, osm_args *a, args_result *bad)
+{
+    static const char *const names[] = {"-o", "--output", "--size", "--depth-out"};
+    for (size_t k = 0; k < sizeof names / sizeof names[0]; k++) {
+        bool matched = false;
+        const char *v = option_value(argc, argv, i, names[k], &matched);
+        if (!matched) {
+            continue;
+        }
+        if (v == NULL || *v == '\0') {
+            *bad = usage_error("option %s needs a value", names[k]);
+        } else if (k <= 1) {
+            a->output = v;
+        } else if (k == 2) {
+            if (!parse_size(v, &a->width, &a->height)) {
+                *bad = usage_error("--size wants WxH with each from 1 to 16384, not '%s'", v);
+            }
+        } else {
+            a->depth_out = v;
+        }
+        return true;
+    }
+    return false;
+}
+
+static args_result parse_args(int argc, char **argv, osm_args *a)
+{
+    memset(a, 0, sizeof *a);
+    for (int i = 1; i < argc; i++) {
+        const char *arg = argv[i];
+        args_result bad = ARGS_RUN;
+        if (strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0) {
+            fputs(usage_text, stdout);
+            return ARGS_HELP;
+        }
+        if (strcmp(arg, "-v") == 0 || strcmp(arg, "--verbose") == 0) {
+            a->verbose = true;
+        } else if (strcmp(arg, "--rgb") == 0) {
+            a->rgb = true;
+        } else if (parse_valued(argc, argv, &i, a, &bad)) {
+            if (bad != ARGS_RUN) {
+                return bad;
+            }
+        } else if (arg[0] == '-' && arg[1] != '\0') {
+            return usage_error("unknown option '%s'", arg);
+        } else if (a->scene != NULL) {
+            return usage_error("more than one scene given ('%s')", arg);
+        } else {
+            a->scene = arg;
+        }
+    }
+    if (a->output == NULL) {
+        return usage_error("no output file: give -o OUT.png");
+    }
+    return ARGS_RUN;
+}
+
+/* ---- rendering ---- */
+
+typedef struct osm_frame {
+    OSMesaContext ctx;
+    int width, height;
+    uint8_t *rgba; /* width * height * 4, bottom row first (OSMESA_Y_UP) */
+} osm_frame;
+
+static rast_status frame_open(osm_frame *fr, int width, int height, rast_error *err)
+{
+    size_t pixels = 0;
+    rast_status st = rast_image_check_size(width, height, "image", &pixels, err);
+    if (st != RAST_OK) {
+        return st;
+    }
+    fr->width = width;
+    fr->height = height;
+    fr->rgba = calloc(pixels, 4);
+    if (fr->rgba == NULL) {
+        return rast_error_set(err, RAST_ENOMEM, "out of memory for a %dx%d image", width, height);
+    }
+    /* RGBA, a 24-bit depth buffer, no stencil or accumulation buffer. */
+    fr->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    if (fr->ctx == NULL || !OSMesaMakeCurrent(fr->ctx, fr->rgba, GL_UNSIGNED_BYTE, width, height)) {
+        return rast_error_set(err, RAST_EINVAL, "cannot create a %dx%d OSMesa context", width,
+                              height);
+    }
+    /* Row 0 of the buffer is the bottom row: window y up, as rast's
+     * framebuffer (rast/image.h), so no flip is needed before the writer. */
+    OSMesaPixelStore(OSMESA_Y_UP, 1);
+    return RAST_OK;
+}
+
+static void frame_close(osm_frame *fr)
+{
+    if (fr->ctx != NULL) {
+        OSMesaMakeCurrent(NULL, NULL, GL_UNSIGNED_BYTE, 0, 0);
+        OSMesaDestroyContext(fr->ctx);
+    }
+    free(fr->rgba);
+    memset(fr, 0, sizeof *fr);
+}
+
+static void print_renderer(void)
+{
+    const char *threads = getenv("LP_NUM_THREADS");
+    fprintf(stderr, "rast-osmesa: GL_RENDERER %s\n", (const char *)glGetString(GL_RENDERER));
+    fprintf(stderr, "rast-osmesa: GL_VERSION %s\n", (const char *)glGetString(GL_VERSION));
+    fprintf(stderr, "rast-osmesa: LP_NUM_THREADS %s\n", threads != NULL ? threads : "unset");
+}
+
+/* The depth buffer as rast's framebuffer holds it, for --depth-out: 24-bit
+ * values (the low bits of OSMesa's 32-bit words), bottom row first. */
+static rast_status write_depth(const osm_args *a, const rast_scene *sc, osm_frame *fr,
+                               rast_error *err)
+{
+    GLint w = 0, h = 0, bytes = 0;
+    void *buf = NULL;
+    if (!OSMesaGetDepthBuffer(fr->ctx, &w, &h, &bytes, &buf) || buf == NULL || bytes != 4 ||
+        w != fr->width || h != fr->height) {
+        return rast_error_set(err, RAST_EINVAL, "cannot read OSMesa's depth buffer");
+    }
+    size_t n = (size_t)w * (size_t)h;
+    uint32_t *depth = malloc(n * sizeof *depth);
+    if (depth == NULL) {
+        return rast_error_set(err, RAST_ENOMEM, "out of memory for the depth image");
+    }
+    const uint32_t *raw = buf;
+    for (size_t i = 0; i < n; i++) {
+        depth[i] = raw[i] & 0xffffffu;
+    }
+    rast_framebuffer fb = {w, h, fr->rgba, depth};
+    double zr = sc->viewport.zr <= 16777215.0 ? sc->viewport.zr : 16777215.0;
+    rast_status st = rast_png_write_depth(a->depth_out, &fb, zr, err);
+    free(depth);
+    return st;
+}
+
+static rast_status render(const osm_args *a, const rast_scene *sc, rast_error *err)
+{
+    osm_frame fr = {0};
+    rast_status st = frame_open(&fr, sc->width, sc->height, err);
+    if (st == RAST_OK) {
+        if (a->verbose) {
+            print_renderer();
+        }
+        st = gl_scene_draw(sc, a->verbose ? stderr : NULL, err);
+    }
+    if (st == RAST_OK) {
+        rast_png_format format = a->rgb ? RAST_PNG_RGB8 : RAST_PNG_RGBA8;
+        st = rast_png_write_rgba(a->output, fr.width, fr.height, fr.rgba, format, err);
+    }
+    if (st == RAST_OK && a->depth_out != NULL) {
+        st = write_depth(a, sc, &fr, err);
+    }
+    frame_close(&fr);
+    return st;
+}
+
+/* --size replaces the scene's image size; a viewport the scene did not give
+ * follows the new size (as in rast render). */
+static void apply_size(const osm_args *a, rast_scene *sc)
+{
+    if (a->width > 0) {
+        sc->width = a->width;
+        sc->height = a->height;
+        if (!sc->viewport_given) {
+            sc->viewport = rast_viewport_default(a->width, a->height);
+        }
+    }
+}
+
+static void report_error(rast_status st, const rast_error *err)
+{
+    const char *msg = err->message[0] != '\0' ? err->message : rast_status_name(st);
+    if (strstr(msg, ": error: ") != NULL) {
+        fprintf(stderr, "%s\n", msg);
+    } else {
+        fprintf(stderr, "rast-osmesa: error: %s\n", msg);
+    }
+}
+
+int main(int argc, char **argv)
+{
+    osm_args a;
+    switch (parse_args(argc, argv, &a)) {
+    case ARGS_HELP:
+        return EXIT_OK;
+    case ARGS_BAD:
+        return EXIT_USAGE;
+    case ARGS_RUN:
+        break;
+    }
+    rast_error err = {0};
+    rast_scene scene;
+    rast_status st = a.scene == NULL ? rast_scene_load_default(&scene, &err)
+                                     : rast_scene_load_file(a.scene, &scene, &err);
+    if (st == RAST_OK) {
+        apply_size(&a, &scene);
+        st = render(&a, &scene, &err);
+        rast_scene_free(&scene);
+    }
+    if (st != RAST_OK) {
+        report_error(st, &err);
+        return EXIT_RENDER;
+    }
+    if (a.verbose) {
+        fprintf(stderr, "rast-osmesa: wrote %s\n", a.output);
+    }
+    return EXIT_OK;
+}
