@@ -31,6 +31,14 @@ void check_vec3_near(rast_vec3 a, rast_vec3 e, double tol, const char *file, int
     }
 }
 
+void check_quat_near(rast_quat a, rast_quat e, double tol, const char *file, int line)
+{
+    check_near(a.w, e.w, tol, "w (scalar)", file, line);
+    check_near(a.x, e.x, tol, "x (i)", file, line);
+    check_near(a.y, e.y, tol, "y (j)", file, line);
+    check_near(a.z, e.z, tol, "z (k)", file, line);
+}
+
 static void print_rows(const char *label, const double *m, int n)
 {
     print_error("%s\n", label);

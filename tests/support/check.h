@@ -20,6 +20,7 @@
 #include <cmocka.h>
 
 #include "rast/mat.h"
+#include "rast/quaternion.h"
 #include "rast/vec.h"
 
 void check_near(double actual, double expected, double tol, const char *what, const char *file,
@@ -29,11 +30,14 @@ void check_vec3_near(rast_vec3 actual, rast_vec3 expected, double tol, const cha
 void check_mat3_near(rast_mat3 actual, rast_mat3 expected, double tol, const char *file, int line);
 void check_mat4_near(rast_mat4 actual, rast_mat4 expected, double tol, const char *file, int line);
 
+void check_quat_near(rast_quat actual, rast_quat expected, double tol, const char *file, int line);
+
 #define assert_near(a, e, tol)      check_near((a), (e), (tol), #a, __FILE__, __LINE__)
 #define assert_vec2_near(a, e, tol) check_vec2_near((a), (e), (tol), __FILE__, __LINE__)
 #define assert_vec3_near(a, e, tol) check_vec3_near((a), (e), (tol), __FILE__, __LINE__)
 #define assert_mat3_near(a, e, tol) check_mat3_near((a), (e), (tol), __FILE__, __LINE__)
 #define assert_mat4_near(a, e, tol) check_mat4_near((a), (e), (tol), __FILE__, __LINE__)
+#define assert_quat_near(a, e, tol) check_quat_near((a), (e), (tol), __FILE__, __LINE__)
 #define assert_ok(expr)             assert_int_equal((expr), RAST_OK)
 
 /* A 3x3 or 4x4 matrix written as the notes print it, row by row. */

@@ -11,15 +11,6 @@
 
 #define EXACT 1e-12
 
-static void check_quat(rast_quat a, rast_quat e, double tol, const char *file, int line)
-{
-    check_near(a.w, e.w, tol, "w (scalar)", file, line);
-    check_near(a.x, e.x, tol, "x (i)", file, line);
-    check_near(a.y, e.y, tol, "y (j)", file, line);
-    check_near(a.z, e.z, tol, "z (k)", file, line);
-}
-#define assert_quat_near(a, e, tol) check_quat((a), (e), (tol), __FILE__, __LINE__)
-
 /* Axes and half angles θ (degrees) to try: q = cos θ + I sin θ. */
 static const double AXES[][3] = {{1, 0, 0},  {0, 1, 0}, {0, 0, 1}, {1, 2, -1},
                                  {-3, 1, 2}, {0, 1, 1}, {1, 1, 1}, {0.2, -0.9, 0.4}};

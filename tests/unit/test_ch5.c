@@ -10,15 +10,6 @@
 
 #define EXACT 1e-12
 
-static void check_quat(rast_quat a, rast_quat e, double tol, const char *file, int line)
-{
-    check_near(a.w, e.w, tol, "w (scalar)", file, line);
-    check_near(a.x, e.x, tol, "x (i)", file, line);
-    check_near(a.y, e.y, tol, "y (j)", file, line);
-    check_near(a.z, e.z, tol, "z (k)", file, line);
-}
-#define assert_quat_near(a, e, tol) check_quat((a), (e), (tol), __FILE__, __LINE__)
-
 static rast_quat Q(double w, double x, double y, double z)
 {
     return rast_quat_make(w, x, y, z);
@@ -307,7 +298,7 @@ static void ch5_polar_real_quaternion(void **state)
 
 static void conj_and_norm(rast_quat a, rast_quat conj, double norm, const char *file, int line)
 {
-    check_quat(rast_quat_conj(a), conj, EXACT, file, line);
+    check_quat_near(rast_quat_conj(a), conj, EXACT, file, line);
     check_near(rast_quat_norm(a), norm, EXACT, "norm", file, line);
 }
 #define assert_conj_norm(a, c, n) conj_and_norm((a), (c), (n), __FILE__, __LINE__)

@@ -9,15 +9,6 @@
 
 #define EXACT 1e-12
 
-static void check_quat(rast_quat a, rast_quat e, double tol, const char *file, int line)
-{
-    check_near(a.w, e.w, tol, "w (scalar)", file, line);
-    check_near(a.x, e.x, tol, "x (i)", file, line);
-    check_near(a.y, e.y, tol, "y (j)", file, line);
-    check_near(a.z, e.z, tol, "z (k)", file, line);
-}
-#define assert_quat_near(a, e, tol) check_quat((a), (e), (tol), __FILE__, __LINE__)
-
 static rast_vec3 V(double x, double y, double z)
 {
     return rast_vec3_make(x, y, z);

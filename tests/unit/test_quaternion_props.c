@@ -7,15 +7,6 @@
 
 #include <math.h>
 
-static void check_quat(rast_quat a, rast_quat e, double tol, const char *file, int line)
-{
-    check_near(a.w, e.w, tol, "w (scalar)", file, line);
-    check_near(a.x, e.x, tol, "x (i)", file, line);
-    check_near(a.y, e.y, tol, "y (j)", file, line);
-    check_near(a.z, e.z, tol, "z (k)", file, line);
-}
-#define assert_quat_near(a, e, tol) check_quat((a), (e), (tol), __FILE__, __LINE__)
-
 /* Components uniform in [-2, 2), norm at least 0.1. */
 static rast_quat random_quat(rast_test_rng *rng)
 {

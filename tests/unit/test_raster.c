@@ -2,6 +2,7 @@
  * on exact pixel centres, culling, and perspective-correct interpolation,
  * checked against llvmpipe's rules as docs/pipeline.md states them. */
 #include "check.h"
+#include "raster_canvas.h"
 
 #include "pipeline/color.h"
 #include "pipeline/stages.h"
@@ -9,41 +10,6 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-
-typedef struct canvas {
-    rast_framebuffer fb;
-    uint32_t *cov;
-    rast_raster_target t;
-} canvas;
-
-static void canvas_init(canvas *c, int w, int h)
-{
-    rast_error err;
-    assert_ok(rast_framebuffer_init(&c->fb, w, h, &err));
-    c->cov = calloc((size_t)w * (size_t)h, sizeof *c->cov);
-    assert_non_null(c->cov);
-    memset(&c->t, 0, sizeof c->t);
-    c->t.fb = &c->fb;
-    c->t.zr = 16777215.0;
-    c->t.coverage = c->cov;
-}
-
-static void canvas_free(canvas *c)
-{
-    rast_framebuffer_free(&c->fb);
-    free(c->cov);
-}
-
-static uint32_t cov(const canvas *c, int x, int y)
-{
-    return c->cov[(size_t)y * (size_t)c->fb.width + (size_t)x];
-}
-
-static rast_window_vertex wv(double x, double y)
-{
-    rast_window_vertex v = {x, y, 1000.0, 1.0, {1, 1, 1, 1}};
-    return v;
-}
 
 static rast_setup_result draw_in(canvas *c, rast_window_vertex a, rast_window_vertex b,
                                  rast_window_vertex d, rast_cull cull, rast_shading shading,

@@ -1,0 +1,36 @@
+/* A framebuffer with coverage counters for the rasteriser's tests. */
+#include "raster_canvas.h"
+
+#include "check.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+void canvas_init(canvas *c, int w, int h)
+{
+    rast_error err;
+    assert_ok(rast_framebuffer_init(&c->fb, w, h, &err));
+    c->cov = calloc((size_t)w * (size_t)h, sizeof *c->cov);
+    assert_non_null(c->cov);
+    memset(&c->t, 0, sizeof c->t);
+    c->t.fb = &c->fb;
+    c->t.zr = 16777215.0;
+    c->t.coverage = c->cov;
+}
+
+void canvas_free(canvas *c)
+{
+    rast_framebuffer_free(&c->fb);
+    free(c->cov);
+}
+
+uint32_t cov(const canvas *c, int x, int y)
+{
+    return c->cov[(size_t)y * (size_t)c->fb.width + (size_t)x];
+}
+
+rast_window_vertex wv(double x, double y)
+{
+    rast_window_vertex v = {x, y, 1000.0, 1.0, {1, 1, 1, 1}};
+    return v;
+}

@@ -1,0 +1,29 @@
+/*
+ * raster_canvas.h - a framebuffer with a coverage counter per pixel, for the
+ * rasteriser's tests: every pixel a primitive writes increments its counter,
+ * so "each pixel exactly once" is a plain count.
+ */
+#ifndef RAST_TEST_RASTER_CANVAS_H
+#define RAST_TEST_RASTER_CANVAS_H
+
+#include "pipeline/stages.h"
+
+#include "rast/image.h"
+
+#include <stdint.h>
+
+typedef struct canvas {
+    rast_framebuffer fb;
+    uint32_t *cov;
+    rast_raster_target t;
+} canvas;
+
+/* A w x h canvas, depth range 2^24 - 1, all counters 0 (asserts on failure). */
+void canvas_init(canvas *c, int w, int h);
+void canvas_free(canvas *c);
+/* How many times pixel (x, y) (y up) was written. */
+uint32_t cov(const canvas *c, int x, int y);
+/* A white window-space vertex at (x, y), depth 1000, w = 1. */
+rast_window_vertex wv(double x, double y);
+
+#endif
