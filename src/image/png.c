@@ -13,7 +13,8 @@
  * beside the target ("DIR/.NAME.XXXXXX"), flushed, synced and closed with
  * every step checked, and only then renamed over the target. Any failure
  * removes the temporary file and leaves an existing target untouched. A new
- * file gets mode 0644; a replaced file keeps its mode.
+ * file gets mode 0644; a replaced file keeps its mode. A target that is not a
+ * regular file (/dev/null, a pipe) is written in place instead.
  */
 #include "rast/image.h"
 
@@ -22,6 +23,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -226,6 +228,43 @@ done_no_file:
     return st;
 }
 
+/* A target that exists but is not a regular file (/dev/null, a pipe) is
+ * written in place: renaming a temporary file over it would replace the
+ * device itself, and there is no earlier picture to protect. */
+static bool is_special_file(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode);
+}
+
+static rast_status write_in_place(const char *path, const png_source *src, rast_error *err)
+{
+    uint8_t *row = malloc(src->row_bytes);
+    if (row == NULL) {
+        return rast_error_set(err, RAST_ENOMEM, "%s: error: out of memory", path);
+    }
+    rast_status st = RAST_OK;
+    png_io io = {.fp = fopen(path, "wb"), .message = ""};
+    if (io.fp == NULL) {
+        st = rast_error_set(err, RAST_EIO, "%s: error: cannot open: %s", path, strerror(errno));
+    } else if (encode_png(&io, src, row) != 0) {
+        fclose(io.fp);
+        st = rast_error_set(err, RAST_EIO, "%s: error: writing the PNG failed: %s", path,
+                            io.message);
+    } else if (fclose(io.fp) != 0) {
+        st = rast_error_set(err, RAST_EIO, "%s: error: writing the PNG failed: %s", path,
+                            strerror(errno));
+    }
+    free(row);
+    return st;
+}
+
+static rast_status write_png(const char *path, const png_source *src, rast_error *err)
+{
+    return is_special_file(path) ? write_in_place(path, src, err)
+                                 : write_atomically(path, src, err);
+}
+
 static rast_status check_path(const char *path, rast_error *err)
 {
     if (path == NULL || path[0] == '\0') {
@@ -263,7 +302,7 @@ rast_status rast_png_write_rgba(const char *path, int width, int height, const u
         .rgba = rgba,
         .channels = channels,
     };
-    return write_atomically(path, &src, err);
+    return write_png(path, &src, err);
 }
 
 rast_status rast_png_write_image(const char *path, const rast_image *img, rast_png_format format,
@@ -303,7 +342,7 @@ rast_status rast_png_write_depth(const char *path, const rast_framebuffer *fb, d
         .fb = fb,
         .depth_scale = 65535.0 / zr,
     };
-    return write_atomically(path, &src, err);
+    return write_png(path, &src, err);
 }
 
 /* ---- reading ----------------------------------------------------------- */

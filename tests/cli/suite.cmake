@@ -47,3 +47,5 @@ rast_cli_test(render_stdin --code 0 --stdin ${S}/default.scene --exists ${W}/std
 rast_cli_test(render_bad_scene_stdin --code 1 --stdin ${CMAKE_CURRENT_LIST_DIR}/bad.scene
               --stderr "^<stdin>:[0-9]+:[0-9]+: error: " --untouched ${W}/keep.png
               -- ${RAST} render - -o ${W}/keep.png)
+add_test(NAME cli_render_to_fifo COMMAND ${CMAKE_CURRENT_LIST_DIR}/special_target.sh ${RAST} ${W})
+set_tests_properties(cli_render_to_fifo PROPERTIES LABELS cli TIMEOUT 30)
