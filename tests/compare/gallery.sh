@@ -1,0 +1,290 @@
+#!/usr/bin/env bash
+# gallery.sh - write the comparison gallery: one HTML page showing, for every
+# compared scene, rast's picture, OSMesa's and rast-diff's difference picture
+# side by side, with the counts per class, the metrics and the verdict.
+#
+#   gallery.sh --compare-dir DIR --out INDEX.html --policy TEXT --scenes LIST
+#
+# DIR holds one folder per scene as compare_scene.sh leaves it; LIST is a
+# file naming the scenes, one per line (the suite writes it at configure
+# time), so folders of scenes that no longer exist are left out. A scene
+# without a result.json is shown as not run; one whose run-id differs from
+# DIR/run-id as a result of an earlier run. The page links the images where
+# they are (../compare/NAME/...), so INDEX.html belongs in a sibling of DIR.
+#
+# Exit 0 when the page was written (whatever the verdicts: the compare tests
+# report those), 2 on a usage error or when the page cannot be written.
+set -u
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+# shellcheck source=report.sh
+. "$here/report.sh"
+
+dir="" out="" policy="" scenes=""
+usage() {
+    echo "usage: gallery.sh --compare-dir DIR --out INDEX.html --policy TEXT --scenes LIST" >&2
+    exit 2
+}
+while [ $# -gt 0 ]; do
+    case "$1" in
+    --compare-dir) dir=${2-}; shift 2 || usage ;;
+    --out) out=${2-}; shift 2 || usage ;;
+    --policy) policy=${2-}; shift 2 || usage ;;
+    --scenes) scenes=${2-}; shift 2 || usage ;;
+    *) usage ;;
+    esac
+done
+if [ -z "$dir" ] || [ -z "$out" ] || [ -z "$scenes" ]; then
+    usage
+fi
+[ -r "$scenes" ] || { echo "gallery.sh: cannot read $scenes" >&2; exit 2; }
+mkdir -p "$(dirname "$out")" || exit 2
+
+# html TEXT: REPLY = TEXT escaped for HTML (element content and quoted
+# attribute values).
+html() {
+    local s=$1
+    s=${s//&/&amp;}
+    s=${s//</&lt;}
+    s=${s//>/&gt;}
+    s=${s//\"/&quot;}
+    s=${s//\'/&#39;}
+    REPLY=$s
+}
+
+# h TEXT: print TEXT escaped for HTML (for the page's fixed parts).
+h() {
+    html "$1"
+    printf '%s' "$REPLY"
+}
+
+# url_segment TEXT: REPLY = TEXT as one path segment of a URL: every byte
+# but A-Z a-z 0-9 . _ ~ - as %XX. The result needs no HTML escaping.
+url_segment() {
+    local LC_ALL=C s=$1 i c x out=""
+    for ((i = 0; i < ${#s}; i++)); do
+        c=${s:i:1}
+        case "$c" in
+        [A-Za-z0-9._~-]) out+=$c ;;
+        *) printf -v x '%%%02X' "'$c"; out+=$x ;;
+        esac
+    done
+    REPLY=$out
+}
+
+# Width x height of a PNG from its header (IHDR), "?" if unreadable.
+png_size() {
+    local b
+    b=$(od -An -tu1 -j16 -N8 "$1" 2>/dev/null | tr -s ' \n' ' ') || b=""
+    # shellcheck disable=SC2086
+    set -- $b
+    if [ $# -eq 8 ]; then
+        echo "$(((($1 * 256 + $2) * 256 + $3) * 256 + $4))x$(((($5 * 256 + $6) * 256 + $7) * 256 + $8))"
+    else
+        echo "?"
+    fi
+}
+
+run_id=""
+[ -f "$dir/run-id" ] && run_id=$(<"$dir/run-id")
+
+n=0 passed=0 failed=0 errors=0 not_run=0 earlier=0
+failed_names=() body=""
+
+# row LABEL VALUE: append a table row to $rows.
+row() {
+    html "$2"
+    rows+="<tr><th>$1</th><td>$REPLY</td></tr>"
+}
+
+# metrics_of DIR: fills $rows, $details and $reasons from the loaded report.
+metrics_of() {
+    local d=$1 verdict=$2 line key stage
+    rows="" details="" reasons=""
+    report_reasons
+    reasons=$REPLY
+    if [ "$verdict" = ERROR ]; then
+        report_field failed_stage
+        stage=$REPLY
+        report_field exit_code
+        row "error" "$stage failed (exit $REPLY); its messages below"
+        if [ -f "$d/$stage.log" ]; then
+            html "$(head -c 4000 "$d/$stage.log")"
+            details="<pre>$REPLY</pre>"
+        fi
+        return 0
+    fi
+    report_field identical_files
+    if [ "$REPLY" = true ]; then
+        row size "$(png_size "$d/osmesa.png")"
+        row identical "every pixel (the two files hold the same bytes)"
+        row "max delta" 0
+        row MAE 0
+        row PSNR "inf dB"
+        row policy "none needed: identical files pass at once"
+        return 0
+    fi
+    report_line expected
+    line=$REPLY
+    line_field "$line" width
+    key=$REPLY
+    line_field "$line" height
+    row size "${key}x$REPLY"
+    report_line counts
+    line=$REPLY
+    if [[ -z $line || $line == *null* ]]; then
+        report_line actual
+        line=$REPLY
+        line_field "$line" width
+        key=$REPLY
+        line_field "$line" height
+        row counts "none: the sizes differ (rast's picture is ${key}x$REPLY)"
+    else
+        for key in identical within_tolerance shift_accepted failing masked; do
+            line_field "$line" "$key"
+            row "$key" "$REPLY"
+        done
+        report_field max_delta
+        row "max delta" "$REPLY"
+        report_field mae
+        row MAE "$REPLY"
+        report_field psnr_db
+        [ "$REPLY" = null ] && REPLY=inf
+        row PSNR "$REPLY dB"
+        report_field total
+        row "failing clusters" "$REPLY"
+        report_field worst_window_shift_accepted
+        row "worst window" "$REPLY shift-accepted"
+    fi
+    report_policy
+    row policy "$REPLY"
+    if [ "$verdict" != PASS ]; then
+        report_details
+        html "$REPLY"
+        details="<pre>$REPLY</pre>"
+    fi
+}
+
+# scene_section NAME: append the scene's section to $body, count its verdict.
+scene_section() {
+    local name=$1 d="$dir/$1" seg id verdict cls note="" rows details reasons
+    local f label imgs="" ename
+    url_segment "$name"
+    seg=$REPLY
+    html "$name"
+    ename=$REPLY
+    id="scene-$seg"
+    n=$((n + 1))
+    rows="" details="" reasons=""
+    if ! report_load "$d/result.json"; then
+        verdict="NOT RUN"
+        not_run=$((not_run + 1))
+    else
+        report_field verdict
+        verdict=${REPLY:-FAIL}
+        if [ -z "$run_id" ] || [ ! -f "$d/run-id" ] || [ "$(<"$d/run-id")" != "$run_id" ]; then
+            note=" <span class=\"earlier\">(from an earlier run)</span>"
+            earlier=$((earlier + 1))
+        fi
+        case "$verdict" in
+        PASS) passed=$((passed + 1)) ;;
+        ERROR) errors=$((errors + 1)); failed_names+=("$name") ;;
+        *) failed=$((failed + 1)); failed_names+=("$name") ;;
+        esac
+        metrics_of "$d" "$verdict"
+    fi
+    case "$verdict" in PASS) cls=pass ;; "NOT RUN") cls=notrun ;; *) cls=fail ;; esac
+
+    for f in rast osmesa diff; do
+        case "$f" in
+        rast) label="rast" ;;
+        osmesa) label="OSMesa (the reference)" ;;
+        diff) label="rast-diff: OSMesa | differences | rast" ;;
+        esac
+        if [ -f "$d/$f.png" ]; then
+            imgs+="<figure class=\"$f\"><a href=\"../compare/$seg/$f.png\"><img src=\"../compare/$seg/$f.png\" alt=\"$ename: $f\"></a><figcaption>$label</figcaption></figure>"
+        else
+            imgs+="<figure class=\"$f missing\"><div>no $f.png</div><figcaption>$label</figcaption></figure>"
+        fi
+    done
+    [ -n "$reasons" ] && { html "$reasons"; reasons=" <span class=\"reasons\">$REPLY</span>"; }
+    [ -n "$rows" ] && rows="<table class=\"m\">$rows</table>"
+
+    body+="<section id=\"$id\" class=\"$cls\">
+<h2><a href=\"#$id\">$ename</a> <span class=\"verdict $cls\">$verdict</span>$reasons$note</h2>
+<div class=\"row\">$imgs</div>
+$rows
+$details
+<p class=\"files\">files: <a href=\"../compare/$seg/\">compare/$ename/</a></p>
+</section>
+"
+}
+
+while IFS= read -r name || [ -n "$name" ]; do
+    [ -n "$name" ] && scene_section "$name"
+done <"$scenes"
+
+summary="$n scenes: $passed passed, $((failed + errors)) failed"
+[ "$errors" -gt 0 ] && summary+=" ($errors with a renderer error)"
+[ "$not_run" -gt 0 ] && summary+=", $not_run not run"
+[ "$earlier" -gt 0 ] && summary+="; $earlier shown from an earlier run"
+
+failed_list=""
+if [ ${#failed_names[@]} -gt 0 ]; then
+    failed_list="<p>failed:"
+    for name in "${failed_names[@]}"; do
+        url_segment "$name"
+        failed_list+=" <a href=\"#scene-$REPLY\">$(h "$name")</a>"
+    done
+    failed_list+="</p>"
+fi
+
+tmp="$out.tmp.$$"
+cat >"$tmp" <<EOF || { rm -f "$tmp"; exit 2; }
+<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<title>rast vs OSMesa: $(h "$summary")</title>
+<style>
+body { font-family: sans-serif; margin: 1em 2em; background: #fafafa; color: #222; }
+h1 { font-size: 1.4em; }
+h2 { font-size: 1.1em; margin-bottom: 0.3em; }
+h2 a { color: inherit; text-decoration: none; }
+section { border-top: 1px solid #ccc; padding: 0.5em 0 1em; }
+.summary { font-size: 1.2em; font-weight: bold; }
+.verdict { padding: 0.1em 0.5em; border-radius: 0.3em; color: #fff; }
+.verdict.pass { background: #2a7d2a; }
+.verdict.fail { background: #c0392b; }
+.verdict.notrun { background: #888; }
+.reasons { color: #c0392b; font-weight: normal; }
+.earlier { color: #888; font-weight: normal; font-size: 0.9em; }
+.row { display: flex; flex-wrap: wrap; gap: 1em; align-items: flex-start; }
+figure { margin: 0; }
+figure img { display: block; max-width: 30vw; border: 1px solid #999; image-rendering: pixelated; }
+figure.diff img { max-width: 90vw; }
+figure.missing div { width: 12em; height: 6em; border: 1px dashed #999; color: #888;
+  display: flex; align-items: center; justify-content: center; }
+figcaption { font-size: 0.85em; color: #555; }
+table.m { border-collapse: collapse; margin-top: 0.5em; font-size: 0.9em; }
+table.m th { text-align: left; font-weight: normal; color: #555; padding-right: 1em; }
+table.m td { font-family: monospace; }
+pre { background: #fff; border: 1px solid #ddd; padding: 0.5em; overflow-x: auto; font-size: 0.85em; }
+.files { font-size: 0.85em; }
+</style>
+</head>
+<body>
+<h1>rast against OSMesa (llvmpipe)</h1>
+<p class="summary">$(h "$summary")</p>
+$failed_list
+<p>Project policy: <code>$(h "$policy")</code> (docs/validation.md).
+Each scene is drawn by <code>rast render</code> and by <code>rast-osmesa</code>
+and judged by <code>rast-diff osmesa.png rast.png</code>. In the difference
+picture red is failing, yellow shift-accepted, faint blue within tolerance;
+coordinates in the reports count from the top-left pixel.</p>
+$body
+</body>
+</html>
+EOF
+mv -f "$tmp" "$out" || { rm -f "$tmp"; exit 2; }
+echo "gallery: $summary"
+echo "gallery: $out"

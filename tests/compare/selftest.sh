@@ -1,0 +1,126 @@
+#!/usr/bin/env bash
+# selftest.sh - tests of the comparison machinery itself: compare_scene.sh's
+# pass, fail and error paths, and gallery.sh's page (summary, verdicts,
+# escaping of odd scene names, scenes not run, results of an earlier run).
+#
+#   selftest.sh RAST RAST_OSMESA RAST_DIFF WORK_DIR
+#
+# Uses tests/compare/data/selftest.scene (both renderers draw it alike) and
+# selftest-moved.scene (the same triangle 2 pixels higher). Exit 0 when every
+# check holds; otherwise it names each failed check and exits 1.
+set -u
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+[ $# -eq 4 ] || { echo "usage: selftest.sh RAST RAST_OSMESA RAST_DIFF WORK_DIR" >&2; exit 2; }
+rast=$1 osmesa=$2 diff=$3 work=$4
+data="$here/data"
+policy=(--tolerance 1 --radius 1 --shift-budget 0 --shift-window-max 0)
+
+rm -rf "$work"
+mkdir -p "$work/compare" || exit 2
+failures=0
+check() { # description, then a command that must succeed
+    local what=$1
+    shift
+    if "$@"; then
+        echo "ok: $what"
+    else
+        echo "FAILED: $what"
+        failures=$((failures + 1))
+    fi
+}
+has() { grep -q -F -- "$2" "$1"; }
+lacks() { ! grep -q -F -- "$2" "$1"; }
+
+compare() { # name, then compare_scene.sh's arguments; output in $work/NAME.out
+    local name=$1
+    shift
+    bash "$here/compare_scene.sh" --out "$work/compare/$name" "$@" >"$work/$name.out" 2>&1
+    echo $? >"$work/$name.code"
+}
+code_is() { [ "$(cat "$work/$1.code")" = "$2" ]; }
+files_of() { # name: the four result files exist and are not empty
+    local f
+    for f in rast.png osmesa.png diff.png result.json; do
+        [ -s "$work/compare/$1/$f" ] || return 1
+    done
+}
+
+# A run id, as compare_prepare leaves it.
+echo "selftest-run" >"$work/compare/run-id"
+
+# 1. Both renderers agree: exit 0, the four files, verdict PASS.
+compare same --rast "$rast" --osmesa "$osmesa" --diff "$diff" "$data/selftest.scene" -- "${policy[@]}"
+check "a matching pair passes" code_is same 0
+check "a matching pair leaves its four files" files_of same
+check "a matching pair's result says PASS" has "$work/compare/same/result.json" '"verdict": "PASS"'
+check "the result carries the run id" has "$work/compare/same/run-id" selftest-run
+
+# 2. The reference differs: exit 1, the files kept, and the log says where.
+cat >"$work/moved-osmesa.sh" <<EOF
+#!/usr/bin/env bash
+shift
+exec "$osmesa" "$data/selftest-moved.scene" "\$@"
+EOF
+chmod +x "$work/moved-osmesa.sh"
+compare moved --rast "$rast" --osmesa "$work/moved-osmesa.sh" --diff "$diff" \
+    "$data/selftest.scene" -- "${policy[@]}"
+check "a differing pair fails" code_is moved 1
+check "a differing pair leaves its four files" files_of moved
+check "a differing pair's result says FAIL" has "$work/compare/moved/result.json" '"verdict": "FAIL"'
+check "the log gives the verdict and reasons" has "$work/moved.out" "FAIL (failing_pixels"
+check "the log lists the failing clusters" has "$work/moved.out" '"failing_clusters"'
+check "the log says where the diff picture is" has "$work/moved.out" "$work/compare/moved/diff.png"
+check "the log says where the report is" has "$work/moved.out" "$work/compare/moved/result.json"
+
+# 3. A renderer fails: exit 1, an ERROR report naming it, its message kept.
+cat >"$work/broken-rast.sh" <<'EOF'
+#!/usr/bin/env bash
+echo "broken-rast: error: nothing drawn" >&2
+exit 1
+EOF
+chmod +x "$work/broken-rast.sh"
+compare broken --rast "$work/broken-rast.sh" --osmesa "$osmesa" --diff "$diff" \
+    "$data/selftest.scene" -- "${policy[@]}"
+check "a failing renderer fails the test" code_is broken 1
+check "its report says ERROR" has "$work/compare/broken/result.json" '"verdict": "ERROR"'
+check "its report names the stage" has "$work/compare/broken/result.json" '"failed_stage": "rast"'
+check "the log shows the renderer's message" has "$work/broken.out" "broken-rast: error: nothing drawn"
+check "no stale picture is left behind" test ! -e "$work/compare/broken/rast.png"
+
+# 4. The gallery. An odd name (HTML and URL specials) gets a copy of a
+# result; one scene has no result; one holds a result of an earlier run.
+odd="we<i>rd & 'odd' \"name\" #1"
+cp -r "$work/compare/same" "$work/compare/$odd"
+cp -r "$work/compare/same" "$work/compare/earlier"
+echo "an-older-run" >"$work/compare/earlier/run-id"
+printf '%s\n' same moved broken "$odd" never-run earlier >"$work/scenes.list"
+page="$work/gallery/index.html"
+bash "$here/gallery.sh" --compare-dir "$work/compare" --out "$page" \
+    --policy "--tolerance 1 <&>" --scenes "$work/scenes.list" >"$work/gallery.out" 2>&1
+echo $? >"$work/gallery.code"
+check "the gallery is written" code_is gallery 0
+check "the gallery's summary counts every verdict" \
+    has "$page" "6 scenes: 3 passed, 2 failed (1 with a renderer error), 1 not run; 1 shown from an earlier run"
+check "the summary is printed too" has "$work/gallery.out" "gallery: 6 scenes: 3 passed"
+check "the failed scenes are listed at the top" has "$page" '<a href="#scene-moved">moved</a> <a href="#scene-broken">broken</a>'
+check "a failure shows its reasons" has "$page" '<span class="reasons">failing_pixels, shift_budget, shift_window</span>'
+check "a failure shows its clusters" has "$page" '&quot;failing_clusters&quot;'
+check "a failure shows the three pictures" has "$page" '<img src="../compare/moved/diff.png"'
+check "a renderer error shows its message" has "$page" "broken-rast: error: nothing drawn"
+check "a missing picture is said missing" has "$page" "no rast.png"
+check "a scene without a result is not run" has "$page" '<span class="verdict notrun">NOT RUN</span>'
+check "an older result is marked" has "$page" "(from an earlier run)"
+check "an odd name is escaped in the text" \
+    has "$page" "we&lt;i&gt;rd &amp; &#39;odd&#39; &quot;name&quot; #1"
+check "an odd name is percent-encoded in links" \
+    has "$page" 'src="../compare/we%3Ci%3Erd%20%26%20%27odd%27%20%22name%22%20%231/rast.png"'
+check "no odd name is left raw" lacks "$page" "$odd"
+check "the policy text is escaped" has "$page" "--tolerance 1 &lt;&amp;&gt;"
+check "metrics of a comparison are shown" has "$page" "<th>failing</th><td>43</td>"
+check "identical files are shown as such" has "$page" "the two files hold the same bytes"
+
+if [ "$failures" -gt 0 ]; then
+    echo "selftest: $failures check(s) failed; outputs in $work"
+    exit 1
+fi
+echo "selftest: all checks passed"

@@ -1,0 +1,94 @@
+# The comparison tests (docs/validation.md): every scene of scenes/ drawn by
+# rast and by rast-osmesa (OpenGL through OSMesa's llvmpipe), the two
+# pictures judged by rast-diff under the project's policy below.
+#
+#   compare_prepare   starts a run: a new run id in compare/run-id (fixture setup)
+#   compare_<name>    scenes/<name>.scene: writes compare/<name>/rast.png,
+#                     osmesa.png, diff.png and result.json
+#   compare_gallery   gallery/index.html from every compare/<name>/ (fixture
+#                     cleanup: it runs after all compare tests, passed or failed)
+#   compare_selftest  the driver's and the gallery's own tests (selftest.sh)
+#
+# All are labelled `compare`: ctest -L compare. Running a single
+# compare_<name> (ctest -R) brings the other two in with it.
+if(NOT TARGET rast-osmesa OR NOT TARGET rast-diff)
+  return()
+endif()
+
+# The policy, strictest the corpus allows; each number's reason is in
+# docs/validation.md ("The policy"). Never loosen one without writing there why.
+set(RAST_COMPARE_POLICY
+  --tolerance 1
+  --radius 1
+  --edge-threshold 1
+  --shift-budget 0
+  --shift-window 8
+  --shift-window-max 0)
+
+# Per-scene exceptions: rast_compare_override(NAME REASON "why" OPTIONS ...)
+# appends OPTIONS (the later value of an option wins) for compare_NAME, and
+# prints REASON in its log. There are none; a scene that fails is fixed (the
+# renderer or the scene), not excused. Any override must also be listed in
+# docs/validation.md.
+function(rast_compare_override name)
+  cmake_parse_arguments(O "" "REASON" "OPTIONS" ${ARGN})
+  if(NOT O_REASON OR NOT O_OPTIONS)
+    message(FATAL_ERROR "rast_compare_override(${name}): needs REASON and OPTIONS")
+  endif()
+  set(RAST_COMPARE_OVERRIDE_${name} ${O_OPTIONS} PARENT_SCOPE)
+  set(RAST_COMPARE_OVERRIDE_REASON_${name} "${O_REASON}" PARENT_SCOPE)
+endfunction()
+
+set(CMP_DIR ${CMAKE_CURRENT_LIST_DIR})
+set(CMP_OUT ${CMAKE_BINARY_DIR}/compare)
+set(CMP_GALLERY ${CMAKE_BINARY_DIR}/gallery/index.html)
+file(MAKE_DIRECTORY ${CMP_OUT})
+
+# rast-osmesa keeps some of Mesa's and LLVM's memory until exit: the same
+# LeakSanitizer suppressions as tests/osmesa (Mesa's libraries only).
+set(CMP_ENV "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/osmesa/lsan.supp:print_suppressions=0")
+
+# The scenes: scenes/*.scene only. scenes/parts/ holds include fragments
+# (objects without an image or camera, read through `include`), scenes/bench/
+# the benchmark's scenes; neither is a picture to compare. The glob is redone
+# whenever the build runs, so a new scene gets its test on the next build.
+file(GLOB CMP_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.scene)
+list(SORT CMP_SCENES)
+
+add_test(NAME compare_prepare
+  COMMAND bash -c "mkdir -p \"$1\" && date +%Y-%m-%dT%H:%M:%S.%N >\"$1/run-id\"" prepare ${CMP_OUT})
+set_tests_properties(compare_prepare PROPERTIES LABELS compare FIXTURES_SETUP compare_run)
+
+set(CMP_NAMES "")
+foreach(scene IN LISTS CMP_SCENES)
+  get_filename_component(name ${scene} NAME_WLE)
+  string(APPEND CMP_NAMES "${name}\n")
+  set(policy ${RAST_COMPARE_POLICY})
+  set(note "")
+  if(DEFINED RAST_COMPARE_OVERRIDE_${name})
+    list(APPEND policy ${RAST_COMPARE_OVERRIDE_${name}})
+    set(note --note "${RAST_COMPARE_OVERRIDE_REASON_${name}}")
+  endif()
+  add_test(NAME compare_${name}
+    COMMAND bash ${CMP_DIR}/compare_scene.sh
+      --rast $<TARGET_FILE:rast_cli> --osmesa $<TARGET_FILE:rast-osmesa>
+      --diff $<TARGET_FILE:rast-diff> --out ${CMP_OUT}/${name} ${note}
+      ${scene} -- ${policy})
+  set_tests_properties(compare_${name} PROPERTIES LABELS compare
+    ENVIRONMENT "${CMP_ENV}" FIXTURES_REQUIRED compare_run TIMEOUT 300)
+endforeach()
+
+# The gallery reads the scene list written here, so the folders of scenes
+# that were removed since are left out.
+file(WRITE ${CMP_OUT}/scenes.list "${CMP_NAMES}")
+string(REPLACE ";" " " CMP_POLICY_TEXT "${RAST_COMPARE_POLICY}")
+add_test(NAME compare_gallery
+  COMMAND bash ${CMP_DIR}/gallery.sh --compare-dir ${CMP_OUT} --out ${CMP_GALLERY}
+    --policy "${CMP_POLICY_TEXT}" --scenes ${CMP_OUT}/scenes.list)
+set_tests_properties(compare_gallery PROPERTIES LABELS compare FIXTURES_CLEANUP compare_run)
+
+# The machinery's own tests: pass, fail and error paths, the gallery's page.
+add_test(NAME compare_selftest
+  COMMAND bash ${CMP_DIR}/selftest.sh $<TARGET_FILE:rast_cli> $<TARGET_FILE:rast-osmesa>
+    $<TARGET_FILE:rast-diff> ${CMAKE_BINARY_DIR}/tests/compare-selftest)
+set_tests_properties(compare_selftest PROPERTIES LABELS compare ENVIRONMENT "${CMP_ENV}")
