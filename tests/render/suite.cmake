@@ -1,0 +1,255 @@
+# End-to-end tests of `rast render` on the scene corpus (docs/scenes.md),
+# label `render` (`ctest -L render`):
+#
+#   render_<scene>        for every scenes/*.scene (globbed when CMake runs):
+#                         rast render exits 0 and writes a PNG of the
+#                         scene's size, to tests/render-out/<scene>.png
+#   pixel_<scene>_<what>  known pixels of those pictures, each derived from
+#                         the scene by hand (the comment says how), checked
+#                         with pixel_check; each requires its scene's render
+#                         (fixture render_<scene>), so `ctest -j` is safe
+#   trace_*               `rast render --trace` prints the notes' numbers
+#   bench_parse_<scene>   every scenes/bench/*.scene loads (not rendered:
+#                         the benchmarks are far too slow for the sanitizers)
+#
+# pixel_check takes PNG coordinates: (0, 0) is the TOP-left pixel, y down. A
+# scene's window coordinates have y up from the bottom row, so window pixel
+# (x, y) of an H-high image is PNG pixel (x, H - 1 - y). Colours are bytes:
+# a component c becomes round(255 c). Objects of one colour give it in hex
+# (#4d = 77), exact bytes; a value that lands on .5 (a background of 0.1
+# is 25.5) may go either way and is checked with --tol 1, as are
+# interpolated colours.
+set(RENDER_DIR ${CMAKE_CURRENT_LIST_DIR})
+set(RENDER_OUT ${CMAKE_BINARY_DIR}/tests/render-out)
+file(MAKE_DIRECTORY ${RENDER_OUT})
+
+add_executable(pixel_check ${RENDER_DIR}/pixel_check.c)
+target_link_libraries(pixel_check PRIVATE rast::rast)
+rast_set_test_warnings(pixel_check)
+
+add_executable(scene_parse_check ${RENDER_DIR}/scene_parse_check.c)
+target_link_libraries(scene_parse_check PRIVATE rast::rast)
+rast_set_test_warnings(scene_parse_check)
+
+set(RAST_RENDER $<TARGET_FILE:rast_cli>)
+set(RENDER_SCENES ${PROJECT_SOURCE_DIR}/scenes)
+
+# ---- every scene of the corpus renders, at its size ----
+file(GLOB RAST_CORPUS CONFIGURE_DEPENDS ${RENDER_SCENES}/*.scene)
+foreach(scene IN LISTS RAST_CORPUS)
+  get_filename_component(name ${scene} NAME_WE)
+  # The image size: the scene's `size W H` (a grid's `size S` has one
+  # number), else the default 512 x 512.
+  set(width 512)
+  set(height 512)
+  file(STRINGS ${scene} size_lines REGEX "^[ \t]*size[ \t]+[0-9]+[ \t]+[0-9]+[ \t\r]*(#.*)?$")
+  if(size_lines)
+    list(GET size_lines 0 size_line)
+    string(REGEX MATCH "size[ \t]+([0-9]+)[ \t]+([0-9]+)" _ "${size_line}")
+    set(width ${CMAKE_MATCH_1})
+    set(height ${CMAKE_MATCH_2})
+  endif()
+  add_test(NAME render_${name}
+    COMMAND ${CMAKE_COMMAND} -DRAST=${RAST_RENDER} -DPIXEL=$<TARGET_FILE:pixel_check>
+            -DSCENE=${scene} -DOUT=${RENDER_OUT}/${name}.png -DWIDTH=${width} -DHEIGHT=${height}
+            -P ${RENDER_DIR}/render_scene.cmake)
+  set_tests_properties(render_${name} PROPERTIES LABELS render FIXTURES_SETUP render_${name})
+endforeach()
+
+# rast_pixel_test(SCENE WHAT X Y R G B [A] [--tol N]): pixel_<SCENE>_<WHAT>.
+function(rast_pixel_test scene what)
+  set(test pixel_${scene}_${what})
+  add_test(NAME ${test} COMMAND pixel_check ${RENDER_OUT}/${scene}.png ${ARGN})
+  set_tests_properties(${test} PROPERTIES LABELS render FIXTURES_REQUIRED render_${scene})
+endfunction()
+
+# ---- known pixels ----
+# default: the background, 0.08 0.08 0.1, opaque, in the corner.
+rast_pixel_test(default background 0 0 20 20 26 255 --tol 1)
+
+# clip-volume-3-2-4 (notes §3.2.4): viewport centre (256, 256), 448 wide.
+# (3, -2, -3) -> cube (1, -2/3): window (256 + 224, 256 - 224 * 2/3) =
+# (480, 106.67), pixel (480, 106), PNG (480, 405), colour #ff4d4d; one
+# pixel only. (-2.4, 0.5, -2.6) -> (-12/13, 5/26): window (49.23, 299.08),
+# PNG (49, 212), #4dff4d. The background is opaque black.
+rast_pixel_test(clip-volume-3-2-4 edge_point 480 405 255 77 77)
+rast_pixel_test(clip-volume-3-2-4 edge_point_alone 481 405 0 0 0)
+rast_pixel_test(clip-volume-3-2-4 inside_point 49 212 77 255 77)
+rast_pixel_test(clip-volume-3-2-4 background 0 0 0 0 0 255)
+
+# lines-points: at z = -1, w = 1 and window x = 128 + 128 x, so every point
+# written at a pixel centre lights that pixel.
+rast_pixel_test(lines-points corner_white 0 255 255 255 255)
+rast_pixel_test(lines-points corner_red 255 255 255 0 0)
+rast_pixel_test(lines-points corner_green 0 0 0 255 0)
+rast_pixel_test(lines-points corner_blue 255 0 0 0 255)
+# The rainbow row at window y = 24 (PNG 231): k = 0 red at x 16, k = 5
+# green at x 56, k = 10 blue at x 96; its neighbours stay black.
+rast_pixel_test(lines-points point_red 16 231 255 0 0)
+rast_pixel_test(lines-points point_green 56 231 0 255 0)
+rast_pixel_test(lines-points point_blue 96 231 0 0 255)
+rast_pixel_test(lines-points point_right_of 17 231 0 0 0)
+rast_pixel_test(lines-points point_above 16 230 0 0 0)
+# A quarter pixel off centre, (16.25, 12.75): still pixel (16, 12), PNG
+# (16, 243); colour #ff8080.
+rast_pixel_test(lines-points point_off_centre 16 243 255 128 128)
+rast_pixel_test(lines-points point_off_centre_alone 17 243 0 0 0)
+# The yellow square from centre (140.5, 140.5) to (240.5, 240.5): its bottom
+# side lights window row 140 (PNG 115), its right side column 240; inside
+# and just outside it stay black.
+rast_pixel_test(lines-points square_bottom 190 115 255 255 0)
+rast_pixel_test(lines-points square_right 240 65 255 255 0)
+rast_pixel_test(lines-points square_inside 190 65 0 0 0)
+rast_pixel_test(lines-points square_outside 241 65 0 0 0)
+# The fan's hub, the centre of pixel (72, 120): every line starts there in
+# white.
+rast_pixel_test(lines-points fan_hub 72 135 255 255 255 --tol 1)
+# The clipped red line, window (-64, 102.4) to (140.8, 320): at the centre
+# of row 200 it is at x = -64 + 98.1 * 204.8 / 217.6 = 28.33, inside pixel
+# 28's diamond: PNG (28, 55), colour 1 0.2 0.2.
+rast_pixel_test(lines-points clipped_line 28 55 255 51 51 --tol 1)
+
+# viewport-window (ch.1 example 1(b)): the viewport is window x 128..320,
+# y 192..432 (y up), 96 pixels per unit across and 60 up, centre (224, 312)
+# = the world point (2, 3). Background 0.08 0.08 0.1; sky 0.45 0.65 0.95.
+rast_pixel_test(viewport-window left_of_viewport 127 179 20 20 26 --tol 1)
+# window (128, 300): world (1.005, 2.81), sky (the walls start at x = 1.2).
+rast_pixel_test(viewport-window left_edge_inside 128 179 115 166 242 --tol 1)
+# window (224, 312): the dark marker (#1a1a1a) round P = (2, 3).
+rast_pixel_test(viewport-window centre_marker 224 167 26 26 26)
+# window (200, 431): world (1.755, 4.99), left of the roof: sky.
+rast_pixel_test(viewport-window top_edge_inside 200 48 115 166 242 --tol 1)
+rast_pixel_test(viewport-window above_viewport 200 47 20 20 26 --tol 1)
+# window (319, 300): world (2.995, 2.808), on the wall, whose corner
+# colours are affine in (u, v) = (0.816, 0.920): 0.85 - 0.05u + 0.15v, ...
+# = 0.9472 0.8972 0.7972.
+rast_pixel_test(viewport-window right_edge_inside 319 179 242 229 203 --tol 1)
+rast_pixel_test(viewport-window right_of_viewport 320 179 20 20 26 --tol 1)
+
+# cube-perspective-solid (notes §3.2.1 example 1(a)): x' = x / (z + 1),
+# window x = 32 + 448 x'. 'color position' is linear in the point and the
+# interpolation is perspective-correct, so a pixel shows the position of the
+# point it sees. Window (144, 144), x' = y' = 0.2511: the far face z = 1 at
+# x = y = 0.5022: 0.502 0.502 1. Window (400, 200), x' = 0.8225,
+# y' = 0.3761: the face x = 1 at z = 1/x' - 1 = 0.2157, y = 0.4573.
+rast_pixel_test(cube-perspective-solid far_face 144 367 128 128 255 --tol 1)
+rast_pixel_test(cube-perspective-solid side_face 400 311 255 117 55 --tol 1)
+rast_pixel_test(cube-perspective-solid background 10 10 26 26 31 255 --tol 1)
+
+# clip-all-six: the plane of A, B, C, cut by the near plane in the upper
+# right corner (PNG (511, 0) sees it at z = -0.92) and by the far plane in
+# the lower left (z = -31 at PNG (0, 511)): background there. Elsewhere the
+# colour is the 3D barycentric blend of red, green, blue at the point seen
+# (perspective-correct): PNG (0, 0) at z = -1.79: 2.1 1.0 251.9; the centre
+# at z = -1.79: 1.6 1.6 251.9; PNG (40, 470) at z = -8.65: 9.7 9.7 235.6.
+rast_pixel_test(clip-all-six near_cut 511 0 26 26 31 --tol 1)
+rast_pixel_test(clip-all-six far_cut 0 511 26 26 31 --tol 1)
+rast_pixel_test(clip-all-six top_left 0 0 2 1 252 --tol 1)
+rast_pixel_test(clip-all-six centre 256 256 2 2 252 --tol 1)
+rast_pixel_test(clip-all-six near_far_corner 40 470 10 10 236 --tol 1)
+
+# zbuffer-intersect: the ray through each pixel centre meets two triangles
+# well apart in depth; the nearer one's interpolated colour must show.
+#   (312, 208): red, green 1.30 further along the ray: 190.7 55.8 37.3
+#   (200, 288): green, red 1.28 behind: 50.9 181.2 50.9
+#   (256, 200): blue, red 0.29 behind: 102.2 153.0 254.8
+#   (352, 272): red, blue 1.40 behind: 211.8 87.5 58.5
+rast_pixel_test(zbuffer-intersect red_over_green 312 208 191 56 37 --tol 1)
+rast_pixel_test(zbuffer-intersect green_over_red 200 288 51 181 51 --tol 1)
+rast_pixel_test(zbuffer-intersect blue_over_red 256 200 102 153 255 --tol 1)
+rast_pixel_test(zbuffer-intersect red_over_blue 352 272 212 87 58 --tol 1)
+
+# culling: the squares' centres, (gx -+ 0.6, -1.2, 0) for the columns
+# gx = -2.4, 0, 2.4, project to PNG x 125/190, 255/320, 385/450, y 219.
+# Orange #ff8c26 faces the camera, teal #26bfbf faces away (hex colours,
+# so exact bytes); background 0.1 0.1 0.12.
+rast_pixel_test(culling back_keeps_front 125 219 255 140 38)
+rast_pixel_test(culling back_drops_back 190 219 26 26 31 --tol 1)
+rast_pixel_test(culling front_drops_front 255 219 26 26 31 --tol 1)
+rast_pixel_test(culling front_keeps_back 320 219 38 191 191)
+rast_pixel_test(culling none_keeps_front 385 219 255 140 38)
+rast_pixel_test(culling none_keeps_back 450 219 38 191 191)
+
+# quaternion-x-axis (ch.6 examples 1 and 3): the camera at (20, 1, 1.5)
+# looking down -x, fov 20, 384 x 384. The markers' centres: (2, 3, 1) white
+# at PNG (222, 71); example 1's image (2, -1, 3) red at (101, 312); example
+# 3's image (2, 2, 2) blue (0.35 0.55 1) at (161, 131). Each is a cube of
+# one colour about 16 pixels across.
+rast_pixel_test(quaternion-x-axis start 222 71 230 230 230)
+rast_pixel_test(quaternion-x-axis example1 101 312 255 77 77)
+rast_pixel_test(quaternion-x-axis example3 161 131 89 140 255 --tol 1)
+
+# quaternion-tilted-axis (ch.6 examples 2 and 4): looking back along
+# (1, 2, -1). (1, 0, -2) white at PNG (250, 309); example 2's image
+# (-0.664, 0.854, -1.957) green at (299, 245); example 4's image
+# (-2.222, 2.955, 0.687) yellow at (266, 87).
+rast_pixel_test(quaternion-tilted-axis start 250 309 230 230 230)
+rast_pixel_test(quaternion-tilted-axis example2 299 245 77 255 77)
+rast_pixel_test(quaternion-tilted-axis example4 266 87 255 230 51)
+
+# reflect-plane-y-2z (ch.2 tutorial 6): (6, 2, 5) orange (1 0.6 0.2)
+# projects to window x = 256.0 exactly, PNG y 414, and its image
+# (6, 5.2, -1.4) blue (#4d99ff) to PNG y 89; x 254 keeps off the white
+# segment on the column x = 256.
+rast_pixel_test(reflect-plane-y-2z point 254 414 255 153 51 --tol 1)
+rast_pixel_test(reflect-plane-y-2z image 254 89 77 153 255)
+
+# reflect-plane-2x-y-3z (§2.7 example 2): the image of (-1, 0, 1) by the
+# notes' matrix, (1.571, 1.286, -2.857), green at PNG (228, 99); the image
+# of (3, 2, 1) by 'reflect', (2.714, 1.857, 1.429), red at (295, 305).
+rast_pixel_test(reflect-plane-2x-y-3z matrix_image 228 99 77 255 77)
+rast_pixel_test(reflect-plane-2x-y-3z reflect_image 295 305 255 77 77)
+
+# ---- the teaching trace ----
+# rast_trace_test(NAME ARGS... LINES regex...): `rast ARGS` must exit 0 and
+# print lines matching the regexes, in order.
+function(rast_trace_test name)
+  cmake_parse_arguments(T "" "" "ARGS;LINES" ${ARGN})
+  string(REPLACE ";" "@@" cmd "${RAST_RENDER};${T_ARGS}")
+  string(REPLACE ";" "@@" lines "${T_LINES}")
+  add_test(NAME trace_${name}
+    COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" "-DLINES=${lines}"
+            -P ${RENDER_DIR}/expect_lines.cmake)
+  set_tests_properties(trace_${name} PROPERTIES LABELS render)
+endfunction()
+
+# Notes §3.2.4: N(2, 4) = (1 0 0 0; 0 1 0 0; 0 0 3 -1; 0 0 8 0), then
+# (3, -2, -3) -> (1, -0.6667, -0.3333), (-2.4, 0.5, -2.6) ->
+# (-0.9231, 0.1923, 0.0769), and (1, 3.5, 0.5) outside (w = -0.5).
+set(ROW "\\( *")
+set(END " *\\)")
+rast_trace_test(clip_volume_3_2_4
+  ARGS render --trace ${RENDER_SCENES}/clip-volume-3-2-4.scene -o ${RENDER_OUT}/trace-clip.png
+  LINES "^N ="
+        "${ROW}1 +0 +0 +0${END}" "${ROW}0 +1 +0 +0${END}"
+        "${ROW}0 +0 +3 +-1${END}" "${ROW}0 +0 +8 +0${END}"
+        "^vertex 0"
+        "\\(1(\\.0*)?, -0\\.666[67][0-9]*, -0\\.333[0-9]*\\)"
+        "^vertex 1"
+        "\\(-0\\.923[0-9]*, 0\\.192[0-9]*, 0\\.0769[0-9]*\\)"
+        "^vertex 2"
+        "outside")
+# The default scene (near 1, far 10, 512 x 512): N(1, 10) has
+# (f + n)/(f - n) = 11/9 and 2fn/(f - n) = 20/9; T (§3.2.4) scales by
+# (256, 256, ZR/2) and moves by (256, 256, ZR/2), ZR = 2^24 - 1.
+set(DEFAULT_MATRICES
+  "^N ="
+  "${ROW}1 +0 +0 +0${END}" "${ROW}0 +1 +0 +0${END}"
+  "${ROW}0 +0 +1\\.222[0-9]* +-1${END}" "${ROW}0 +0 +2\\.222[0-9]* +0${END}"
+  "^T ="
+  "${ROW}256 +0 +0 +0${END}" "${ROW}0 +256 +0 +0${END}"
+  "${ROW}0 +0 +8388607\\.5 +0${END}" "${ROW}256 +256 +8388607\\.5 +1${END}")
+rast_trace_test(default_scene
+  ARGS render --trace ${RENDER_SCENES}/default.scene -o ${RENDER_OUT}/trace-default.png
+  LINES ${DEFAULT_MATRICES})
+rast_trace_test(default_embedded
+  ARGS render --trace -o ${RENDER_OUT}/trace-embedded.png
+  LINES ${DEFAULT_MATRICES})
+
+# ---- the benchmark scenes still load ----
+file(GLOB RAST_BENCH_SCENES CONFIGURE_DEPENDS ${RENDER_SCENES}/bench/*.scene)
+foreach(scene IN LISTS RAST_BENCH_SCENES)
+  get_filename_component(name ${scene} NAME_WE)
+  add_test(NAME bench_parse_${name} COMMAND scene_parse_check ${scene})
+  set_tests_properties(bench_parse_${name} PROPERTIES LABELS render)
+endforeach()
