@@ -161,5 +161,8 @@ void rast_scene_free(rast_scene *scene);
 void rast_scene_init(rast_scene *scene);
 /* The viewport the scene's statements leave for an image of w x h. */
 rast_viewport rast_viewport_default(int width, int height);
+/* Give the scene a new image size (as `--size WxH` does): a viewport the
+ * scene did not set follows the new size; one it set stays as written. */
+void rast_scene_resize(rast_scene *scene, int width, int height);
 
 #endif

@@ -14,6 +14,7 @@
 #define RAST_STATUS_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 typedef enum rast_status {
     RAST_OK = 0,
@@ -49,5 +50,10 @@ rast_status rast_error_at(rast_error *err, rast_status status, const char *file,
     __attribute__((format(printf, 6, 7)))
 #endif
     ;
+
+/* Print err on out as a command-line program reports it: a located message
+ * (`FILE:LINE:COL: error: ...`) as it is, anything else as
+ * `PROGRAM: error: message`. */
+void rast_error_report(FILE *out, const char *program, rast_status status, const rast_error *err);
 
 #endif

@@ -58,19 +58,6 @@ static rast_status load_scene(const render_args *a, rast_scene *scene, rast_erro
     return rast_scene_load_file(a->scene, scene, err);
 }
 
-/* --size replaces the scene's image size; a viewport the scene did not give
- * follows the new size. */
-static void apply_size(const render_args *a, rast_scene *scene)
-{
-    if (a->width > 0) {
-        scene->width = a->width;
-        scene->height = a->height;
-        if (!scene->viewport_given) {
-            scene->viewport = rast_viewport_default(a->width, a->height);
-        }
-    }
-}
-
 static rast_status write_outputs(const render_args *a, const rast_scene *scene,
                                  const rast_framebuffer *fb, rast_error *err)
 {
@@ -109,18 +96,6 @@ static rast_status render_scene(const render_args *a, rast_scene *scene, rast_er
     return st;
 }
 
-/* Located messages already read `FILE:LINE:COL: error: ...`; others get the
- * program's name in front. */
-static void report_error(rast_status st, const rast_error *err)
-{
-    const char *msg = err->message[0] ? err->message : rast_status_name(st);
-    if (strstr(msg, ": error: ") != NULL) {
-        fprintf(stderr, "%s\n", msg);
-    } else {
-        fprintf(stderr, "rast: error: %s\n", msg);
-    }
-}
-
 int cli_render(int argc, char **argv)
 {
     render_args a;
@@ -140,14 +115,16 @@ int cli_render(int argc, char **argv)
     int width = 0, height = 0;
     rast_status st = load_scene(&a, &scene, &err);
     if (st == RAST_OK) {
-        apply_size(&a, &scene);
+        if (a.width > 0) {
+            rast_scene_resize(&scene, a.width, a.height);
+        }
         width = scene.width;
         height = scene.height;
         st = render_scene(&a, &scene, &err);
         rast_scene_free(&scene);
     }
     if (st != RAST_OK) {
-        report_error(st, &err);
+        rast_error_report(stderr, "rast", st, &err);
         return EXIT_RENDER;
     }
     if (!a.quiet) {

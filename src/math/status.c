@@ -3,6 +3,7 @@
 
 #include <stdarg.h>
 #include <stdio.h>
+#include <string.h>
 
 const char *rast_status_name(rast_status status)
 {
@@ -54,4 +55,15 @@ rast_status rast_error_at(rast_error *err, rast_status status, const char *file,
         err->status = status;
     }
     return status;
+}
+
+void rast_error_report(FILE *out, const char *program, rast_status status, const rast_error *err)
+{
+    const char *msg =
+        (err != NULL && err->message[0] != '\0') ? err->message : rast_status_name(status);
+    if (strstr(msg, ": error: ") != NULL) {
+        fprintf(out, "%s\n", msg);
+    } else {
+        fprintf(out, "%s: error: %s\n", program, msg);
+    }
 }

@@ -47,3 +47,12 @@ void rast_scene_free(rast_scene *scene)
     free(scene->files);
     rast_scene_init(scene);
 }
+
+void rast_scene_resize(rast_scene *scene, int width, int height)
+{
+    scene->width = width;
+    scene->height = height;
+    if (!scene->viewport_given) {
+        scene->viewport = rast_viewport_default(width, height);
+    }
+}

@@ -272,29 +272,6 @@ static rast_status render(const osm_args *a, const rast_scene *sc, rast_error *e
     return st;
 }
 
-/* --size replaces the scene's image size; a viewport the scene did not give
- * follows the new size (as in rast render). */
-static void apply_size(const osm_args *a, rast_scene *sc)
-{
-    if (a->width > 0) {
-        sc->width = a->width;
-        sc->height = a->height;
-        if (!sc->viewport_given) {
-            sc->viewport = rast_viewport_default(a->width, a->height);
-        }
-    }
-}
-
-static void report_error(rast_status st, const rast_error *err)
-{
-    const char *msg = err->message[0] != '\0' ? err->message : rast_status_name(st);
-    if (strstr(msg, ": error: ") != NULL) {
-        fprintf(stderr, "%s\n", msg);
-    } else {
-        fprintf(stderr, "rast-osmesa: error: %s\n", msg);
-    }
-}
-
 int main(int argc, char **argv)
 {
     osm_args a;
@@ -311,12 +288,14 @@ int main(int argc, char **argv)
     rast_status st = a.scene == NULL ? rast_scene_load_default(&scene, &err)
                                      : rast_scene_load_file(a.scene, &scene, &err);
     if (st == RAST_OK) {
-        apply_size(&a, &scene);
+        if (a.width > 0) {
+            rast_scene_resize(&scene, a.width, a.height);
+        }
         st = render(&a, &scene, &err);
         rast_scene_free(&scene);
     }
     if (st != RAST_OK) {
-        report_error(st, &err);
+        rast_error_report(stderr, "rast-osmesa", st, &err);
         return EXIT_RENDER;
     }
     if (a.verbose) {
