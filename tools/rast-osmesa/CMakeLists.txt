@@ -12,8 +12,15 @@
 # the headers come from <GL/gl.h> and <GL/osmesa.h>.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
-add_executable(rast-osmesa main.c gl_scene.c)
-target_link_libraries(rast-osmesa PRIVATE rast::rast PkgConfig::OSMESA)
+# gl_scene.c, the scene as GL calls, is a small library of its own: rast-osmesa
+# draws with it, and rast-bench (tools/rast-bench) times the same calls.
+add_library(rast_gl_scene STATIC gl_scene.c)
+target_include_directories(rast_gl_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rast_gl_scene PUBLIC rast::rast PkgConfig::OSMESA)
+rast_set_warnings(rast_gl_scene)
+
+add_executable(rast-osmesa main.c)
+target_link_libraries(rast-osmesa PRIVATE rast_gl_scene)
 rast_set_warnings(rast-osmesa)
 
 add_executable(rast-osmesa-probe probe.c)

@@ -18,14 +18,19 @@
  */
 #include "gl_scene.h"
 
+/* glGenBuffers and friends (GL 1.5) for gl_scene_upload: libOSMesa exports
+ * them, <GL/glext.h> declares them only when asked. */
+#define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 
+#include <float.h>
 #include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdbool.h>
 #include <stdint.h>
+#include <stdlib.h>
 #include <string.h>
 
 /* The largest value of a 24-bit depth buffer: the notes' ZR that fills it. */
@@ -560,36 +565,59 @@ static rast_status check_mesh(const rast_object *obj, size_t per, rast_error *er
     return RAST_OK;
 }
 
+/* The GL primitive for a mesh, how many indices make one, and its name. */
+static GLenum mesh_mode(const rast_mesh *m, size_t *per, const char **name)
+{
+    if (m->primitive == RAST_LINES) {
+        *per = 2;
+        *name = "GL_LINES";
+        return GL_LINES;
+    }
+    if (m->primitive == RAST_POINTS) {
+        *per = 1;
+        *name = "GL_POINTS";
+        return GL_POINTS;
+    }
+    *per = 3;
+    *name = "GL_TRIANGLES";
+    return GL_TRIANGLES;
+}
+
 /* The mesh through vertex arrays: each vertex's position and colour go to
  * GL as doubles (glVertex3d / glColor4d per vertex, in effect), the indices
  * in the model's order, so the last vertex of each triangle or line is GL's
- * provoking vertex for flat shading. */
-static rast_status gl_draw_mesh(FILE *log, const rast_object *obj, rast_error *err)
+ * provoking vertex for flat shading. With `names` (three buffer objects from
+ * gl_scene_upload: positions, colours, indices), the same arrays are read
+ * from those buffers instead, already checked and in floats. */
+static rast_status gl_draw_mesh(FILE *log, const rast_object *obj, const GLuint *names,
+                                rast_error *err)
 {
     const rast_mesh *m = &obj->mesh;
-    GLenum mode = GL_TRIANGLES;
     size_t per = 3;
-    const char *name = "GL_TRIANGLES";
-    if (m->primitive == RAST_LINES) {
-        mode = GL_LINES;
-        per = 2;
-        name = "GL_LINES";
-    } else if (m->primitive == RAST_POINTS) {
-        mode = GL_POINTS;
-        per = 1;
-        name = "GL_POINTS";
-    }
-    rast_status st = check_mesh(obj, per, err);
+    const char *name = "";
+    GLenum mode = mesh_mode(m, &per, &name);
+    rast_status st = names != NULL ? RAST_OK : check_mesh(obj, per, err);
     if (st != RAST_OK || m->index_count == 0) {
         return st;
     }
-    say(log, "  glDrawElements(%s, %zu indices, %zu vertices)\n", name, m->index_count,
-        m->vertex_count);
+    say(log, "  glDrawElements(%s, %zu indices, %zu vertices)%s\n", name, m->index_count,
+        m->vertex_count, names != NULL ? " from buffer objects" : "");
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_COLOR_ARRAY);
-    glVertexPointer(3, GL_DOUBLE, (GLsizei)sizeof(rast_vec3), m->positions);
-    glColorPointer(4, GL_DOUBLE, (GLsizei)sizeof(rast_color), m->colors);
-    glDrawElements(mode, (GLsizei)m->index_count, GL_UNSIGNED_INT, m->indices);
+    if (names == NULL) {
+        glVertexPointer(3, GL_DOUBLE, (GLsizei)sizeof(rast_vec3), m->positions);
+        glColorPointer(4, GL_DOUBLE, (GLsizei)sizeof(rast_color), m->colors);
+        glDrawElements(mode, (GLsizei)m->index_count, GL_UNSIGNED_INT, m->indices);
+    } else {
+        glBindBuffer(GL_ARRAY_BUFFER, names[0]);
+        glVertexPointer(3, GL_FLOAT, 0, NULL);
+        glBindBuffer(GL_ARRAY_BUFFER, names[1]);
+        glColorPointer(4, GL_FLOAT, 0, NULL);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, names[2]);
+        glDrawElements(mode, (GLsizei)m->index_count, GL_UNSIGNED_INT, NULL);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+        glBindBuffer(GL_ARRAY_BUFFER, 0);
+    }
     glDisableClientState(GL_COLOR_ARRAY);
     glDisableClientState(GL_VERTEX_ARRAY);
     return RAST_OK;
@@ -605,7 +633,8 @@ rast_status gl_scene_load_matrices(const rast_scene *scene, size_t index, FILE *
     return gl_modelview(log, scene, &scene->objects[index], err);
 }
 
-static rast_status gl_object(FILE *log, const rast_scene *sc, size_t index, rast_error *err)
+static rast_status gl_object(FILE *log, const rast_scene *sc, size_t index, const GLuint *names,
+                             rast_error *err)
 {
     const rast_object *obj = &sc->objects[index];
     say(log, "object %zu '%s' (%s:%d:%d)\n", index + 1, obj->kind,
@@ -613,7 +642,7 @@ static rast_status gl_object(FILE *log, const rast_scene *sc, size_t index, rast
     rast_status st = gl_scene_load_matrices(sc, index, log, err);
     if (st == RAST_OK) {
         gl_object_state(log, obj);
-        st = gl_draw_mesh(log, obj, err);
+        st = gl_draw_mesh(log, obj, names, err);
     }
     if (st == RAST_OK) {
         st = check_gl("drawing it", &obj->loc, err);
@@ -643,10 +672,17 @@ static void gl_fixed_state(FILE *log)
     glDepthMask(GL_TRUE);
 }
 
-rast_status gl_scene_draw(const rast_scene *scene, FILE *log, rast_error *err)
+/* Both ways of drawing: from the model's arrays (buffers NULL) or from the
+ * buffer objects of gl_scene_upload. */
+static rast_status draw_scene(const rast_scene *scene, const gl_scene_buffers *buffers, FILE *log,
+                              rast_error *err)
 {
     if (scene == NULL) {
         return rast_error_set(err, RAST_EINVAL, "no scene");
+    }
+    if (buffers != NULL && (buffers->object_count != scene->object_count ||
+                            (scene->object_count > 0 && buffers->names == NULL))) {
+        return rast_error_set(err, RAST_EINVAL, "the buffer objects are not this scene's");
     }
     gl_fixed_state(log);
     rast_status st = gl_viewport(log, scene, err);
@@ -662,11 +698,150 @@ rast_status gl_scene_draw(const rast_scene *scene, FILE *log, rast_error *err)
     glClearDepth(0.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     for (size_t i = 0; i < scene->object_count && st == RAST_OK; i++) {
-        st = gl_object(log, scene, i, err);
+        st = gl_object(log, scene, i, buffers != NULL ? buffers->names + 3 * i : NULL, err);
     }
     if (st == RAST_OK) {
         glFinish();
         st = check_gl("finishing the picture", NULL, err);
     }
     return st;
+}
+
+rast_status gl_scene_draw(const rast_scene *scene, FILE *log, rast_error *err)
+{
+    return draw_scene(scene, NULL, log, err);
+}
+
+rast_status gl_scene_draw_buffers(const rast_scene *scene, const gl_scene_buffers *buffers,
+                                  FILE *log, rast_error *err)
+{
+    if (buffers == NULL) {
+        return rast_error_set(err, RAST_EINVAL, "no buffer objects");
+    }
+    return draw_scene(scene, buffers, log, err);
+}
+
+/* ---- buffer objects ---- */
+
+/* A mesh's positions (3 per vertex) or colours (4 per vertex) as floats, in
+ * a new array: what GL's vertex stage reads, since it works in floats. */
+typedef enum float_source { FLOATS_POSITIONS = 3, FLOATS_COLORS = 4 } float_source;
+
+/* v as a float in *out; false when it is beyond a float's range (it would
+ * turn into an infinity) or not a number. */
+static bool as_float(double v, float *out)
+{
+    if (!(fabs(v) <= FLT_MAX)) {
+        return false;
+    }
+    *out = (float)v;
+    return true;
+}
+
+static bool vertex_floats(const rast_mesh *m, size_t i, float_source what, float *f)
+{
+    if (what == FLOATS_POSITIONS) {
+        const rast_vec3 *p = &m->positions[i];
+        return as_float(p->x, f) && as_float(p->y, f + 1) && as_float(p->z, f + 2);
+    }
+    const rast_color *c = &m->colors[i];
+    return as_float(c->r, f) && as_float(c->g, f + 1) && as_float(c->b, f + 2) &&
+           as_float(c->a, f + 3);
+}
+
+/* glBufferData of one of the mesh's arrays, made floats. */
+static rast_status upload_floats(GLuint name, const rast_object *obj, float_source what,
+                                 rast_error *err)
+{
+    const rast_mesh *m = &obj->mesh;
+    size_t k = (size_t)what;
+    if (m->vertex_count > SIZE_MAX / (k * sizeof(float))) {
+        return fail_at(err, RAST_ELIMIT, obj->loc, "%s: too many vertices", obj->kind);
+    }
+    size_t bytes = m->vertex_count * k * sizeof(float);
+    float *f = malloc(bytes > 0 ? bytes : 1);
+    if (f == NULL) {
+        return fail_at(err, RAST_ENOMEM, obj->loc, "%s: out of memory for its vertices", obj->kind);
+    }
+    for (size_t i = 0; i < m->vertex_count; i++) {
+        if (!vertex_floats(m, i, what, f + i * k)) {
+            free(f);
+            return fail_at(err, RAST_ELIMIT, obj->loc,
+                           "%s: vertex %zu has a %s that does not fit a float", obj->kind, i + 1,
+                           what == FLOATS_POSITIONS ? "coordinate" : "colour");
+        }
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, name);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)bytes, f, GL_STATIC_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    free(f);
+    return RAST_OK;
+}
+
+static rast_status upload_object(const rast_object *obj, const GLuint names[3], rast_error *err)
+{
+    const rast_mesh *m = &obj->mesh;
+    size_t per = 3;
+    const char *name = "";
+    (void)mesh_mode(m, &per, &name);
+    rast_status st = check_mesh(obj, per, err);
+    if (st != RAST_OK || m->index_count == 0) {
+        return st;
+    }
+    st = upload_floats(names[0], obj, FLOATS_POSITIONS, err);
+    if (st == RAST_OK) {
+        st = upload_floats(names[1], obj, FLOATS_COLORS, err);
+    }
+    if (st == RAST_OK) {
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, names[2]);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(m->index_count * sizeof *m->indices),
+                     m->indices, GL_STATIC_DRAW);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+        st = check_gl("filling its buffer objects", &obj->loc, err);
+    }
+    return st;
+}
+
+rast_status gl_scene_upload(const rast_scene *scene, gl_scene_buffers *out, rast_error *err)
+{
+    if (out == NULL) {
+        return rast_error_set(err, RAST_EINVAL, "nowhere to put the buffer objects");
+    }
+    memset(out, 0, sizeof *out);
+    if (scene == NULL) {
+        return rast_error_set(err, RAST_EINVAL, "no scene");
+    }
+    size_t n = scene->object_count;
+    if (n > (size_t)INT_MAX / 3) {
+        return rast_error_set(err, RAST_ELIMIT, "too many objects for OpenGL's buffer objects");
+    }
+    if (n == 0) {
+        return RAST_OK;
+    }
+    out->names = calloc(3 * n, sizeof *out->names);
+    if (out->names == NULL) {
+        return rast_error_set(err, RAST_ENOMEM, "out of memory for the buffer objects");
+    }
+    out->object_count = n;
+    glGenBuffers((GLsizei)(3 * n), out->names);
+    rast_status st = check_gl("creating the buffer objects", NULL, err);
+    for (size_t i = 0; i < n && st == RAST_OK; i++) {
+        st = upload_object(&scene->objects[i], out->names + 3 * i, err);
+    }
+    if (st != RAST_OK) {
+        gl_scene_buffers_free(out);
+    }
+    return st;
+}
+
+void gl_scene_buffers_free(gl_scene_buffers *buffers)
+{
+    if (buffers == NULL) {
+        return;
+    }
+    if (buffers->names != NULL && buffers->object_count > 0) {
+        glDeleteBuffers((GLsizei)(3 * buffers->object_count), buffers->names);
+    }
+    free(buffers->names);
+    memset(buffers, 0, sizeof *buffers);
 }

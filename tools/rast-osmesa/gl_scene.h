@@ -20,6 +20,13 @@
  *     rast_error err;
  *     if (gl_scene_draw(&scene, NULL, &err) != RAST_OK) { ... err.message ... }
  *     glFinish();  // the colour buffer now holds the picture, bottom row first
+ *
+ * To draw one scene many times (a benchmark), upload its meshes once:
+ *     gl_scene_buffers bufs;
+ *     if (gl_scene_upload(&scene, &bufs, &err) == RAST_OK) {
+ *         for (...) gl_scene_draw_buffers(&scene, &bufs, NULL, &err);
+ *         gl_scene_buffers_free(&bufs);
+ *     }
  */
 #ifndef RAST_OSMESA_GL_SCENE_H
 #define RAST_OSMESA_GL_SCENE_H
@@ -36,6 +43,30 @@
  * Errors (a degenerate transform, an index out of range, a viewport GL cannot
  * take, a GL error) are located at the scene statement when there is one. */
 rast_status gl_scene_draw(const rast_scene *scene, FILE *log, rast_error *err);
+
+/* The meshes of a scene in GL buffer objects, for drawing it many times
+ * (rast-bench): three per object, its positions and its colours as floats
+ * and its indices as they are. */
+typedef struct gl_scene_buffers {
+    size_t object_count;
+    unsigned *names; /* 3 * object_count GL buffer names: positions, colours, indices */
+} gl_scene_buffers;
+
+/* Check every mesh and copy it into new buffer objects of the current
+ * context (once: nothing is uploaded per frame afterwards). Positions and
+ * colours become floats, which is what GL's vertex stage computes with, so
+ * the picture is the one gl_scene_draw makes; a value beyond a float's range
+ * is an error. On failure *out is left empty. */
+rast_status gl_scene_upload(const rast_scene *scene, gl_scene_buffers *out, rast_error *err);
+
+/* gl_scene_draw, with every mesh read from the buffer objects made by
+ * gl_scene_upload for this scene in the current context. */
+rast_status gl_scene_draw_buffers(const rast_scene *scene, const gl_scene_buffers *buffers,
+                                  FILE *log, rast_error *err);
+
+/* Delete the buffer objects (the context that made them must be current)
+ * and empty *buffers. Accepts an empty one. */
+void gl_scene_buffers_free(gl_scene_buffers *buffers);
 
 /* Load the projection matrix (the notes' S_fov . N, z flipped for GL) and
  * the modelview matrix (view transforms, look-at, object transforms) of
