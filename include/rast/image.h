@@ -13,7 +13,10 @@
  *
  * Writing is atomic: the PNG goes to a temporary file in the target's folder
  * and is renamed over the target only when complete, so a failed write never
- * harms an existing file.
+ * harms an existing file. A program that writes several files (a picture and
+ * its depth) stages each one first and commits them together only when all
+ * of them were written, so a failure in the last leaves the first untouched
+ * too (rast_png_stage_rgba, rast_png_stage_depth, rast_png_commit).
  *
  * Sizes: width and height run from 1 to RAST_IMAGE_MAX_SIZE. Zero or a
  * negative size is RAST_EINVAL; a larger one is RAST_ELIMIT.
@@ -85,6 +88,52 @@ rast_status rast_png_write_depth(const char *path, const rast_framebuffer *fb, d
 /* Write an image (rast_png_write_rgba on its pixels). */
 rast_status rast_png_write_image(const char *path, const rast_image *img, rast_png_format format,
                                  rast_error *err);
+/* ---- several files at once ----
+ *
+ * A staged PNG is complete on disk in a temporary file beside its target
+ * ("DIR/.NAME.XXXXXX"), flushed and synced; rast_png_commit renames each
+ * over its target. Staging checks everything that can fail (the folder, the
+ * name not being a folder, the encoding, the disk), so that a commit is
+ * left with renames within one folder. A target that is not a regular file
+ * (/dev/null, a FIFO) is written in place when staged: there is no earlier
+ * picture there to protect.
+ *
+ *     rast_png_pending png, depth;
+ *     if (rast_png_stage_rgba(&png, "out.png", w, h, rgba, RAST_PNG_RGBA8, &err) == RAST_OK) {
+ *         if (rast_png_stage_depth(&depth, "depth.png", &fb, zr, &err) == RAST_OK) {
+ *             rast_png_pending both[2] = {png, depth};
+ *             st = rast_png_commit(both, 2, &err);   // frees both
+ *         } else {
+ *             rast_png_discard(&png);                // out.png is as it was
+ *         }
+ *     }
+ */
+typedef struct rast_png_pending {
+    char *target; /* the file to replace (a copy of the path) */
+    char *temp;   /* the finished temporary file; NULL when written in place */
+} rast_png_pending;
+
+/* Write the PNG that rast_png_write_rgba would, but leave it staged. On
+ * failure nothing is left behind and *out is empty. */
+rast_status rast_png_stage_rgba(rast_png_pending *out, const char *path, int width, int height,
+                                const uint8_t *rgba, rast_png_format format, rast_error *err);
+/* The same for rast_png_write_depth. */
+rast_status rast_png_stage_depth(rast_png_pending *out, const char *path,
+                                 const rast_framebuffer *fb, double zr, rast_error *err);
+/* Rename every staged file over its target, in order, and free them all
+ * (also on failure, when the files not yet renamed are removed). */
+rast_status rast_png_commit(rast_png_pending *files, size_t count, rast_error *err);
+/* Remove a staged file unrenamed and free it; an empty one is ignored. */
+void rast_png_discard(rast_png_pending *pending);
+
+/* What a renderer writes at the end: fb's colour to colour_path and, when
+ * depth_path is not NULL, its depth (rast_png_write_depth's scaling) to
+ * depth_path, both staged before either is committed, so that a failure
+ * leaves both targets as they were. */
+rast_status rast_png_write_frame(const char *colour_path, const char *depth_path,
+                                 const rast_framebuffer *fb, rast_png_format format, double zr,
+                                 rast_error *err);
+
 /* Read any PNG libpng understands (palette, grey, 16-bit, alpha, interlaced)
  * into 8-bit RGBA, bottom row first. Missing alpha reads as 255. On failure
  * *out is left empty (zeroed) and err names the file. */

@@ -49,6 +49,7 @@ rast_status rast_mat3_inverse(rast_mat3 a, rast_mat3 *out);
 rast_vec3 rast_vec3_mul_mat3(rast_vec3 v, rast_mat3 m);
 /* The 2D point (x, y, 1) . M, divided by its third coordinate. */
 rast_status rast_mat3_apply_point(rast_mat3 m, rast_vec2 p, rast_vec2 *out);
+/* The same for n points, as rast_mat4_apply_points does. */
 rast_status rast_mat3_apply_points(rast_mat3 m, const rast_vec2 *in, rast_vec2 *out, size_t n);
 
 /* ---- 4x4 ---- */
@@ -75,7 +76,8 @@ double rast_mat4_max_diff(rast_mat4 a, rast_mat4 b);
 rast_vec4 rast_vec4_mul_mat4(rast_vec4 v, rast_mat4 m);
 /* (x, y, z, 1) . M, then the homogeneous divide; RAST_EDEGENERATE when w' = 0. */
 rast_status rast_mat4_apply_point(rast_mat4 m, rast_vec3 p, rast_vec3 *out);
-/* The same for n points; stops at the first failure and returns its status. */
+/* The same for n points (in and out may be one array). When any point
+ * fails, its status is returned and out is left as it was. */
 rast_status rast_mat4_apply_points(rast_mat4 m, const rast_vec3 *in, rast_vec3 *out, size_t n);
 
 #endif

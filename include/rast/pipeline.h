@@ -6,10 +6,25 @@
  *     --clip against -w <= x, y, z <= w--> divide by w --T--> window (pixels,
  *     z in [0, ZR]) --setup, rasterise, depth test--> framebuffer
  *
- * Row vectors throughout (P' = P . M). Each stage is its own module in
- * src/pipeline/ (vertex.c, clip.c, viewport.c, setup.c, raster.c, ...). This
- * header is what callers need: render a scene into a framebuffer, with
- * statistics and an optional teaching trace.
+ * Row vectors throughout (P' = P . M, the notes' §2.5); N and T are the
+ * notes' clipped-volume and viewport matrices (§3.2.4), and clipping happens
+ * against the cube they define. Each stage is its own module in
+ * src/pipeline/ (vertex.c, clip.c, viewport.c, setup.c, raster.c, ...);
+ * docs/pipeline.md explains each one. This header is what callers need:
+ * render a scene into a framebuffer, with statistics and an optional
+ * teaching trace.
+ *
+ *     rast_scene scene;
+ *     rast_framebuffer fb;
+ *     rast_render_stats stats;
+ *     rast_error err;
+ *     if (rast_scene_load_file("scenes/default.scene", &scene, &err) == RAST_OK &&
+ *         rast_framebuffer_init(&fb, scene.width, scene.height, &err) == RAST_OK) {
+ *         rast_render_options opt = {.trace = stdout};  // or {0}: no trace
+ *         if (rast_render(&scene, &fb, &opt, &stats, &err) == RAST_OK) { ... fb.rgba ... }
+ *         rast_framebuffer_free(&fb);
+ *     }
+ *     rast_scene_free(&scene);  // also fine after a failed load
  */
 #ifndef RAST_PIPELINE_H
 #define RAST_PIPELINE_H
@@ -23,21 +38,29 @@
 #include <stdint.h>
 #include <stdio.h>
 
-/* What a render did (docs/pipeline.md, "Statistics"):
+/* What a render did (docs/pipeline.md, "Statistics"). Every triangle of the
+ * scene's meshes ends in exactly one of outside, culled, empty and drawn, so
+ *     triangles_in = triangles_outside + triangles_culled + triangles_empty
+ *                    + triangles_drawn;
+ * a triangle the clipper cuts into several pieces still counts once.
  *   triangles_in       triangles in the scene's meshes;
- *   triangles_clipped  of those, the ones with a vertex outside the volume:
- *                      cut by the clipper or thrown away whole;
- *   triangles_culled   triangles reaching setup (a clipped triangle counts
- *                      once per piece of its fan) removed by face culling or
- *                      for having no area after snapping;
- *   triangles_drawn    triangles (pieces) handed to the rasteriser;
+ *   triangles_clipped  those that cross the volume's boundary and were cut
+ *                      by the clipper (they end drawn, culled, empty, or
+ *                      outside when nothing of them is left);
+ *   triangles_outside  nothing of them inside the volume: wholly outside
+ *                      one plane, or clipped to nothing;
+ *   triangles_culled   removed by face culling (cull back or front);
+ *   triangles_empty    no area left after snapping to the pixel grid;
+ *   triangles_drawn    at least one piece reached the rasteriser;
  *   lines_in/points_in, lines_drawn/points_drawn  the same for lines, points;
  *   pixels_tested      covered pixels (each meets the depth test, if on);
  *   pixels_written     those written (that passed the test, if on);
  *   ms_vertex, ms_clip (clipping, divide and T), ms_raster (setup and
- *   rasterisation), ms_total: wall-clock times (CLOCK_MONOTONIC). */
+ *   rasterisation), ms_total (all of it, with clearing the framebuffer):
+ *   wall-clock times (CLOCK_MONOTONIC). */
 typedef struct rast_render_stats {
     uint64_t triangles_in, triangles_culled, triangles_clipped, triangles_drawn;
+    uint64_t triangles_outside, triangles_empty;
     uint64_t lines_in, lines_drawn, points_in, points_drawn;
     uint64_t pixels_tested, pixels_written;
     double ms_vertex, ms_clip, ms_raster, ms_total;

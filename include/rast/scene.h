@@ -10,7 +10,16 @@
  *
  * Geometry is already expanded into vertices and indices (a cube, a sphere
  * and an OBJ file all arrive as triangles), with one colour per vertex.
- * Colours are linear values in [0, 1].
+ * Colours are linear values in [0, 1]. Angles are degrees, as in the file.
+ *
+ *     rast_scene s;
+ *     rast_error err;
+ *     if (rast_scene_load_string("object pyramid {\n rotate 45 about 0 1 1\n}\n",
+ *                                "demo.scene", &s, &err) != RAST_OK) {
+ *         fprintf(stderr, "%s\n", err.message);  // demo.scene:LINE:COL: error: ...
+ *     }
+ *     // s.objects[0].xforms[0]: RAST_XF_ROTATE_AXIS, angle_deg 45, v (0, 1, 1)
+ *     rast_scene_free(&s);
  */
 #ifndef RAST_SCENE_H
 #define RAST_SCENE_H
@@ -42,6 +51,11 @@
 #define RAST_SCENE_MAX_LINE            8192    /* characters in one line (scene or OBJ) */
 #define RAST_SCENE_MAX_FILE_BYTES      (256L * 1024L * 1024L)
 #define RAST_SCENE_MAX_STATEMENT_WORDS 1000000 /* words and numbers in one statement */
+/* A viewport may reach at most this many pixels from the origin (|X0| + W/2,
+ * |Y0| + H/2), so that window coordinates fit setup's integers; its depth
+ * range ZR at most this (a 32-bit depth buffer). */
+#define RAST_SCENE_MAX_VIEWPORT_REACH 2097152.0    /* 2^21 */
+#define RAST_SCENE_MAX_DEPTH_RANGE    4294967295.0 /* 2^32 - 1 */
 
 typedef struct rast_color {
     double r, g, b, a;

@@ -9,6 +9,15 @@
  * prints and never aborts: degenerate input (a zero axis, a singular matrix,
  * a point at the centre of projection) returns RAST_EDEGENERATE instead of
  * producing NaN.
+ *
+ *     rast_mat4 m;
+ *     if (rast_mat4_rotate_axis(rast_vec3_make(0, 0, 0), 30, &m) == RAST_EDEGENERATE) {
+ *         // no axis: m is untouched
+ *     }
+ *     rast_error err;
+ *     if (rast_scene_load_file("bad.scene", &scene, &err) != RAST_OK) {
+ *         rast_error_report(stderr, "rast", err.status, &err);  // bad.scene:2:5: error: ...
+ *     }
  */
 #ifndef RAST_STATUS_H
 #define RAST_STATUS_H
@@ -53,7 +62,8 @@ rast_status rast_error_at(rast_error *err, rast_status status, const char *file,
 
 /* Print err on out as a command-line program reports it: a located message
  * (`FILE:LINE:COL: error: ...`) as it is, anything else as
- * `PROGRAM: error: message`. */
+ * `PROGRAM: error: message` (a message that already starts with `error: `
+ * gets only the program's name in front). */
 void rast_error_report(FILE *out, const char *program, rast_status status, const rast_error *err);
 
 #endif

@@ -173,5 +173,9 @@ args_result render_args_parse(int argc, char **argv, render_args *out)
         usage_error("%s", "no output file: give -o OUT.png");
         return ARGS_BAD;
     }
+    if (out->depth_out != NULL && strcmp(out->depth_out, out->output) == 0) {
+        usage_error("--depth-out and -o both name '%s'", out->output);
+        return ARGS_BAD;
+    }
     return ARGS_RUN;
 }

@@ -3,8 +3,9 @@
  *
  * The order of work is what keeps a failed render harmless: every argument is
  * checked, the scene is parsed and rendered in memory, and only then are the
- * PNG files written, each to a temporary file renamed over its target when
- * complete (rast/image.h).
+ * PNG files written, each to a temporary file; the temporary files are
+ * renamed over their targets only when all of them are complete
+ * (rast/image.h).
  */
 #include "cli.h"
 
@@ -58,17 +59,8 @@ static rast_status load_scene(const render_args *a, rast_scene *scene, rast_erro
     return rast_scene_load_file(a->scene, scene, err);
 }
 
-static rast_status write_outputs(const render_args *a, const rast_scene *scene,
-                                 const rast_framebuffer *fb, rast_error *err)
-{
-    rast_png_format format = a->rgb ? RAST_PNG_RGB8 : RAST_PNG_RGBA8;
-    rast_status st = rast_png_write_rgba(a->output, fb->width, fb->height, fb->rgba, format, err);
-    if (st == RAST_OK && a->depth_out != NULL) {
-        st = rast_png_write_depth(a->depth_out, fb, scene->viewport.zr, err);
-    }
-    return st;
-}
-
+/* The picture and its depth are both staged before either replaces its
+ * target, so a depth file that cannot be written leaves OUT.png as it was. */
 static rast_status render_scene(const render_args *a, rast_scene *scene, rast_error *err)
 {
     rast_framebuffer fb;
@@ -87,7 +79,8 @@ static rast_status render_scene(const render_args *a, rast_scene *scene, rast_er
     st = rast_render(scene, &fb, &opt, &stats, err);
     progress_end(&prog);
     if (st == RAST_OK) {
-        st = write_outputs(a, scene, &fb, err);
+        rast_png_format format = a->rgb ? RAST_PNG_RGB8 : RAST_PNG_RGBA8;
+        st = rast_png_write_frame(a->output, a->depth_out, &fb, format, scene->viewport.zr, err);
     }
     if (st == RAST_OK && a->stats) {
         report_stats(stderr, &stats);

@@ -8,8 +8,9 @@ void report_stats(FILE *out, const rast_render_stats *s)
     double per_s = s->ms_total > 0.0 ? (double)s->triangles_in / (s->ms_total / 1000.0) : 0.0;
     fprintf(out,
             "triangles: %" PRIu64 " in, %" PRIu64 " culled, %" PRIu64 " clipped, %" PRIu64
-            " drawn\n",
-            s->triangles_in, s->triangles_culled, s->triangles_clipped, s->triangles_drawn);
+            " drawn (%" PRIu64 " outside the volume, %" PRIu64 " with no area)\n",
+            s->triangles_in, s->triangles_culled, s->triangles_clipped, s->triangles_drawn,
+            s->triangles_outside, s->triangles_empty);
     fprintf(out, "lines:     %" PRIu64 " in, %" PRIu64 " drawn\n", s->lines_in, s->lines_drawn);
     fprintf(out, "points:    %" PRIu64 " in, %" PRIu64 " drawn\n", s->points_in, s->points_drawn);
     fprintf(out, "pixels:    %" PRIu64 " tested, %" PRIu64 " written\n", s->pixels_tested,

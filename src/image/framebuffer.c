@@ -46,7 +46,7 @@ rast_status rast_framebuffer_init(rast_framebuffer *fb, int width, int height, r
     fb->depth = calloc(n, sizeof *fb->depth);
     if (fb->rgba == NULL || fb->depth == NULL) {
         rast_framebuffer_free(fb);
-        return rast_error_set(err, RAST_ENOMEM, "framebuffer: error: out of memory for %dx%d",
+        return rast_error_set(err, RAST_ENOMEM, "error: out of memory for a %dx%d framebuffer",
                               width, height);
     }
     fb->width = width;
@@ -86,7 +86,7 @@ rast_status rast_image_init(rast_image *img, int width, int height, rast_error *
     }
     img->rgba = calloc(n, 4);
     if (img->rgba == NULL) {
-        return rast_error_set(err, RAST_ENOMEM, "image: error: out of memory for %dx%d", width,
+        return rast_error_set(err, RAST_ENOMEM, "error: out of memory for a %dx%d image", width,
                               height);
     }
     img->width = width;

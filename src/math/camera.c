@@ -38,6 +38,5 @@ rast_status rast_mat4_look_at(rast_vec3 eye, rast_vec3 at, rast_vec3 up, rast_ma
         m.m[2][j] = axes[j].z;
         m.m[3][j] = -rast_vec3_dot(eye, axes[j]);
     }
-    *out = m;
-    return RAST_OK;
+    return rast_store_finite_(m, out);
 }

@@ -3,6 +3,8 @@
  */
 #include "rast/projection.h"
 
+#include "math/transform_internal.h"
+
 #include <math.h>
 
 rast_status rast_mat4_clip_volume(double n, double f, rast_mat4 *out)
@@ -18,8 +20,7 @@ rast_status rast_mat4_clip_volume(double n, double f, rast_mat4 *out)
     m.m[2][2] = (f + n) / (f - n);
     m.m[2][3] = -1.0;
     m.m[3][2] = 2.0 * f * n / (f - n);
-    *out = m;
-    return RAST_OK;
+    return rast_store_finite_(m, out);
 }
 
 rast_mat4 rast_mat4_viewport(double w, double h, double zr, double x0, double y0)

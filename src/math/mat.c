@@ -156,11 +156,17 @@ rast_status rast_mat3_apply_point(rast_mat3 m, rast_vec2 p, rast_vec2 *out)
 
 rast_status rast_mat3_apply_points(rast_mat3 m, const rast_vec2 *in, rast_vec2 *out, size_t n)
 {
+    /* Every point is checked before any is written, so that a failure
+     * leaves out as it was (in and out may be the same array). */
     for (size_t i = 0; i < n; i++) {
-        rast_status st = rast_mat3_apply_point(m, in[i], &out[i]);
+        rast_vec2 p;
+        rast_status st = rast_mat3_apply_point(m, in[i], &p);
         if (st != RAST_OK) {
             return st;
         }
+    }
+    for (size_t i = 0; i < n; i++) {
+        (void)rast_mat3_apply_point(m, in[i], &out[i]);
     }
     return RAST_OK;
 }
@@ -320,11 +326,17 @@ rast_status rast_mat4_apply_point(rast_mat4 m, rast_vec3 p, rast_vec3 *out)
 
 rast_status rast_mat4_apply_points(rast_mat4 m, const rast_vec3 *in, rast_vec3 *out, size_t n)
 {
+    /* Every point is checked before any is written, so that a failure
+     * leaves out as it was (in and out may be the same array). */
     for (size_t i = 0; i < n; i++) {
-        rast_status st = rast_mat4_apply_point(m, in[i], &out[i]);
+        rast_vec3 p;
+        rast_status st = rast_mat4_apply_point(m, in[i], &p);
         if (st != RAST_OK) {
             return st;
         }
+    }
+    for (size_t i = 0; i < n; i++) {
+        (void)rast_mat4_apply_point(m, in[i], &out[i]);
     }
     return RAST_OK;
 }

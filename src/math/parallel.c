@@ -4,6 +4,8 @@
  */
 #include "rast/projection.h"
 
+#include "math/transform_internal.h"
+
 #include <float.h>
 #include <math.h>
 
@@ -30,22 +32,12 @@ rast_mat4 rast_mat4_par_k(void)
     return par_axis(2);
 }
 
-static bool plane_is_finite(rast_plane p)
-{
-    return isfinite(p.a) && isfinite(p.b) && isfinite(p.c) && isfinite(p.d);
-}
-
-static bool plane_has_normal(rast_plane p)
-{
-    return p.a != 0.0 || p.b != 0.0 || p.c != 0.0;
-}
-
 rast_status rast_mat4_orth_plane(rast_plane plane, rast_mat4 *out)
 {
-    if (!plane_is_finite(plane)) {
+    if (!rast_plane_is_finite_(plane)) {
         return RAST_EINVAL;
     }
-    if (!plane_has_normal(plane)) {
+    if (!rast_plane_has_normal_(plane)) {
         return RAST_EDEGENERATE;
     }
     double a = plane.a, b = plane.b, c = plane.c, d = plane.d;
@@ -56,13 +48,12 @@ rast_status rast_mat4_orth_plane(rast_plane plane, rast_mat4 *out)
         {-a * c, -b * c, a * a + b * b, 0.0},
         {a * d, b * d, c * d, a * a + b * b + c * c},
     }};
-    *out = m;
-    return RAST_OK;
+    return rast_store_finite_(m, out);
 }
 
 rast_status rast_mat4_par_plane(rast_plane plane, rast_vec3 dir, rast_mat4 *out)
 {
-    if (!plane_is_finite(plane) || !rast_vec3_is_finite(dir)) {
+    if (!rast_plane_is_finite_(plane) || !rast_vec3_is_finite(dir)) {
         return RAST_EINVAL;
     }
     double a = plane.a, b = plane.b, c = plane.c, d = plane.d;
@@ -71,7 +62,7 @@ rast_status rast_mat4_par_plane(rast_plane plane, rast_vec3 dir, rast_mat4 *out)
     /* n.v is zero when v runs along the plane (or either vector is zero); the
      * bound allows for the rounding of the three products. */
     double scale = fabs(a * vx) + fabs(b * vy) + fabs(c * vz);
-    if (!plane_has_normal(plane) || !(fabs(nv) > 8.0 * DBL_EPSILON * scale)) {
+    if (!rast_plane_has_normal_(plane) || !(fabs(nv) > 8.0 * DBL_EPSILON * scale)) {
         return RAST_EDEGENERATE;
     }
     /* P' = P + t v with t = (d - n.P) / (n.v), scaled through by n.v. */
@@ -81,6 +72,5 @@ rast_status rast_mat4_par_plane(rast_plane plane, rast_vec3 dir, rast_mat4 *out)
         {-c * vx, -c * vy, a * vx + b * vy, 0.0},
         {d * vx, d * vy, d * vz, nv},
     }};
-    *out = m;
-    return RAST_OK;
+    return rast_store_finite_(m, out);
 }

@@ -4,6 +4,9 @@
  * test (notes §3.2.3), and the image of one point.
  */
 #include "rast/projection.h"
+#include "rast/transform.h"
+
+#include "math/transform_internal.h"
 
 #include <float.h>
 #include <math.h>
@@ -43,16 +46,6 @@ rast_status rast_mat4_per_i(double d, rast_mat4 *out)
     return per_axis(d, 0, out);
 }
 
-static bool plane_is_finite(rast_plane p)
-{
-    return isfinite(p.a) && isfinite(p.b) && isfinite(p.c) && isfinite(p.d);
-}
-
-static bool plane_has_normal(rast_plane p)
-{
-    return p.a != 0.0 || p.b != 0.0 || p.c != 0.0;
-}
-
 /* Per_n for the plane with its d replaced by d0 (no checks). */
 static rast_mat4 per_n(rast_plane plane, double d0)
 {
@@ -67,31 +60,21 @@ static rast_mat4 per_n(rast_plane plane, double d0)
 
 rast_status rast_mat4_per_origin(rast_plane plane, rast_mat4 *out)
 {
-    if (!plane_is_finite(plane)) {
+    if (!rast_plane_is_finite_(plane)) {
         return RAST_EINVAL;
     }
-    if (!plane_has_normal(plane) || plane.d == 0.0) {
+    if (!rast_plane_has_normal_(plane) || plane.d == 0.0) {
         return RAST_EDEGENERATE;
     }
-    *out = per_n(plane, plane.d);
-    return RAST_OK;
-}
-
-static rast_mat4 translation(rast_vec3 t)
-{
-    rast_mat4 m = rast_mat4_identity();
-    m.m[3][0] = t.x;
-    m.m[3][1] = t.y;
-    m.m[3][2] = t.z;
-    return m;
+    return rast_store_finite_(per_n(plane, plane.d), out);
 }
 
 rast_status rast_mat4_perspective(rast_vec3 centre, rast_plane plane, rast_mat4 *out)
 {
-    if (!plane_is_finite(plane) || !rast_vec3_is_finite(centre)) {
+    if (!rast_plane_is_finite_(plane) || !rast_vec3_is_finite(centre)) {
         return RAST_EINVAL;
     }
-    if (!plane_has_normal(plane)) {
+    if (!rast_plane_has_normal_(plane)) {
         return RAST_EDEGENERATE;
     }
     /* Moving C to the origin turns the plane into a X + b Y + c Z = d0. */
@@ -101,10 +84,9 @@ rast_status rast_mat4_perspective(rast_vec3 centre, rast_plane plane, rast_mat4 
     if (!(fabs(d0) > 8.0 * DBL_EPSILON * scale)) {
         return RAST_EDEGENERATE; /* the centre lies on the view plane */
     }
-    rast_mat4 chain[3] = {translation(rast_vec3_neg(centre)), per_n(plane, d0),
-                          translation(centre)};
-    *out = rast_mat4_chain(chain, 3);
-    return RAST_OK;
+    rast_mat4 chain[3] = {rast_mat4_translate(rast_vec3_neg(centre)), per_n(plane, d0),
+                          rast_mat4_translate(centre)};
+    return rast_store_finite_(rast_mat4_chain(chain, 3), out);
 }
 
 rast_projection_check rast_projection_possible(rast_vec3 centre, rast_vec3 point, rast_plane plane)
@@ -121,7 +103,7 @@ rast_projection_check rast_projection_possible(rast_vec3 centre, rast_vec3 point
 
 rast_status rast_project_point(rast_vec3 centre, rast_plane plane, rast_vec3 p, rast_vec3 *out)
 {
-    if (!plane_is_finite(plane) || !rast_vec3_is_finite(centre) || !rast_vec3_is_finite(p)) {
+    if (!rast_plane_is_finite_(plane) || !rast_vec3_is_finite(centre) || !rast_vec3_is_finite(p)) {
         return RAST_EINVAL;
     }
     if (!rast_projection_possible(centre, p, plane).possible) {

@@ -31,18 +31,22 @@ static rast_quat from_polar_rad(double r, double theta, rast_vec3 axis)
     return rast_quat_make(r * cos(theta), axis.x * s, axis.y * s, axis.z * s);
 }
 
+/* The polar form at the API: the angle in degrees. */
+static rast_quat_polar polar_deg(double r, double theta_rad, rast_vec3 axis)
+{
+    rast_quat_polar p = {.r = r, .theta_deg = rast_rad_to_deg(theta_rad), .axis = axis};
+    return p;
+}
+
 rast_status rast_quat_to_polar(rast_quat a, rast_quat_polar *out)
 {
     double r = 0.0, theta = 0.0;
     rast_vec3 axis;
     rast_status s = polar_rad(a, &r, &theta, &axis);
-    if (s != RAST_OK) {
-        return s;
+    if (s == RAST_OK) {
+        *out = polar_deg(r, theta, axis);
     }
-    out->r = r;
-    out->theta_deg = rast_rad_to_deg(theta);
-    out->axis = axis;
-    return RAST_OK;
+    return s;
 }
 
 rast_status rast_quat_from_polar(rast_quat_polar polar, rast_quat *out)
@@ -78,13 +82,10 @@ rast_status rast_quat_pow_polar(rast_quat a, int n, rast_quat_polar *out)
     double r = 0.0, theta = 0.0;
     rast_vec3 axis;
     rast_status s = pow_polar_rad(a, n, &r, &theta, &axis);
-    if (s != RAST_OK) {
-        return s;
+    if (s == RAST_OK) {
+        *out = polar_deg(r, theta, axis);
     }
-    out->r = r;
-    out->theta_deg = rast_rad_to_deg(theta);
-    out->axis = axis;
-    return RAST_OK;
+    return s;
 }
 
 rast_status rast_quat_pow(rast_quat a, int n, rast_quat *out)

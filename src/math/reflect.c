@@ -35,8 +35,7 @@ rast_status rast_mat4_reflect_origin(rast_vec3 normal, rast_mat4 *out)
     if (check_normal(normal) != RAST_OK) {
         return RAST_EDEGENERATE;
     }
-    *out = reflection_block(normal);
-    return RAST_OK;
+    return rast_store_finite_(reflection_block(normal), out);
 }
 
 rast_status rast_mat4_reflect_plane(rast_vec3 normal, rast_vec3 point, rast_mat4 *out)
@@ -50,8 +49,7 @@ rast_status rast_mat4_reflect_plane(rast_vec3 normal, rast_vec3 point, rast_mat4
     /* T_-p . R . T_p (§2.7, example 2). */
     rast_mat4 m =
         rast_mat4_mul(rast_mat4_translate(rast_vec3_neg(point)), reflection_block(normal));
-    *out = rast_then_translate_(m, point);
-    return RAST_OK;
+    return rast_store_finite_(rast_then_translate_(m, point), out);
 }
 
 /* Divide every entry by the corner a² + b² + c², so that w' = 1. */

@@ -178,8 +178,7 @@ static rast_status conjugate_by_translation(rast_mat3 r, rast_vec3 point, rast_m
         return RAST_EINVAL;
     }
     rast_mat4 m = rast_mat4_mul(rast_mat4_translate(rast_vec3_neg(point)), rast_mat4_from_mat3(r));
-    *out = rast_then_translate_(m, point);
-    return RAST_OK;
+    return rast_store_finite_(rast_then_translate_(m, point), out);
 }
 
 rast_status rast_mat4_rotate_axis_through(rast_vec3 axis, rast_vec3 point, double degrees,
@@ -207,8 +206,8 @@ static rast_status rotate_point_with(rast_mat3 r, rast_vec3 p, rast_vec3 point, 
     if (!rast_vec3_is_finite(p) || !rast_vec3_is_finite(point)) {
         return RAST_EINVAL;
     }
-    *out = rast_vec3_add(rast_vec3_mul_mat3(rast_vec3_sub(p, point), r), point);
-    return RAST_OK;
+    rast_vec3 moved = rast_vec3_add(rast_vec3_mul_mat3(rast_vec3_sub(p, point), r), point);
+    return rast_store_finite_vec3_(moved, out);
 }
 
 rast_status rast_rotate_point_direct(rast_vec3 p, rast_vec3 axis, rast_vec3 point, double degrees,

@@ -63,6 +63,8 @@ void rast_error_report(FILE *out, const char *program, rast_status status, const
         (err != NULL && err->message[0] != '\0') ? err->message : rast_status_name(status);
     if (strstr(msg, ": error: ") != NULL) {
         fprintf(out, "%s\n", msg);
+    } else if (strncmp(msg, "error: ", 7) == 0) {
+        fprintf(out, "%s: %s\n", program, msg); /* no location: the program says who */
     } else {
         fprintf(out, "%s: error: %s\n", program, msg);
     }

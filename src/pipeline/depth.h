@@ -25,6 +25,8 @@
 
 #include "pipeline/color.h"
 
+#include "rast/scene.h"
+
 #include <stdbool.h>
 #include <stdint.h>
 
@@ -32,7 +34,7 @@
 #define RAST_DEPTH_CLEAR 0u
 
 /* The largest ZR a 32-bit depth buffer holds. */
-#define RAST_DEPTH_MAX_RANGE 4294967295.0
+#define RAST_DEPTH_MAX_RANGE RAST_SCENE_MAX_DEPTH_RANGE
 
 /* The range of a 24-bit depth buffer, GL's (2^24 - 1). */
 #define RAST_DEPTH_GL_RANGE 16777215.0

@@ -31,6 +31,10 @@ typedef struct work {
     size_t win_cap, win_count;
     uint32_t *prim;
     size_t prim_cap, prim_count;
+    /* For each primitive in prim, the mesh primitive it came from: the
+     * pieces of one clipped triangle are counted as that one triangle. */
+    uint32_t *source;
+    size_t source_cap;
 } work;
 
 typedef struct render_ctx {
@@ -119,17 +123,25 @@ static void work_free(work *w)
     free(w->code);
     free(w->win);
     free(w->prim);
+    free(w->source);
     memset(w, 0, sizeof *w);
 }
 
-static rast_status push_prim(work *w, const uint32_t *idx, size_t n, rast_error *err)
+/* Append one primitive of n indices, a piece of mesh primitive `source`. */
+static rast_status push_prim(work *w, const uint32_t *idx, size_t n, size_t source, rast_error *err)
 {
     void *p = NULL;
+    size_t count = w->prim_count / n;
     rast_status st = grow(w->prim, &w->prim_cap, w->prim_count + n, sizeof *w->prim, &p, err);
     w->prim = p;
     if (st == RAST_OK) {
+        st = grow(w->source, &w->source_cap, count + 1, sizeof *w->source, &p, err);
+        w->source = p;
+    }
+    if (st == RAST_OK) {
         memcpy(w->prim + w->prim_count, idx, n * sizeof *idx);
         w->prim_count += n;
+        w->source[count] = (uint32_t)source;
     }
     return st;
 }
@@ -187,15 +199,18 @@ static rast_status check_mesh(const rast_object *obj, rast_error *err)
     return RAST_OK;
 }
 
-/* Pass 2 for one triangle that is not wholly inside. */
-static rast_status clip_triangle(render_ctx *c, const rast_object *obj, const uint32_t *idx,
+/* Pass 2 for one triangle that is not wholly inside: its pieces, or none
+ * (then it counts as outside the volume). */
+static rast_status clip_triangle(render_ctx *c, const rast_object *obj, size_t source,
                                  unsigned planes, const rast_mat4 *t, rast_error *err)
 {
     const work *w = &c->w;
+    const uint32_t *idx = obj->mesh.indices + 3 * source;
     rast_clip_vertex in[3] = {w->clip[idx[0]], w->clip[idx[1]], w->clip[idx[2]]};
     rast_clip_vertex poly[RAST_CLIP_MAX_VERTICES];
     size_t n = rast_clip_polygon(in, planes, poly);
     if (n < 3) {
+        c->stats->triangles_outside++;
         return RAST_OK;
     }
     if (obj->shading == RAST_SHADE_FLAT) {
@@ -205,16 +220,20 @@ static rast_status clip_triangle(render_ctx *c, const rast_object *obj, const ui
     uint32_t first = 0;
     bool ok = false;
     rast_status st = append_window(c, poly, n, t, &first, &ok, err);
+    if (st == RAST_OK && !ok) {
+        c->stats->triangles_outside++;
+    }
     for (size_t k = 2; st == RAST_OK && ok && k < n; k++) {
         uint32_t tri[3] = {first + (uint32_t)k - 1, first + (uint32_t)k, first};
-        st = push_prim(&c->w, tri, 3, err);
+        st = push_prim(&c->w, tri, 3, source, err);
     }
     return st;
 }
 
-static rast_status clip_line(render_ctx *c, const rast_object *obj, const uint32_t *idx,
+static rast_status clip_line(render_ctx *c, const rast_object *obj, size_t source,
                              const rast_mat4 *t, rast_error *err)
 {
+    const uint32_t *idx = obj->mesh.indices + 2 * source;
     const work *w = &c->w;
     rast_clip_vertex out[2];
     if (!rast_clip_segment(&w->clip[idx[0]], &w->clip[idx[1]], w->code[idx[0]], w->code[idx[1]],
@@ -229,7 +248,7 @@ static rast_status clip_line(render_ctx *c, const rast_object *obj, const uint32
     rast_status st = append_window(c, out, 2, t, &first, &ok, err);
     if (st == RAST_OK && ok) {
         uint32_t seg[2] = {first, first + 1};
-        st = push_prim(&c->w, seg, 2, err);
+        st = push_prim(&c->w, seg, 2, source, err);
     }
     return st;
 }
@@ -258,23 +277,64 @@ static rast_status clip_pass(render_ctx *c, const rast_object *obj, const rast_m
             c->stats->points_in++;
         }
         if (any == 0) {
-            st = push_prim(w, idx, per, err); /* trivially inside */
+            st = push_prim(w, idx, per, p, err); /* trivially inside */
+            continue;
+        }
+        if ((any & RAST_CLIP_DEGENERATE) != 0 || (all & RAST_CLIP_PLANES_MASK) != 0 ||
+            m->primitive == RAST_POINTS) {
+            if (m->primitive == RAST_TRIANGLES) {
+                c->stats->triangles_outside++; /* wholly outside one plane */
+            }
             continue;
         }
         if (m->primitive == RAST_TRIANGLES) {
             c->stats->triangles_clipped++;
-        }
-        if ((any & RAST_CLIP_DEGENERATE) != 0 || (all & RAST_CLIP_PLANES_MASK) != 0 ||
-            m->primitive == RAST_POINTS) {
-            continue; /* wholly outside one plane, or not drawable */
-        }
-        if (m->primitive == RAST_TRIANGLES) {
-            st = clip_triangle(c, obj, idx, any, t, err);
+            st = clip_triangle(c, obj, p, any, t, err);
         } else {
-            st = clip_line(c, obj, idx, t, err);
+            st = clip_line(c, obj, p, t, err);
         }
     }
     return st;
+}
+
+/* What became of one mesh triangle, from its pieces' setup results: drawn
+ * when any piece was, else culled when any piece was, else empty. */
+typedef enum triangle_fate { FATE_EMPTY, FATE_CULLED, FATE_DRAWN } triangle_fate;
+
+static void count_triangle(rast_render_stats *stats, triangle_fate fate)
+{
+    if (fate == FATE_DRAWN) {
+        stats->triangles_drawn++;
+    } else if (fate == FATE_CULLED) {
+        stats->triangles_culled++;
+    } else {
+        stats->triangles_empty++;
+    }
+}
+
+static void raster_triangles(render_ctx *c, const rast_object *obj, rast_rect all)
+{
+    const work *w = &c->w;
+    rast_setup_prim prim;
+    triangle_fate fate = FATE_EMPTY;
+    for (size_t p = 0; p + 3 <= w->prim_count; p += 3) {
+        if (p > 0 && w->source[p / 3] != w->source[p / 3 - 1]) {
+            count_triangle(c->stats, fate); /* the previous triangle's last piece */
+            fate = FATE_EMPTY;
+        }
+        const uint32_t *idx = w->prim + p;
+        const rast_window_vertex *v[3] = {&w->win[idx[0]], &w->win[idx[1]], &w->win[idx[2]]};
+        rast_setup_result r = rast_setup_triangle(v, obj->cull, obj->shading, &prim);
+        if (r == RAST_SETUP_OK) {
+            rast_raster_prim(&prim, &c->target, all);
+            fate = FATE_DRAWN;
+        } else if (r == RAST_SETUP_CULLED && fate == FATE_EMPTY) {
+            fate = FATE_CULLED;
+        }
+    }
+    if (w->prim_count > 0) {
+        count_triangle(c->stats, fate);
+    }
 }
 
 /* Pass 3. */
@@ -283,36 +343,42 @@ static void raster_pass(render_ctx *c, const rast_object *obj)
     const rast_mesh *m = &obj->mesh;
     const work *w = &c->w;
     rast_rect all = {0, 0, c->fb->width, c->fb->height};
+    c->target.depth_test = obj->depth_test;
+    if (m->primitive == RAST_TRIANGLES) {
+        raster_triangles(c, obj, all);
+        return;
+    }
     size_t per = prim_size(m->primitive);
     rast_setup_prim prim;
-    c->target.depth_test = obj->depth_test;
     for (size_t p = 0; p + per <= w->prim_count; p += per) {
         const uint32_t *idx = w->prim + p;
-        rast_setup_result r;
-        if (m->primitive == RAST_TRIANGLES) {
-            const rast_window_vertex *v[3] = {&w->win[idx[0]], &w->win[idx[1]], &w->win[idx[2]]};
-            r = rast_setup_triangle(v, obj->cull, obj->shading, &prim);
-            if (r == RAST_SETUP_CULLED || r == RAST_SETUP_EMPTY) {
-                c->stats->triangles_culled++;
-            }
-        } else if (m->primitive == RAST_LINES) {
-            r = rast_setup_line(&w->win[idx[0]], &w->win[idx[1]], obj->shading, c->fb->height,
-                                &prim);
-        } else {
-            r = rast_setup_point(&w->win[idx[0]], c->fb->height, &prim);
-        }
+        rast_setup_result r = (m->primitive == RAST_LINES)
+                                  ? rast_setup_line(&w->win[idx[0]], &w->win[idx[1]], obj->shading,
+                                                    c->fb->height, &prim)
+                                  : rast_setup_point(&w->win[idx[0]], c->fb->height, &prim);
         if (r != RAST_SETUP_OK) {
             continue;
         }
         rast_raster_prim(&prim, &c->target, all);
-        if (m->primitive == RAST_TRIANGLES) {
-            c->stats->triangles_drawn++;
-        } else if (m->primitive == RAST_LINES) {
+        if (m->primitive == RAST_LINES) {
             c->stats->lines_drawn++;
         } else {
             c->stats->points_drawn++;
         }
     }
+}
+
+/* An error of the stages (out of memory, a limit) names no place: put it
+ * at the object's statement, as the scene reader's errors are. */
+static rast_status locate_error(rast_status st, const rast_object *obj, rast_error *err)
+{
+    if (st == RAST_OK || err == NULL || obj->loc.file == NULL ||
+        strncmp(err->message, "error: ", 7) != 0) {
+        return st;
+    }
+    char msg[RAST_ERROR_MAX];
+    snprintf(msg, sizeof msg, "%s", err->message + 7);
+    return rast_error_at(err, st, obj->loc.file, obj->loc.line, obj->loc.col, "%s", msg);
 }
 
 static rast_status render_object(render_ctx *c, size_t index, rast_error *err)
@@ -432,6 +498,7 @@ rast_status rast_render(const rast_scene *scene, rast_framebuffer *fb,
         c.trace.limit = options->trace_all     ? SIZE_MAX
                         : options->trace_limit ? options->trace_limit
                                                : 300;
+        rast_trace_begin(&c.trace, scene);
     }
 
     uint8_t background[4];
@@ -439,7 +506,7 @@ rast_status rast_render(const rast_scene *scene, rast_framebuffer *fb,
     rast_framebuffer_clear(fb, background, RAST_DEPTH_CLEAR);
 
     for (size_t i = 0; st == RAST_OK && i < scene->object_count; i++) {
-        st = render_object(&c, i, err);
+        st = locate_error(render_object(&c, i, err), &scene->objects[i], err);
         if (st == RAST_OK && options != NULL && options->progress != NULL) {
             options->progress(options->progress_context, i + 1, scene->object_count);
         }

@@ -117,7 +117,7 @@ rast_status rast_viewport_stage(const rast_clip_vertex *v, const rast_mat4 *t,
 #define RAST_SUBPIXEL_ONE  (1 << RAST_SUBPIXEL_BITS)
 /* Window coordinates beyond this many pixels are refused by setup, which
  * keeps every edge function inside 64-bit integers. */
-#define RAST_MAX_WINDOW_COORD 2097152.0 /* 2^21 */
+#define RAST_MAX_WINDOW_COORD RAST_SCENE_MAX_VIEWPORT_REACH /* 2^21 */
 
 /* E(px, py) = c + a px + b py at the centre of pixel (px, py); the pixel is
  * inside the edge when E > 0 (the fill rule lives in c). */
@@ -212,14 +212,19 @@ void rast_raster_prim(const rast_setup_prim *p, rast_raster_target *t, rast_rect
 
 /* The teaching trace: per object its matrices, per vertex its coordinates
  * after every stage. At most `limit` vertices are printed (all of them when
- * limit is SIZE_MAX); past it the trace says so once and stops. */
+ * limit is SIZE_MAX): a scene with more says so before its first object and
+ * again where the trace stops. */
 typedef struct rast_trace_state {
     FILE *out;
     size_t limit;
+    size_t total; /* the scene's vertices */
     size_t printed;
     bool stopped;
 } rast_trace_state;
 
+/* Start the trace of a scene: count its vertices, and say at once when
+ * they are more than the limit. */
+void rast_trace_begin(rast_trace_state *ts, const rast_scene *scene);
 void rast_trace_object(rast_trace_state *ts, const rast_scene *scene, size_t index,
                        const rast_object_matrices *m);
 /* A 4x4 matrix as the notes print it, row by row. */

@@ -128,6 +128,28 @@ static const char *primitive_name(rast_primitive p)
     return p == RAST_TRIANGLES ? "triangles" : p == RAST_LINES ? "lines" : "points";
 }
 
+void rast_trace_begin(rast_trace_state *ts, const rast_scene *scene)
+{
+    ts->total = 0;
+    for (size_t i = 0; i < scene->object_count; i++) {
+        ts->total += scene->objects[i].mesh.vertex_count;
+    }
+    if (ts->total > ts->limit) {
+        fprintf(ts->out,
+                "trace: the scene has %zu vertices, more than the trace shows (%zu): only the "
+                "first %zu are traced (rast render --trace-all traces them all)\n",
+                ts->total, ts->limit, ts->limit);
+    }
+}
+
+static void trace_stop(rast_trace_state *ts)
+{
+    fprintf(ts->out,
+            "trace: stopped after %zu of %zu vertices (rast render --trace-all traces them all)\n",
+            ts->printed, ts->total);
+    ts->stopped = true;
+}
+
 void rast_trace_object(rast_trace_state *ts, const rast_scene *scene, size_t index,
                        const rast_object_matrices *m)
 {
@@ -137,9 +159,7 @@ void rast_trace_object(rast_trace_state *ts, const rast_scene *scene, size_t ind
     const rast_object *obj = &scene->objects[index];
     FILE *out = ts->out;
     if (ts->printed >= ts->limit) {
-        fprintf(out, "trace: stopped after %zu vertices (trace all of them to see the rest)\n",
-                ts->printed);
-        ts->stopped = true;
+        trace_stop(ts);
         return;
     }
     fprintf(out, "object %zu: %.16s, %zu vertices, %s", index, obj->kind, obj->mesh.vertex_count,
@@ -155,9 +175,7 @@ void rast_trace_object(rast_trace_state *ts, const rast_scene *scene, size_t ind
     rast_trace_matrix(out, "T", &m->t);
     for (size_t i = 0; i < obj->mesh.vertex_count; i++) {
         if (ts->printed >= ts->limit) {
-            fprintf(out, "trace: stopped after %zu vertices (trace all of them to see the rest)\n",
-                    ts->printed);
-            ts->stopped = true;
+            trace_stop(ts);
             return;
         }
         trace_vertex(out, scene, m, obj->mesh.positions[i], i);

@@ -187,6 +187,13 @@ static rast_status scene_check_camera(scene_parser *p, const scene_camera_ctx *c
                               "eye and at are the same point, so the camera looks nowhere (give "
                               "both 'eye' and 'at')");
     }
+    if (!rast_vec3_is_finite(d)) {
+        const scene_token *t =
+            (c->seen[CAM_AT].line != 0) ? &c->seen[CAM_AT] : scene_blame(c, CAM_EYE, camera);
+        return scene_fail_tok(p, t, RAST_EINVAL,
+                              "eye and at are so far apart that the distance between them "
+                              "overflows");
+    }
     rast_mat4 m;
     if (rast_mat4_look_at(cam->eye, cam->at, cam->up, &m) != RAST_OK) {
         return scene_fail_tok(p, scene_blame(c, CAM_UP, camera), RAST_EDEGENERATE,

@@ -127,51 +127,17 @@ static rast_status scene_obj_kind_check(scene_parser *p, const scene_token *w,
     return RAST_OK;
 }
 
-static rast_status scene_obj_prop(scene_parser *p, const scene_stmt *st, size_t argc, int prop,
-                                  scene_object_ctx *c)
+/* The one value of a property statement (all but color and colors). */
+static rast_status scene_obj_prop_value(scene_parser *p, const scene_token *a, int prop,
+                                        scene_object_ctx *c)
 {
     static const char *const shading[] = {"smooth", "flat", NULL};
     static const char *const cull[] = {"none", "back", "front", NULL};
     static const char *const onoff[] = {"off", "on", NULL};
-    static const char *const usage[] = {"",
-                                        "",
-                                        "shading flat|smooth",
-                                        "cull back|front|none",
-                                        "depth on|off",
-                                        "radius R",
-                                        "slices N",
-                                        "stacks N",
-                                        "size S",
-                                        "divisions N"};
-    const scene_token *w = &st->tok[0];
-    const scene_token *a = &st->tok[1];
-    rast_status s = RAST_OK;
-    if (prop >= P_RADIUS) {
-        int want = (prop == P_SIZE || prop == P_DIVISIONS) ? K_GRID : K_SPHERE;
-        s = scene_obj_kind_check(p, w, c, want, scene_kind_words[want]);
-    }
-    if (s == RAST_OK && c->seen[prop] != 0) {
-        s = scene_fail_tok(p, w, RAST_EPARSE,
-                           "'%.*s' is given twice in this object (first at line %d)",
-                           SCENE_TOK_ARGS(w), c->seen[prop]);
-    }
-    if (s != RAST_OK) {
-        return s;
-    }
-    c->seen[prop] = w->line;
-    if (prop == P_COLOR) {
-        return scene_obj_color(p, st, argc, c);
-    }
-    if (prop == P_COLORS) {
-        return scene_obj_colors(p, st, argc, c);
-    }
-    s = scene_arg_count(p, st, argc, 1, 1, usage[prop]);
-    if (s != RAST_OK) {
-        return s;
-    }
     int choice = 0;
     long n = 0;
     const long most = RAST_SCENE_MAX_SUBDIVISIONS;
+    rast_status s = RAST_OK;
     switch (prop) {
     case P_SHADING:
         s = scene_arg_choice(p, a, shading, "'shading'", &choice);
@@ -204,6 +170,44 @@ static rast_status scene_obj_prop(scene_parser *p, const scene_stmt *st, size_t 
         c->divisions = n;
         return s;
     }
+}
+
+static rast_status scene_obj_prop(scene_parser *p, const scene_stmt *st, size_t argc, int prop,
+                                  scene_object_ctx *c)
+{
+    static const char *const usage[] = {"",
+                                        "",
+                                        "shading flat|smooth",
+                                        "cull back|front|none",
+                                        "depth on|off",
+                                        "radius R",
+                                        "slices N",
+                                        "stacks N",
+                                        "size S",
+                                        "divisions N"};
+    const scene_token *w = &st->tok[0];
+    rast_status s = RAST_OK;
+    if (prop >= P_RADIUS) {
+        int want = (prop == P_SIZE || prop == P_DIVISIONS) ? K_GRID : K_SPHERE;
+        s = scene_obj_kind_check(p, w, c, want, scene_kind_words[want]);
+    }
+    if (s == RAST_OK && c->seen[prop] != 0) {
+        s = scene_fail_tok(p, w, RAST_EPARSE,
+                           "'%.*s' is given twice in this object (first at line %d)",
+                           SCENE_TOK_ARGS(w), c->seen[prop]);
+    }
+    if (s != RAST_OK) {
+        return s;
+    }
+    c->seen[prop] = w->line;
+    if (prop == P_COLOR) {
+        return scene_obj_color(p, st, argc, c);
+    }
+    if (prop == P_COLORS) {
+        return scene_obj_colors(p, st, argc, c);
+    }
+    s = scene_arg_count(p, st, argc, 1, 1, usage[prop]);
+    return (s != RAST_OK) ? s : scene_obj_prop_value(p, &st->tok[1], prop, c);
 }
 
 static rast_status scene_object_stmt(scene_parser *p, scene_lexer *lx, const scene_stmt *st,

@@ -12,6 +12,7 @@
 #include "scene/files.h"
 #include "scene/loader.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -144,6 +145,29 @@ static rast_status scene_parse_background(scene_parser *p, const scene_stmt *st,
     return (s != RAST_OK) ? s : scene_arg_color(p, &st->tok[1], argc, &p->scene->background);
 }
 
+/* The pipeline's limits on a viewport, checked where it is written. */
+static rast_status check_viewport_limits(scene_parser *p, const scene_stmt *st, size_t argc,
+                                         const rast_viewport *v)
+{
+    const double reach = RAST_SCENE_MAX_VIEWPORT_REACH;
+    if (fabs(v->x0) + v->w / 2 > reach) {
+        return scene_fail_tok(p, &st->tok[1], RAST_ELIMIT,
+                              "the viewport reaches past x = %.0f (|X0| + W/2 is at most that)",
+                              reach);
+    }
+    if (fabs(v->y0) + v->h / 2 > reach) {
+        return scene_fail_tok(p, &st->tok[2], RAST_ELIMIT,
+                              "the viewport reaches past y = %.0f (|Y0| + H/2 is at most that)",
+                              reach);
+    }
+    if (argc == 5 && v->zr > RAST_SCENE_MAX_DEPTH_RANGE) {
+        return scene_fail_tok(p, &st->tok[5], RAST_ELIMIT,
+                              "the depth range ZR must be at most %.0f (2^32 - 1), found %g",
+                              RAST_SCENE_MAX_DEPTH_RANGE, v->zr);
+    }
+    return RAST_OK;
+}
+
 static rast_status scene_parse_viewport(scene_parser *p, const scene_stmt *st, size_t argc)
 {
     rast_viewport v = {0, 0, 0, 0, 16777215.0};
@@ -165,6 +189,9 @@ static rast_status scene_parse_viewport(scene_parser *p, const scene_stmt *st, s
     }
     if (s == RAST_OK && argc == 5) {
         s = scene_arg_positive(p, &st->tok[5], "the depth range ZR", &v.zr);
+    }
+    if (s == RAST_OK) {
+        s = check_viewport_limits(p, st, argc, &v);
     }
     if (s == RAST_OK) {
         p->scene->viewport = v;

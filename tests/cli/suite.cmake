@@ -49,3 +49,47 @@ rast_cli_test(render_bad_scene_stdin --code 1 --stdin ${CMAKE_CURRENT_LIST_DIR}/
               -- ${RAST} render - -o ${W}/keep.png)
 add_test(NAME cli_render_to_fifo COMMAND ${CMAKE_CURRENT_LIST_DIR}/special_target.sh ${RAST} ${W})
 set_tests_properties(cli_render_to_fifo PROPERTIES LABELS cli TIMEOUT 30)
+
+# --trace on a scene of 651 vertices (169 in the grid, 482 in the sphere):
+# it says so, traces the first 300 (the grid's 0..168 and the sphere's
+# 0..130, so no vertex number reaches 169) and stops; --trace-all traces
+# every one and says nothing of a limit.
+rast_cli_test(render_trace_stops_at_300 --code 0
+              --stdout "^trace: stopped after 300 of 651 vertices.*--trace-all"
+              --stdout-lacks "^vertex (169|1[7-9][0-9]|[2-9][0-9][0-9])$"
+              -- ${RAST} render -q --trace ${S}/sphere-grid.scene -o ${W}/trace-limit.png)
+rast_cli_test(render_trace_says_so_first --code 0
+              --stdout "^trace: the scene has 651 vertices, more than the trace shows \\(300\\)"
+              -- ${RAST} render -q --trace ${S}/sphere-grid.scene -o ${W}/trace-first.png)
+rast_cli_test(render_trace_all --code 0 --stdout "^vertex 481$" --stdout-lacks "^trace:"
+              -- ${RAST} render -q --trace-all ${S}/sphere-grid.scene -o ${W}/trace-all.png)
+
+# A failed depth write (here its name is a folder) leaves OUT.png as it
+# was: both files are staged before either replaces its target.
+file(MAKE_DIRECTORY ${RAST_CLI_WORK}/depth-is-a-folder.png)
+rast_cli_test(render_depth_fails_keeps_output --code 1
+              --stderr "depth-is-a-folder\\.png: error: cannot write: Is a directory"
+              --untouched ${W}/keep.png
+              -- ${RAST} render -q --size 16x16 -o ${W}/keep.png
+                 --depth-out ${W}/depth-is-a-folder.png)
+rast_cli_test(render_depth_same_as_output --code 2 --stderr "--depth-out and -o both name"
+              --untouched ${W}/keep.png
+              -- ${RAST} render -q -o ${W}/keep.png --depth-out ${W}/keep.png)
+
+# Every bad input of tests/cli/bad/*.scene through `rast render`: one located
+# error matching the scene's `# expect:` line, exit 1, nothing written, the
+# existing output untouched (bad_input.sh says exactly what is checked).
+file(GLOB RAST_BAD_SCENES CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/bad/*.scene)
+foreach(scene IN LISTS RAST_BAD_SCENES)
+  get_filename_component(name ${scene} NAME_WE)
+  add_test(NAME cli_bad_${name}
+           COMMAND ${CMAKE_CURRENT_LIST_DIR}/bad_input.sh ${RAST} ${scene} ${W}/bad-${name})
+  set_tests_properties(cli_bad_${name} PROPERTIES LABELS cli TIMEOUT 60)
+endforeach()
+rast_cli_test(render_scene_is_a_folder --code 1
+              --stderr "bad/parts:1:1: error: cannot read scene file: Is a directory"
+              --untouched ${W}/keep.png
+              -- ${RAST} render ${CMAKE_CURRENT_LIST_DIR}/bad/parts -o ${W}/keep.png)
+add_test(NAME cli_out_of_memory
+         COMMAND ${CMAKE_CURRENT_LIST_DIR}/out_of_memory.sh ${RAST} ${CMAKE_CURRENT_LIST_DIR} ${W})
+set_tests_properties(cli_out_of_memory PROPERTIES LABELS cli SKIP_RETURN_CODE 77 TIMEOUT 60)

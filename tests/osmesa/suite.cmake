@@ -58,6 +58,13 @@ osm_test(cli_bad_scene_new_file ${EXPECT} --code 1 --stderr "bad\\.scene:3:1: er
          --absent ${W}/bad-new.png -- ${OSM} ${OSM_DIR}/bad.scene -o ${W}/bad-new.png)
 osm_test(cli_missing_scene ${EXPECT} --code 1 --stderr "no-such\\.scene.*error"
          --untouched ${W}/keep.png -- ${OSM} ${W}/no-such.scene -o ${W}/keep.png)
+# A depth picture that cannot be written leaves an existing OUT.png alone:
+# both files are staged before either is renamed into place.
+file(MAKE_DIRECTORY ${W}/depth-is-a-folder.png)
+osm_test(cli_depth_fails_keeps_output ${EXPECT} --code 1
+         --stderr "depth-is-a-folder\\.png: error: cannot write: Is a directory"
+         --untouched ${W}/keep.png -- ${OSM} --size 16x16 -o ${W}/keep.png
+         --depth-out ${W}/depth-is-a-folder.png)
 # A render error (a viewport larger than OpenGL takes): exit 1, nothing written.
 osm_test(cli_render_error ${EXPECT} --code 1 --stderr "rast-osmesa: error: the viewport"
          --untouched ${W}/keep.png -- ${OSM} ${OSM_DIR}/huge-viewport.scene -o ${W}/keep.png)

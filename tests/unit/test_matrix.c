@@ -119,6 +119,25 @@ static void mat3_apply_point_2d(void **state)
     assert_vec2_near(p, rast_vec2_make(0.65, 0.6), 1e-12);
 }
 
+/* A list of 2D points, each divided by its own w; w = 0 is reported. */
+static void mat3_apply_points_divides_by_w(void **state)
+{
+    (void)state;
+    /* w' = x + 1: (1, 2) -> (2, 4, 2) -> (1, 2); (3, 1) -> (6, 2, 4) -> (1.5, 0.5). */
+    rast_mat3 m = MAT3(2, 0, 1, 0, 2, 0, 0, 0, 1);
+    rast_vec2 in[3] = {{1, 2}, {3, 1}, {-1, 5}};
+    rast_vec2 out[3];
+    assert_ok(rast_mat3_apply_points(m, in, out, 2));
+    assert_vec2_near(out[0], rast_vec2_make(1, 2), 0.0);
+    assert_vec2_near(out[1], rast_vec2_make(1.5, 0.5), 0.0);
+    assert_int_equal(rast_mat3_apply_points(m, in, out, 3), RAST_EDEGENERATE); /* x = -1 */
+    assert_vec2_near(out[0], rast_vec2_make(1, 2), 0.0); /* a failure writes nothing */
+    rast_vec2 mixed[2] = {{3, 1}, {-1, 0}};
+    assert_int_equal(rast_mat3_apply_points(m, mixed, out, 2), RAST_EDEGENERATE);
+    assert_vec2_near(out[0], rast_vec2_make(1, 2), 0.0);
+    assert_ok(rast_mat3_apply_points(m, in, out, 0));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -132,6 +151,7 @@ int main(void)
         cmocka_unit_test(mat3_inverse_and_det),
         cmocka_unit_test(mat4_apply_points_divides_by_w),
         cmocka_unit_test(mat3_apply_point_2d),
+        cmocka_unit_test(mat3_apply_points_divides_by_w),
     };
     return cmocka_run_group_tests_name("matrix", tests, NULL, NULL);
 }

@@ -597,6 +597,93 @@ static void bare_file_name_writes_in_current_folder(void **state)
 
 /* ---- the fixture: a fresh folder per run ------------------------------------ */
 
+/* The picture and its depth are staged, then committed together: a depth
+ * file that cannot be written leaves the picture's target as it was. */
+static void staged_pair_fails_whole_when_one_fails(void **state)
+{
+    (void)state;
+    char keep[600], folder[600];
+    path_in_dir(keep, sizeof keep, "pair.png");
+    path_in_dir(folder, sizeof folder, "pair-depth.png");
+    const uint8_t old_px[4] = {9, 8, 7, 255}, new_px[4] = {1, 2, 3, 255};
+    assert_ok(rast_png_write_rgba(keep, 1, 1, old_px, RAST_PNG_RGBA8, NULL));
+    size_t n_before = 0;
+    unsigned char *before = slurp(keep, &n_before);
+    assert_int_equal(mkdir(folder, 0755), 0);
+
+    uint32_t depth = 7;
+    uint8_t rgba[4] = {1, 2, 3, 255};
+    rast_framebuffer fb = {1, 1, rgba, &depth};
+    rast_png_pending colour, zbuf;
+    rast_error err;
+    assert_ok(rast_png_stage_rgba(&colour, keep, 1, 1, new_px, RAST_PNG_RGBA8, &err));
+    assert_non_null(colour.temp);
+    assert_int_equal(rast_png_stage_depth(&zbuf, folder, &fb, 255.0, &err), RAST_EIO);
+    assert_non_null(strstr(err.message, folder));
+    assert_null(zbuf.target);
+    rast_png_discard(&colour);
+    assert_null(colour.temp);
+
+    size_t n_after = 0;
+    unsigned char *after = slurp(keep, &n_after);
+    assert_int_equal(n_after, n_before);
+    assert_memory_equal(after, before, n_before);
+    assert_no_temp_files();
+    assert_int_equal(rmdir(folder), 0);
+    free(after);
+    free(before);
+}
+
+static void staged_pair_commits_both(void **state)
+{
+    (void)state;
+    char colour_path[600], depth_path[600];
+    path_in_dir(colour_path, sizeof colour_path, "both.png");
+    path_in_dir(depth_path, sizeof depth_path, "both-depth.png");
+    uint32_t depth = 255;
+    uint8_t rgba[4] = {10, 20, 30, 255};
+    rast_framebuffer fb = {1, 1, rgba, &depth};
+    rast_png_pending files[2];
+    assert_ok(rast_png_stage_rgba(&files[0], colour_path, 1, 1, rgba, RAST_PNG_RGBA8, NULL));
+    assert_ok(rast_png_stage_depth(&files[1], depth_path, &fb, 255.0, NULL));
+    /* Staged only: neither target exists yet. */
+    assert_int_equal(file_size(colour_path), -1);
+    assert_int_equal(file_size(depth_path), -1);
+    assert_ok(rast_png_commit(files, 2, NULL));
+    assert_null(files[0].target);
+    assert_null(files[1].temp);
+    rast_image img;
+    assert_ok(rast_png_read(colour_path, &img, NULL));
+    assert_px(&img, 0, 0, 10, 20, 30, 255);
+    rast_image_free(&img);
+    assert_ok(rast_png_read(depth_path, &img, NULL));
+    assert_px(&img, 0, 0, 255, 255, 255, 255); /* depth zr is white */
+    rast_image_free(&img);
+    assert_no_temp_files();
+}
+
+/* A commit whose rename fails (the target turned into a folder after it was
+ * staged) reports it and removes every temporary file not yet renamed. */
+static void failed_commit_leaves_no_temporary_files(void **state)
+{
+    (void)state;
+    char a[600], b[600];
+    path_in_dir(a, sizeof a, "commit-a.png");
+    path_in_dir(b, sizeof b, "commit-b.png");
+    const uint8_t px[4] = {1, 2, 3, 255};
+    rast_png_pending files[2];
+    assert_ok(rast_png_stage_rgba(&files[0], b, 1, 1, px, RAST_PNG_RGBA8, NULL));
+    assert_ok(rast_png_stage_rgba(&files[1], a, 1, 1, px, RAST_PNG_RGBA8, NULL));
+    assert_int_equal(mkdir(b, 0755), 0);
+    rast_error err;
+    assert_int_equal(rast_png_commit(files, 2, &err), RAST_EIO);
+    assert_non_null(strstr(err.message, b));
+    assert_int_equal(file_size(a), -1); /* the second was never renamed */
+    assert_null(files[1].temp);
+    assert_no_temp_files();
+    assert_int_equal(rmdir(b), 0);
+}
+
 static int make_dir(void **state)
 {
     (void)state;
@@ -646,6 +733,9 @@ int main(void)
         cmocka_unit_test(target_that_is_a_folder_is_left_alone),
         cmocka_unit_test(written_file_mode),
         cmocka_unit_test(bare_file_name_writes_in_current_folder),
+        cmocka_unit_test(staged_pair_fails_whole_when_one_fails),
+        cmocka_unit_test(staged_pair_commits_both),
+        cmocka_unit_test(failed_commit_leaves_no_temporary_files),
     };
     return cmocka_run_group_tests(tests, make_dir, remove_dir);
 }

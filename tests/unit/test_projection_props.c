@@ -291,6 +291,24 @@ static void per_axis_matrices_are_the_general_case(void **state)
     }
 }
 
+/* Finite inputs whose products overflow give RAST_EINVAL, never a matrix
+ * holding an infinity or a NaN, and leave the output as it was. */
+static void overflowing_inputs_are_refused(void **state)
+{
+    (void)state;
+    const double big = 1e160;
+    rast_mat4 sentinel = rast_mat4_identity(), m = sentinel;
+    rast_plane huge_normal = {big, big, big, 1};
+    rast_plane far_plane = {1, 1, 1, 1e308};
+    assert_int_equal(rast_mat4_orth_plane(huge_normal, &m), RAST_EINVAL);
+    assert_int_equal(rast_mat4_par_plane(far_plane, rast_vec3_make(1, 2, 3), &m), RAST_EINVAL);
+    assert_int_equal(
+        rast_mat4_perspective(rast_vec3_make(big, big, big), (rast_plane){0, 0, 1, 5}, &m),
+        RAST_EINVAL);
+    assert_int_equal(rast_mat4_clip_volume(1e300, 1.7e308, &m), RAST_EINVAL);
+    assert_mat4_near(m, sentinel, 0.0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -303,6 +321,7 @@ int main(void)
         cmocka_unit_test(perspective_images_lie_on_plane_and_ray),
         cmocka_unit_test(possible_iff_ray_from_centre_meets_plane),
         cmocka_unit_test(per_axis_matrices_are_the_general_case),
+        cmocka_unit_test(overflowing_inputs_are_refused),
     };
     return cmocka_run_group_tests_name("projection_props", tests, NULL, NULL);
 }

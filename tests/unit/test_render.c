@@ -135,11 +135,48 @@ static void clipped_and_behind_the_eye(void **state)
     assert_ok(rast_framebuffer_init(&fb, 16, 16, &err));
     rast_render_stats st;
     assert_ok(rast_render(&s, &fb, NULL, &st, &err));
+    /* The first is cut (and its pieces drawn); the second, wholly behind
+     * the eye, is outside the volume and never reaches the clipper. */
     assert_int_equal(st.triangles_in, 2);
-    assert_int_equal(st.triangles_clipped, 2);
-    assert_true(st.triangles_drawn >= 1); /* the pieces of the first */
+    assert_int_equal(st.triangles_clipped, 1);
+    assert_int_equal(st.triangles_outside, 1);
+    assert_int_equal(st.triangles_drawn, 1);
     assert_true(st.pixels_written > 0);
     expect_rgb(&fb, 8, 5, 255, 255, 255); /* between y 5.33 and the near cut at 6.4 */
+    rast_framebuffer_free(&fb);
+    scene_build_free(&s);
+}
+
+/* Every triangle is counted once, however many pieces the clipper cuts it
+ * into: in = outside + culled + empty + drawn. A square whose diagonal runs
+ * exactly through two corners of the frustum (as in scenes/bench/fill.scene)
+ * is clipped into pieces of which some have no area; that must not count as
+ * culled, nor the triangle twice. */
+static void stats_count_each_triangle_once(void **state)
+{
+    (void)state;
+    rast_scene s;
+    scene_build_init(&s, 16, 16);
+    add_square(&s, 2, 3, (rast_color){1, 0, 0, 1}); /* 6 wide at distance 2: 4 wide visible */
+    rast_vec3 flat[3] = {{0, 0, -2}, {0.5, 0, -2}, {1, 0, -2}}; /* zero area */
+    uint32_t tri[3] = {0, 1, 2};
+    scene_build_add(&s, RAST_TRIANGLES, 3, flat, NULL, 3, tri);
+    rast_vec3 away[3] = {{10, 0, -2}, {11, 0, -2}, {10, 1, -2}}; /* right of x = -z */
+    scene_build_add(&s, RAST_TRIANGLES, 3, away, NULL, 3, tri);
+    rast_object *back = add_square(&s, 3, 1, (rast_color){0, 1, 0, 1});
+    back->cull = RAST_CULL_FRONT;
+    rast_framebuffer fb;
+    rast_error err;
+    assert_ok(rast_framebuffer_init(&fb, 16, 16, &err));
+    rast_render_stats st;
+    assert_ok(rast_render(&s, &fb, NULL, &st, &err));
+    assert_int_equal(st.triangles_in, 2 + 1 + 1 + 2);
+    assert_int_equal(st.triangles_clipped, 2);
+    assert_int_equal(st.triangles_drawn, 2);
+    assert_int_equal(st.triangles_empty, 1);
+    assert_int_equal(st.triangles_outside, 1);
+    assert_int_equal(st.triangles_culled, 2);
+    assert_int_equal(st.pixels_written, 16 * 16);
     rast_framebuffer_free(&fb);
     scene_build_free(&s);
 }
@@ -278,11 +315,14 @@ static void trace_stops_at_its_limit(void **state)
     expect_text(t, "vertex 2\n");
     assert_null(strstr(t, "vertex 3\n"));
     assert_null(strstr(t, "object 1"));
-    expect_text(t, "trace: stopped after 3 vertices");
+    expect_text(t, "trace: the scene has 8 vertices, more than the trace shows (3)");
+    expect_text(t, "trace: stopped after 3 of 8 vertices");
+    assert_true(strstr(t, "the scene has 8") < strstr(t, "object 0")); /* said first */
     free(t);
     t = trace_of(&s, 3, true);
     expect_text(t, "object 1");
     assert_null(strstr(t, "stopped"));
+    assert_null(strstr(t, "trace:"));
     free(t);
     scene_build_free(&s);
 }
@@ -294,6 +334,7 @@ int main(void)
         cmocka_unit_test(nearer_square_wins_in_any_order),
         cmocka_unit_test(back_faces_culled),
         cmocka_unit_test(clipped_and_behind_the_eye),
+        cmocka_unit_test(stats_count_each_triangle_once),
         cmocka_unit_test(errors_are_reported),
         cmocka_unit_test(progress_is_reported),
         cmocka_unit_test(ch3_notes_example_trace),

@@ -209,6 +209,14 @@ static void values_out_of_range(void **state)
     fails("viewport 0 0 0 10\n", RAST_EINVAL,
           "t.scene:1:14: error: ", "viewport width must be greater than 0");
     fails("viewport 0 0 10 10 -1\n", RAST_EINVAL, "t.scene:1:20: error: ", "depth range");
+    /* The pipeline's limits, located at the viewport statement rather than
+     * reported unlocated when rendering starts. */
+    fails("viewport 2097000 10 400 10\n", RAST_ELIMIT,
+          "t.scene:1:10: error: ", "the viewport reaches past x = 2097152");
+    fails("viewport 10 -2097100 10 200\n", RAST_ELIMIT,
+          "t.scene:1:13: error: ", "the viewport reaches past y = 2097152");
+    fails("viewport 10 10 10 10 4294967296\n", RAST_ELIMIT,
+          "t.scene:1:22: error: ", "the depth range ZR must be at most 4294967295");
     fails("background 1.5 0 0\n", RAST_EINVAL,
           "t.scene:1:12: error: ", "colour components lie between 0 and 1, found 1.5");
     fails("object cube {\n  color 0 0 -0.1\n}\n", RAST_EINVAL,
@@ -235,6 +243,8 @@ static void values_out_of_range(void **state)
 static void degenerate_geometry(void **state)
 {
     (void)state;
+    fails("camera {\n  eye 1e308 0 0\n  at -1e308 0 0\n}\n", RAST_EINVAL, "t.scene:3:3: error: ",
+          "eye and at are so far apart that the distance between them overflows");
     fails("object cube {\n  rotate 30 about 0 0 0\n}\n", RAST_EDEGENERATE,
           "t.scene:2:19: error: ", "the rotation axis is the zero vector");
     fails("object cube {\n  rotate 30 about 1e200 1e200 0\n}\n", RAST_EDEGENERATE,

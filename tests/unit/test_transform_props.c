@@ -50,6 +50,7 @@ static void rotations_are_orthonormal_with_det_plus_one(void **state)
         /* R_{θ,v} about a coordinate axis is the canonical rotation (§2.4). */
         assert_ok(rast_mat4_rotate_axis(v3(0, 0, 2), deg, &r));
         assert_mat4_near(r, rast_mat4_rotate_z(deg), 1e-12);
+        assert_mat4_near(r, rast_mat4_rotate_z_rad(rast_deg_to_rad(deg)), 1e-12);
         assert_ok(rast_mat4_rotate_axis(v3(0, 3, 0), deg, &r));
         assert_mat4_near(r, rast_mat4_rotate_y_rad(rast_deg_to_rad(deg)), 1e-12);
         assert_ok(rast_mat4_rotate_axis(v3(0.5, 0, 0), deg, &r));
@@ -305,6 +306,23 @@ static void degenerate_inputs_are_refused(void **state)
     assert_vec3_near(axis, v3(7, 7, 7), 0.0);
 }
 
+/* Finite inputs whose products overflow give RAST_EINVAL, never an
+ * infinity or a NaN, and leave the output as it was. */
+static void overflowing_inputs_are_refused(void **state)
+{
+    (void)state;
+    rast_vec3 far = v3(1e308, 1e308, 1e308), axis = v3(1, 2, 3);
+    rast_mat4 sentinel = rast_mat4_identity(), m = sentinel;
+    assert_int_equal(rast_mat4_reflect_plane(axis, far, &m), RAST_EINVAL);
+    assert_int_equal(rast_mat4_reflect_plane_unit(axis, v3(1e308, 0, 0), &m), RAST_EINVAL);
+    assert_int_equal(rast_mat4_look_at(v3(1e308, 0, 0), v3(-1e308, 1e308, 0), v3(0, 0, 1), &m),
+                     RAST_EDEGENERATE); /* eye - at overflows: no direction */
+    assert_mat4_near(m, sentinel, 0.0);
+    rast_vec3 p = v3(7, 7, 7);
+    assert_int_equal(rast_rotate_point_direct(far, axis, rast_vec3_neg(far), 30, &p), RAST_EINVAL);
+    assert_vec3_near(p, v3(7, 7, 7), 0.0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -318,6 +336,7 @@ int main(void)
         cmocka_unit_test(look_at_canonical),
         cmocka_unit_test(look_at_maps_eye_to_origin_and_at_down_minus_z),
         cmocka_unit_test(degenerate_inputs_are_refused),
+        cmocka_unit_test(overflowing_inputs_are_refused),
     };
     return cmocka_run_group_tests_name("transform_props", tests, NULL, NULL);
 }

@@ -224,10 +224,10 @@ static void print_renderer(void)
     fprintf(stderr, "rast-osmesa: LP_NUM_THREADS %s\n", threads != NULL ? threads : "unset");
 }
 
-/* The depth buffer as rast's framebuffer holds it, for --depth-out: 24-bit
- * values (the low bits of OSMesa's 32-bit words), bottom row first. */
-static rast_status write_depth(const osm_args *a, const rast_scene *sc, osm_frame *fr,
-                               rast_error *err)
+/* OSMesa's depth words as rast's framebuffer holds depth: the 24-bit
+ * values (the low bits of each 32-bit word), bottom row first. NULL (and no
+ * error) when no depth picture was asked for. */
+static rast_status read_depth(const osm_frame *fr, uint32_t **out, rast_error *err)
 {
     GLint w = 0, h = 0, bytes = 0;
     void *buf = NULL;
@@ -244,9 +244,27 @@ static rast_status write_depth(const osm_args *a, const rast_scene *sc, osm_fram
     for (size_t i = 0; i < n; i++) {
         depth[i] = raw[i] & 0xffffffu;
     }
-    rast_framebuffer fb = {w, h, fr->rgba, depth};
+    *out = depth;
+    return RAST_OK;
+}
+
+/* Both PNGs go to temporary files and are renamed into place only when both
+ * are complete (as in rast render), so a failed depth write leaves an
+ * existing OUT.png as it was. */
+static rast_status write_outputs(const osm_args *a, const rast_scene *sc, const osm_frame *fr,
+                                 rast_error *err)
+{
+    uint32_t *depth = NULL;
+    if (a->depth_out != NULL) {
+        rast_status st = read_depth(fr, &depth, err);
+        if (st != RAST_OK) {
+            return st;
+        }
+    }
+    rast_framebuffer fb = {fr->width, fr->height, fr->rgba, depth};
     double zr = sc->viewport.zr <= 16777215.0 ? sc->viewport.zr : 16777215.0;
-    rast_status st = rast_png_write_depth(a->depth_out, &fb, zr, err);
+    rast_png_format format = a->rgb ? RAST_PNG_RGB8 : RAST_PNG_RGBA8;
+    rast_status st = rast_png_write_frame(a->output, a->depth_out, &fb, format, zr, err);
     free(depth);
     return st;
 }
@@ -262,11 +280,7 @@ static rast_status render(const osm_args *a, const rast_scene *sc, rast_error *e
         st = gl_scene_draw(sc, a->verbose ? stderr : NULL, err);
     }
     if (st == RAST_OK) {
-        rast_png_format format = a->rgb ? RAST_PNG_RGB8 : RAST_PNG_RGBA8;
-        st = rast_png_write_rgba(a->output, fr.width, fr.height, fr.rgba, format, err);
-    }
-    if (st == RAST_OK && a->depth_out != NULL) {
-        st = write_depth(a, sc, &fr, err);
+        st = write_outputs(a, sc, &fr, err);
     }
     frame_close(&fr);
     return st;

@@ -1,0 +1,43 @@
+# Fuzzing the scene reader and the OBJ reader (docs/fuzzing.md).
+#
+# Every build: replay_scene and replay_obj run the fuzz targets over the
+# saved inputs in tests/fuzz/regress/ (inputs that once crashed or hung,
+# kept so they never do again), as ctest tests fuzz_regress_scene and
+# fuzz_regress_obj.
+#
+# With -DRAST_FUZZ=ON and clang (CC=clang): the libFuzzer programs
+# fuzz_scene and fuzz_obj, with ASan and UBSan, and the library built with
+# coverage for the fuzzer. They are not run by ctest: run them by hand.
+option(RAST_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+
+set(FUZZ_DIR ${CMAKE_CURRENT_LIST_DIR})
+
+foreach(target IN ITEMS scene obj)
+  add_executable(replay_${target} ${FUZZ_DIR}/fuzz_${target}.c ${FUZZ_DIR}/replay.c)
+  target_link_libraries(replay_${target} PRIVATE rast::rast)
+  target_include_directories(replay_${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  rast_set_test_warnings(replay_${target})
+  file(GLOB inputs CONFIGURE_DEPENDS ${FUZZ_DIR}/regress/${target}/*)
+  if(inputs)
+    add_test(NAME fuzz_regress_${target} COMMAND replay_${target} ${inputs})
+    # Includes in the saved scenes resolve against this folder.
+    set_tests_properties(fuzz_regress_${target} PROPERTIES LABELS unit TIMEOUT 120
+                         WORKING_DIRECTORY ${FUZZ_DIR}/regress/${target})
+  endif()
+endforeach()
+
+if(RAST_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "RAST_FUZZ needs clang: configure with CC=clang")
+  endif()
+  # Coverage for the fuzzer in the library it explores.
+  target_compile_options(rast PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  foreach(target IN ITEMS scene obj)
+    add_executable(fuzz_${target} ${FUZZ_DIR}/fuzz_${target}.c)
+    target_link_libraries(fuzz_${target} PRIVATE rast::rast)
+    target_include_directories(fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+    target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+    rast_set_test_warnings(fuzz_${target})
+  endforeach()
+endif()
