@@ -41,11 +41,17 @@ target_compile_definitions(rast PUBLIC
 target_link_libraries(rast PUBLIC PkgConfig::PNG ${MATH_LIBRARY})
 rast_set_warnings(rast)
 
+# Command-line pieces the programs share (rast, rast-osmesa, rast-bench).
+add_library(rast_args STATIC src/args/args.c)
+target_include_directories(rast_args PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(rast_args PUBLIC rast::rast)
+rast_set_warnings(rast_args)
+
 add_executable(rast_cli src/cli/main.c)
 file(GLOB RAST_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.c)
 target_sources(rast_cli PRIVATE ${RAST_CLI_SOURCES})
 set_target_properties(rast_cli PROPERTIES OUTPUT_NAME rast)
-target_link_libraries(rast_cli PRIVATE rast::rast)
+target_link_libraries(rast_cli PRIVATE rast::rast rast_args)
 rast_set_warnings(rast_cli)
 
 add_subdirectory(examples)

@@ -1,6 +1,8 @@
 /* The arguments of `rast render`, checked before any work starts. */
 #include "cli.h"
 
+#include "args/args.h"
+
 #include "rast/scene.h"
 
 #include <stdarg.h>
@@ -42,55 +44,6 @@ __attribute__((format(printf, 1, 2))) static bool usage_error(const char *fmt, .
     return false;
 }
 
-/* One dimension of --size: a whole number from 1 to RAST_MAX_IMAGE_SIZE. */
-static bool parse_dimension(const char *s, const char *end, int *out)
-{
-    if (s == end || end - s > 6) {
-        return false;
-    }
-    long v = 0;
-    for (const char *c = s; c < end; c++) {
-        if (*c < '0' || *c > '9') {
-            return false;
-        }
-        v = v * 10 + (*c - '0');
-    }
-    if (v < 1 || v > RAST_MAX_IMAGE_SIZE) {
-        return false;
-    }
-    *out = (int)v;
-    return true;
-}
-
-static bool parse_size(const char *s, int *w, int *h)
-{
-    const char *x = strchr(s, 'x');
-    if (x == NULL) {
-        return false;
-    }
-    return parse_dimension(s, x, w) && parse_dimension(x + 1, x + strlen(x), h);
-}
-
-/* The value of an option that takes one: "--opt VALUE" or "--opt=VALUE". */
-static const char *option_value(int argc, char **argv, int *i, const char *name)
-{
-    const char *arg = argv[*i];
-    size_t n = strlen(name);
-    if (arg[n] == '=') {
-        return arg + n + 1;
-    }
-    if (*i + 1 >= argc) {
-        return NULL;
-    }
-    return argv[++*i];
-}
-
-static bool is_option(const char *arg, const char *name)
-{
-    size_t n = strlen(name);
-    return strncmp(arg, name, n) == 0 && (arg[n] == '\0' || arg[n] == '=');
-}
-
 static bool parse_flag(const char *arg, render_args *out)
 {
     bool *flag = NULL;
@@ -114,22 +67,21 @@ static bool parse_flag(const char *arg, render_args *out)
 
 static bool parse_valued(int argc, char **argv, int *i, render_args *out, bool *handled)
 {
-    const char *arg = argv[*i];
     const char *names[] = {"-o", "--output", "--size", "--depth-out"};
     *handled = false;
     for (size_t k = 0; k < sizeof names / sizeof names[0]; k++) {
-        if (!is_option(arg, names[k])) {
+        const char *v = NULL;
+        if (!rast_args_option(argc, argv, i, names[k], &v)) {
             continue;
         }
         *handled = true;
-        const char *v = option_value(argc, argv, i, names[k]);
         if (v == NULL || *v == '\0') {
             return usage_error("option %s needs a value", names[k]);
         }
         if (k <= 1) {
             out->output = v;
         } else if (k == 2) {
-            if (!parse_size(v, &out->width, &out->height)) {
+            if (!rast_args_size(v, &out->width, &out->height)) {
                 return usage_error("--size wants WxH with each from 1 to 16384, not '%s'", v);
             }
         } else {

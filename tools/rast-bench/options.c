@@ -1,6 +1,8 @@
 /* rast-bench's command line: options.h. */
 #include "options.h"
 
+#include "args/args.h"
+
 #include "rast/scene.h"
 
 #include <stdarg.h>
@@ -49,58 +51,14 @@ static int fail(char *msg, size_t size, const char *fmt, ...)
     return -1;
 }
 
-/* A whole number from lo to hi in the first n characters of s. */
-static bool parse_int(const char *s, size_t n, long lo, long hi, int *out)
-{
-    if (n == 0 || n > 9) {
-        return false;
-    }
-    long v = 0;
-    for (size_t i = 0; i < n; i++) {
-        if (s[i] < '0' || s[i] > '9') {
-            return false;
-        }
-        v = v * 10 + (s[i] - '0');
-    }
-    if (v < lo || v > hi) {
-        return false;
-    }
-    *out = (int)v;
-    return true;
-}
-
-static bool parse_size(const char *s, int *w, int *h)
-{
-    const char *x = strchr(s, 'x');
-    return x != NULL && parse_int(s, (size_t)(x - s), 1, RAST_MAX_IMAGE_SIZE, w) &&
-           parse_int(x + 1, strlen(x + 1), 1, RAST_MAX_IMAGE_SIZE, h);
-}
-
-/* "--opt VALUE" or "--opt=VALUE": *matched tells whether argv[*i] is the
- * option; the value, or NULL when it is missing. */
-static const char *option_value(int argc, char **argv, int *i, const char *name, bool *matched)
-{
-    const char *arg = argv[*i];
-    size_t n = strlen(name);
-    *matched = strncmp(arg, name, n) == 0 && (arg[n] == '\0' || arg[n] == '=');
-    if (!*matched) {
-        return NULL;
-    }
-    if (arg[n] == '=') {
-        return arg + n + 1;
-    }
-    return *i + 1 < argc ? argv[++*i] : NULL;
-}
-
 /* An option with a value: 1 if argv[*i] was one (and was good), 0 if it is
  * not one of them, -1 on a usage error. */
 static int parse_valued(int argc, char **argv, int *i, bench_options *o, char *msg, size_t size)
 {
     static const char *const names[] = {"--frames", "--warmup", "--size", "--threads"};
     for (size_t k = 0; k < sizeof names / sizeof names[0]; k++) {
-        bool matched = false;
-        const char *v = option_value(argc, argv, i, names[k], &matched);
-        if (!matched) {
+        const char *v = NULL;
+        if (!rast_args_option(argc, argv, i, names[k], &v)) {
             continue;
         }
         if (v == NULL || *v == '\0') {
@@ -109,16 +67,16 @@ static int parse_valued(int argc, char **argv, int *i, bench_options *o, char *m
         bool ok = false;
         switch (k) {
         case 0:
-            ok = parse_int(v, strlen(v), 1, 1000000, &o->frames);
+            ok = rast_args_int(v, 1, 1000000, &o->frames);
             break;
         case 1:
-            ok = parse_int(v, strlen(v), 0, 1000000, &o->warmup);
+            ok = rast_args_int(v, 0, 1000000, &o->warmup);
             break;
         case 2:
-            ok = parse_size(v, &o->width, &o->height);
+            ok = rast_args_size(v, &o->width, &o->height);
             break;
         default:
-            ok = parse_int(v, strlen(v), 0, 64, &o->threads);
+            ok = rast_args_int(v, 0, 64, &o->threads);
             break;
         }
         if (!ok) {

@@ -20,7 +20,7 @@ target_link_libraries(rast_gl_scene PUBLIC rast::rast PkgConfig::OSMESA)
 rast_set_warnings(rast_gl_scene)
 
 add_executable(rast-osmesa main.c)
-target_link_libraries(rast-osmesa PRIVATE rast_gl_scene)
+target_link_libraries(rast-osmesa PRIVATE rast_gl_scene rast_args)
 rast_set_warnings(rast-osmesa)
 
 add_executable(rast-osmesa-probe probe.c)

@@ -15,6 +15,8 @@
  */
 #include "gl_scene.h"
 
+#include "args/args.h"
+
 #include "rast/image.h"
 #include "rast/scene.h"
 
@@ -73,56 +75,13 @@ static args_result usage_error(const char *fmt, ...)
     return ARGS_BAD;
 }
 
-/* One dimension of --size: a whole number from 1 to RAST_MAX_IMAGE_SIZE. */
-static bool parse_dimension(const char *s, size_t n, int *out)
-{
-    if (n == 0 || n > 6) {
-        return false;
-    }
-    long v = 0;
-    for (size_t i = 0; i < n; i++) {
-        if (s[i] < '0' || s[i] > '9') {
-            return false;
-        }
-        v = v * 10 + (s[i] - '0');
-    }
-    if (v < 1 || v > RAST_MAX_IMAGE_SIZE) {
-        return false;
-    }
-    *out = (int)v;
-    return true;
-}
-
-static bool parse_size(const char *s, int *w, int *h)
-{
-    const char *x = strchr(s, 'x');
-    return x != NULL && parse_dimension(s, (size_t)(x - s), w) &&
-           parse_dimension(x + 1, strlen(x + 1), h);
-}
-
-/* "--opt VALUE" or "--opt=VALUE": the value, or NULL when missing. */
-static const char *option_value(int argc, char **argv, int *i, const char *name, bool *matched)
-{
-    const char *arg = argv[*i];
-    size_t n = strlen(name);
-    *matched = strncmp(arg, name, n) == 0 && (arg[n] == '\0' || arg[n] == '=');
-    if (!*matched) {
-        return NULL;
-    }
-    if (arg[n] == '=') {
-        return arg + n + 1;
-    }
-    return *i + 1 < argc ? argv[++*i] : NULL;
-}
-
 /* An option that takes a value; false with *bad set on a usage error. */
 static bool parse_valued(int argc, char **argv, int *i, osm_args *a, args_result *bad)
 {
     static const char *const names[] = {"-o", "--output", "--size", "--depth-out"};
     for (size_t k = 0; k < sizeof names / sizeof names[0]; k++) {
-        bool matched = false;
-        const char *v = option_value(argc, argv, i, names[k], &matched);
-        if (!matched) {
+        const char *v = NULL;
+        if (!rast_args_option(argc, argv, i, names[k], &v)) {
             continue;
         }
         if (v == NULL || *v == '\0') {
@@ -130,7 +89,7 @@ static bool parse_valued(int argc, char **argv, int *i, osm_args *a, args_result
         } else if (k <= 1) {
             a->output = v;
         } else if (k == 2) {
-            if (!parse_size(v, &a->width, &a->height)) {
+            if (!rast_args_size(v, &a->width, &a->height)) {
                 *bad = usage_error("--size wants WxH with each from 1 to 16384, not '%s'", v);
             }
         } else {
