@@ -1,8 +1,10 @@
 /* Numerical assertions and the seeded generator for the test suite. */
 #include "check.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
+#include <sys/stat.h>
 
 void check_near(double actual, double expected, double tol, const char *what, const char *file,
                 int line)
@@ -121,5 +123,22 @@ rast_vec3 rast_test_rng_direction(rast_test_rng *rng)
         if (rast_vec3_length(v) >= 0.1) {
             return v;
         }
+    }
+}
+
+void test_write_file(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "wb");
+    if (f == NULL) {
+        fail_msg("cannot write %s", path);
+    }
+    fputs(text, f);
+    assert_int_equal(fclose(f), 0);
+}
+
+void test_make_dir(const char *path)
+{
+    if (mkdir(path, 0777) != 0 && errno != EEXIST) {
+        fail_msg("cannot make %s", path);
     }
 }

@@ -47,6 +47,11 @@ rast_mat4 mat4_rows(double m00, double m01, double m02, double m03, double m10, 
                     double m30, double m31, double m32, double m33);
 #define MAT4(...) mat4_rows(__VA_ARGS__)
 
+/* Test fixtures on disk: write text to a file, make a folder (an existing
+ * one is fine); either fails the test when it cannot. */
+void test_write_file(const char *path, const char *text);
+void test_make_dir(const char *path);
+
 /* Deterministic pseudo-random numbers (xorshift64*) for property tests. */
 typedef struct rast_test_rng {
     uint64_t state;

@@ -213,22 +213,12 @@ static void limits_are_enforced(void **state)
     assert_null(m.positions);
 }
 
-static void write_file(const char *path, const char *text)
-{
-    FILE *f = fopen(path, "wb");
-    assert_non_null(f);
-    fputs(text, f);
-    assert_int_equal(fclose(f), 0);
-}
-
 static void make_dirs(void)
 {
     static const char *const dirs[] = {RAST_BINARY_DIR "/tests",
                                        RAST_BINARY_DIR "/tests/scene-work", WORK, WORK "/models"};
     for (size_t i = 0; i < sizeof dirs / sizeof dirs[0]; i++) {
-        if (mkdir(dirs[i], 0777) != 0 && errno != EEXIST) {
-            fail_msg("cannot make %s", dirs[i]);
-        }
+        test_make_dir(dirs[i]);
     }
 }
 
@@ -236,8 +226,8 @@ static void obj_in_a_scene_is_relative_to_the_scene(void **state)
 {
     (void)state;
     make_dirs();
-    write_file(WORK "/models/tri.obj", "v 0 0 0\nv 2 0 0\nv 0 2 0\nf 1 2 3\n");
-    write_file(WORK "/ok.scene", "object obj \"models/tri.obj\" {\n    color position\n}\n");
+    test_write_file(WORK "/models/tri.obj", "v 0 0 0\nv 2 0 0\nv 0 2 0\nf 1 2 3\n");
+    test_write_file(WORK "/ok.scene", "object obj \"models/tri.obj\" {\n    color position\n}\n");
     rast_scene s;
     rast_error err = {0};
     rast_status st = rast_scene_load_file(WORK "/ok.scene", &s, &err);
@@ -257,8 +247,8 @@ static void obj_error_names_the_obj_and_the_scene(void **state)
 {
     (void)state;
     make_dirs();
-    write_file(WORK "/models/bad.obj", "v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 9\r\n");
-    write_file(WORK "/bad.scene", "# a scene\n  object obj models/bad.obj\n");
+    test_write_file(WORK "/models/bad.obj", "v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 9\r\n");
+    test_write_file(WORK "/bad.scene", "# a scene\n  object obj models/bad.obj\n");
     rast_scene s;
     rast_error err = {0};
     assert_int_equal(rast_scene_load_file(WORK "/bad.scene", &s, &err), RAST_EPARSE);
@@ -268,7 +258,7 @@ static void obj_error_names_the_obj_and_the_scene(void **state)
     assert_int_equal(s.object_count, 0);
     assert_null(s.files);
     /* A missing OBJ file is reported at the object statement. */
-    write_file(WORK "/missing.scene", "size 8 8\nobject obj \"models/none.obj\"\n");
+    test_write_file(WORK "/missing.scene", "size 8 8\nobject obj \"models/none.obj\"\n");
     assert_int_equal(rast_scene_load_file(WORK "/missing.scene", &s, &err), RAST_EIO);
     assert_non_null(strstr(err.message,
                            WORK "/missing.scene:2:1: error: cannot read OBJ file '" WORK

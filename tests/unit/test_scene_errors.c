@@ -334,24 +334,12 @@ static void limits(void **state)
 
 /* ---- files ---- */
 
-static void write_file(const char *path, const char *text)
-{
-    FILE *f = fopen(path, "wb");
-    if (f == NULL) {
-        fail_msg("cannot write %s", path);
-    }
-    fputs(text, f);
-    assert_int_equal(fclose(f), 0);
-}
-
 static void make_dirs(void)
 {
     static const char *const dirs[] = {RAST_BINARY_DIR "/tests",
                                        RAST_BINARY_DIR "/tests/scene-work", WORK, WORK "/sub"};
     for (size_t i = 0; i < sizeof dirs / sizeof dirs[0]; i++) {
-        if (mkdir(dirs[i], 0777) != 0 && errno != EEXIST) {
-            fail_msg("cannot make %s", dirs[i]);
-        }
+        test_make_dir(dirs[i]);
     }
 }
 
@@ -376,15 +364,15 @@ static void missing_and_unreadable_files(void **state)
           "t.scene:1:1: error: ", "cannot read included file '-': No such file or directory");
     file_fails(WORK "/none.scene", RAST_EIO,
                WORK "/none.scene:1:1: error: cannot read scene file: No such file or directory");
-    write_file(WORK "/inc-missing.scene", "size 8 8\n\n   include \"sub/none.scene\"\n");
+    test_write_file(WORK "/inc-missing.scene", "size 8 8\n\n   include \"sub/none.scene\"\n");
     file_fails(WORK "/inc-missing.scene", RAST_EIO,
                WORK "/inc-missing.scene:3:4: error: cannot read included file '" WORK
                     "/sub/none.scene': No such file or directory");
-    write_file(WORK "/inc-dir.scene", "include sub\n");
+    test_write_file(WORK "/inc-dir.scene", "include sub\n");
     file_fails(WORK "/inc-dir.scene", RAST_EIO,
                WORK "/inc-dir.scene:1:1: error: cannot read included file '" WORK
                     "/sub': Is a directory");
-    write_file(WORK "/obj-missing.scene", "object obj \"sub/none.obj\" {\n  color 1 0 0\n}\n");
+    test_write_file(WORK "/obj-missing.scene", "object obj \"sub/none.obj\" {\n  color 1 0 0\n}\n");
     file_fails(WORK "/obj-missing.scene", RAST_EIO,
                WORK "/obj-missing.scene:1:1: error: cannot read OBJ file '" WORK
                     "/sub/none.obj': No such file or directory");
@@ -401,28 +389,28 @@ static void errors_in_includes_name_the_chain(void **state)
 {
     (void)state;
     make_dirs();
-    write_file(WORK "/top.scene", "size 8 8\ngroup {\n  include \"sub/mid.scene\"\n}\n");
-    write_file(WORK "/sub/mid.scene", "object cube\n\ninclude bad.scene\n");
-    write_file(WORK "/sub/bad.scene", "object cube {\n  translate 1 two 3\n}\n");
+    test_write_file(WORK "/top.scene", "size 8 8\ngroup {\n  include \"sub/mid.scene\"\n}\n");
+    test_write_file(WORK "/sub/mid.scene", "object cube\n\ninclude bad.scene\n");
+    test_write_file(WORK "/sub/bad.scene", "object cube {\n  translate 1 two 3\n}\n");
     file_fails(WORK "/top.scene", RAST_EPARSE,
                WORK "/sub/bad.scene:2:15: error: expected a number, found 'two'\n"
                     "  included from " WORK "/sub/mid.scene:3:1\n"
                     "  included from " WORK "/top.scene:3:3");
     /* What an included file may not set. */
-    write_file(WORK "/sub/cam.scene", "camera {\n  near 2\n}\n");
-    write_file(WORK "/cam.scene", "include sub/cam.scene\n");
+    test_write_file(WORK "/sub/cam.scene", "camera {\n  near 2\n}\n");
+    test_write_file(WORK "/cam.scene", "include sub/cam.scene\n");
     file_fails(WORK "/cam.scene", RAST_EPARSE,
                WORK "/sub/cam.scene:1:1: error: 'camera' cannot appear in an included file: only "
                     "the main scene file sets the image size, background, camera and viewport\n"
                     "  included from " WORK "/cam.scene:1:1");
     /* Braces must balance inside each file. */
-    write_file(WORK "/sub/open.scene", "group {\n  object cube\n");
-    write_file(WORK "/open.scene", "group {\n  include sub/open.scene\n}\n");
+    test_write_file(WORK "/sub/open.scene", "group {\n  object cube\n");
+    test_write_file(WORK "/open.scene", "group {\n  include sub/open.scene\n}\n");
     file_fails(WORK "/open.scene", RAST_EPARSE,
                WORK "/sub/open.scene:1:1: error: this 'group' block is never closed (missing '}')\n"
                     "  included from " WORK "/open.scene:2:3");
-    write_file(WORK "/sub/close.scene", "object cube\n}\n");
-    write_file(WORK "/close.scene", "group {\n  include sub/close.scene\n}\n");
+    test_write_file(WORK "/sub/close.scene", "object cube\n}\n");
+    test_write_file(WORK "/close.scene", "group {\n  include sub/close.scene\n}\n");
     file_fails(WORK "/close.scene", RAST_EPARSE,
                WORK "/sub/close.scene:2:1: error: '}' without a block to close\n"
                     "  included from " WORK "/close.scene:2:3");
@@ -432,13 +420,13 @@ static void include_cycles_are_refused(void **state)
 {
     (void)state;
     make_dirs();
-    write_file(WORK "/self.scene", "object cube\ninclude self.scene\n");
+    test_write_file(WORK "/self.scene", "object cube\ninclude self.scene\n");
     file_fails(WORK "/self.scene", RAST_EPARSE,
                WORK "/self.scene:2:1: error: include cycle: '" WORK
                     "/self.scene' is already being read (it includes itself, directly or through "
                     "other files)");
-    write_file(WORK "/ping.scene", "include \"sub/pong.scene\"\n");
-    write_file(WORK "/sub/pong.scene", "group {\n  include \"../ping.scene\"\n}\n");
+    test_write_file(WORK "/ping.scene", "include \"sub/pong.scene\"\n");
+    test_write_file(WORK "/sub/pong.scene", "group {\n  include \"../ping.scene\"\n}\n");
     file_fails(WORK "/ping.scene", RAST_EPARSE,
                WORK "/sub/pong.scene:2:3: error: include cycle: '" WORK
                     "/sub/../ping.scene' is already being read (it includes itself, directly or "
@@ -450,8 +438,8 @@ static void include_cycles_are_refused(void **state)
                      RAST_EPARSE);
     assert_non_null(strstr(err.message, "include cycle"));
     /* The same file twice, side by side, is no cycle. */
-    write_file(WORK "/sub/leaf.scene", "object quad\n");
-    write_file(WORK "/twice.scene", "include sub/leaf.scene\ninclude sub/leaf.scene\n");
+    test_write_file(WORK "/sub/leaf.scene", "object quad\n");
+    test_write_file(WORK "/twice.scene", "include sub/leaf.scene\ninclude sub/leaf.scene\n");
     assert_ok(rast_scene_load_file(WORK "/twice.scene", &s, &err));
     assert_int_equal(s.object_count, 2);
     rast_scene_free(&s);
@@ -466,7 +454,7 @@ static void include_limits(void **state)
         char path[512], text[64];
         snprintf(path, sizeof path, WORK "/sub/deep%d.scene", i);
         snprintf(text, sizeof text, "object quad\ninclude deep%d.scene\n", i + 1);
-        write_file(path, text);
+        test_write_file(path, text);
     }
     rast_scene s;
     rast_error err = {0};
@@ -475,14 +463,14 @@ static void include_limits(void **state)
                                         "than 16 deep"));
     assert_empty(&s);
     /* More include statements than RAST_SCENE_MAX_INCLUDES. */
-    write_file(WORK "/sub/leaf.scene", "object quad\n");
+    test_write_file(WORK "/sub/leaf.scene", "object quad\n");
     char *text = malloc(40 * (RAST_SCENE_MAX_INCLUDES + 2));
     assert_non_null(text);
     text[0] = '\0';
     for (int i = 0; i < RAST_SCENE_MAX_INCLUDES + 1; i++) {
         strcat(text, "include sub/leaf.scene\n");
     }
-    write_file(WORK "/many.scene", text);
+    test_write_file(WORK "/many.scene", text);
     free(text);
     assert_int_equal(rast_scene_load_file(WORK "/many.scene", &s, &err), RAST_ELIMIT);
     assert_non_null(
@@ -496,9 +484,9 @@ static void every_allocation_failure_is_reported(void **state)
 {
     (void)state;
     make_dirs();
-    write_file(WORK "/sub/part.scene", "group {\n  rotate y 5\n  object obj \"m.obj\" {\n"
-                                       "    color position\n  }\n}\n");
-    write_file(WORK "/sub/m.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+    test_write_file(WORK "/sub/part.scene", "group {\n  rotate y 5\n  object obj \"m.obj\" {\n"
+                                            "    color position\n  }\n}\n");
+    test_write_file(WORK "/sub/m.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
     static const char text[] = "size 64 64\nbackground #102030\n"
                                "camera {\n  eye 0 0 5\n  placement {\n    translate 0 0 5\n  }\n"
                                "  view {\n    rotate x 3\n  }\n}\n"

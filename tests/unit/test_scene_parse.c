@@ -680,49 +680,32 @@ static void quoted_and_bare_paths(void **state)
 
 /* ---- includes ---- */
 
-static void write_file(const char *path, const char *text)
-{
-    FILE *f = fopen(path, "wb");
-    if (f == NULL) {
-        fail_msg("cannot write %s", path);
-    }
-    fputs(text, f);
-    assert_int_equal(fclose(f), 0);
-}
-
-static void make_dir(const char *path)
-{
-    if (mkdir(path, 0777) != 0 && errno != EEXIST) {
-        fail_msg("cannot make %s", path);
-    }
-}
-
 static void includes_are_relative_to_their_file(void **state)
 {
     (void)state;
-    make_dir(RAST_BINARY_DIR "/tests");
-    make_dir(RAST_BINARY_DIR "/tests/scene-work");
-    make_dir(WORK);
-    make_dir(WORK "/parts");
-    make_dir(WORK "/parts/deeper");
-    make_dir(WORK "/models");
-    write_file(WORK "/main.scene", "size 32 16\n"
-                                   "object quad\n"
-                                   "group {\n"
-                                   "    translate 5 0 0\n"
-                                   "    include \"parts/a.scene\"\n"
-                                   "}\n"
-                                   "include parts/a.scene\n");
-    write_file(WORK "/parts/a.scene", "# a part\n"
-                                      "object cube {\n"
-                                      "    scale 2\n"
-                                      "}\n"
-                                      "include \"deeper/b.scene\"\n");
-    write_file(WORK "/parts/deeper/b.scene", "group {\n"
-                                             "    rotate z 90\n"
-                                             "    object obj \"../../models/t.obj\"\n"
-                                             "}\n");
-    write_file(WORK "/models/t.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    test_make_dir(RAST_BINARY_DIR "/tests");
+    test_make_dir(RAST_BINARY_DIR "/tests/scene-work");
+    test_make_dir(WORK);
+    test_make_dir(WORK "/parts");
+    test_make_dir(WORK "/parts/deeper");
+    test_make_dir(WORK "/models");
+    test_write_file(WORK "/main.scene", "size 32 16\n"
+                                        "object quad\n"
+                                        "group {\n"
+                                        "    translate 5 0 0\n"
+                                        "    include \"parts/a.scene\"\n"
+                                        "}\n"
+                                        "include parts/a.scene\n");
+    test_write_file(WORK "/parts/a.scene", "# a part\n"
+                                           "object cube {\n"
+                                           "    scale 2\n"
+                                           "}\n"
+                                           "include \"deeper/b.scene\"\n");
+    test_write_file(WORK "/parts/deeper/b.scene", "group {\n"
+                                                  "    rotate z 90\n"
+                                                  "    object obj \"../../models/t.obj\"\n"
+                                                  "}\n");
+    test_write_file(WORK "/models/t.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
     rast_scene s;
     load_path(WORK "/main.scene", &s);
     assert_int_equal(s.width, 32);
