@@ -40,6 +40,14 @@ target_compile_definitions(rast PUBLIC
   _POSIX_C_SOURCE=200809L)
 target_link_libraries(rast PUBLIC PkgConfig::PNG ${MATH_LIBRARY})
 rast_set_warnings(rast)
+# The block kernels must give the same bytes on every path: no fused
+# multiply-adds, and AVX2 only in its own file, chosen at run time.
+target_compile_options(rast PRIVATE -ffp-contract=off)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86")
+  set_source_files_properties(src/pipeline/block_avx2.c PROPERTIES COMPILE_OPTIONS -mavx2)
+endif()
+find_package(Threads REQUIRED)
+target_link_libraries(rast PUBLIC Threads::Threads)
 
 # Command-line pieces the programs share (rast, rast-osmesa, rast-bench).
 add_library(rast_args STATIC src/args/args.c)

@@ -56,15 +56,22 @@
  *   pixels_tested      covered pixels (each meets the depth test, if on);
  *   pixels_written     those written (that passed the test, if on);
  *   ms_vertex, ms_clip (clipping, divide and T), ms_raster (setup and
- *   rasterisation), ms_total (all of it, with clearing the framebuffer):
- *   wall-clock times (CLOCK_MONOTONIC). */
+ *   binning; the worker threads rasterise meanwhile), ms_total (all of it,
+ *   with clearing the framebuffer and waiting for the workers): wall-clock
+ *   times (CLOCK_MONOTONIC) on the calling thread;
+ *   threads, simd  how it ran (docs/performance.md). */
 typedef struct rast_render_stats {
     uint64_t triangles_in, triangles_culled, triangles_clipped, triangles_drawn;
     uint64_t triangles_outside, triangles_empty;
     uint64_t lines_in, lines_drawn, points_in, points_drawn;
     uint64_t pixels_tested, pixels_written;
     double ms_vertex, ms_clip, ms_raster, ms_total;
+    int threads;      /* worker threads that rasterised */
+    const char *simd; /* the block kernel that ran: "c", "sse2" or "avx2" */
 } rast_render_stats;
+
+/* The most worker threads a renderer takes. */
+#define RAST_MAX_THREADS 256
 
 typedef struct rast_render_options {
     /* Print every vertex's journey through the stages, in the notes'
@@ -78,6 +85,9 @@ typedef struct rast_render_options {
      * objects in the scene), for a progress display; NULL for none. */
     void (*progress)(void *context, size_t done, size_t total);
     void *progress_context;
+    /* Worker threads for rast_render (a rast_renderer has its own): 0 for
+     * the default, rast_default_threads(). */
+    int threads;
 } rast_render_options;
 
 /* The matrices one object passes through, for the trace and for tests.
@@ -98,8 +108,38 @@ rast_status rast_xform_matrix(const rast_xform *xf, rast_mat4 *out, rast_error *
 rast_status rast_object_matrices_of(const rast_scene *scene, size_t index,
                                     rast_object_matrices *out, rast_error *err);
 
+/* A renderer: worker threads and work buffers kept from frame to frame, so
+ * that drawing many frames allocates nothing once the buffers have grown.
+ * The primitives are binned into 64 x 64 tiles and each tile is drawn by
+ * one thread in the scene's order, so the picture is the same for every
+ * number of threads (docs/architecture.md). One renderer draws one frame
+ * at a time; several renderers may draw at once.
+ *
+ *     rast_renderer *r;
+ *     if (rast_renderer_create(0, &r, &err) == RAST_OK) {
+ *         for (int frame = 0; frame < 100; frame++) {
+ *             rast_renderer_render(r, &scene, &fb, NULL, &stats, &err);
+ *         }
+ *         rast_renderer_destroy(r);
+ *     }
+ */
+typedef struct rast_renderer rast_renderer;
+
+/* The default number of worker threads: RAST_THREADS from the environment
+ * when it is a number from 1 to RAST_MAX_THREADS, else the online CPUs. */
+int rast_default_threads(void);
+/* A renderer with `threads` workers (0: rast_default_threads()). */
+rast_status rast_renderer_create(int threads, rast_renderer **out, rast_error *err);
 /* Render the scene into fb (which must match scene->width x height): clear
  * to the background with depth 0, then draw every object. */
+rast_status rast_renderer_render(rast_renderer *r, const rast_scene *scene, rast_framebuffer *fb,
+                                 const rast_render_options *options, rast_render_stats *stats,
+                                 rast_error *err);
+int rast_renderer_threads(const rast_renderer *r);
+/* NULL is fine. */
+void rast_renderer_destroy(rast_renderer *r);
+
+/* One frame with a renderer of its own (options->threads workers). */
 rast_status rast_render(const rast_scene *scene, rast_framebuffer *fb,
                         const rast_render_options *options, rast_render_stats *stats,
                         rast_error *err);

@@ -1,140 +1,191 @@
 /*
- * The rasteriser: which pixels a set-up primitive covers, and what each
- * covered pixel receives.
+ * The rasteriser: which pixels a primitive covers, block by block.
  *
- * It walks the primitive's bounding box, cut to a rectangle of the
- * framebuffer (the whole image today; a tile when the work is split), in
- * 8 x 8 blocks. For each block the edge functions are evaluated once at its
- * corner; their largest and smallest values over the block follow from the
- * signs of the steps, so a block outside one edge is skipped and a block
- * inside all of them is filled without testing a pixel. In a partial block
- * the edge values are stepped by additions only, pixel to pixel and row to
- * row (llvmpipe does the same hierarchically, 64 -> 16 -> 4, in
- * lp_rast_tri_tmp.h; the pixels chosen depend only on the integer edge
- * values, so the block size does not change them).
+ * A primitive's box, cut to a rectangle (the whole framebuffer, or a tile
+ * when the work is split), is walked in 8 x 8 blocks on a fixed grid of
+ * multiples of 8. For each block every edge function is evaluated once at
+ * its corner, in 64-bit integers; its largest and smallest values over the
+ * block follow from the signs of the steps, so a block outside one edge is
+ * skipped, an edge the block lies wholly inside is dropped, and only the
+ * edges that cross the block go to the kernel, as 32-bit values (block.h).
+ * llvmpipe does the same hierarchically, 64 -> 16 -> 4, in
+ * lp_rast_tri_tmp.h; which pixels are inside depends only on the integer
+ * edge values, never on the block size or the rectangle.
  *
- * A covered pixel: depth from its affine plane, the depth test (pipeline/
- * depth.h), then colour = (colour / w) / (1 / w): one division per pixel,
- * the perspective one. Every attribute is evaluated straight from its plane
- * at the pixel's centre, so a pixel's value does not depend on the block or
- * the rectangle it was reached from.
+ * The kernel then does, for each covered pixel: depth from its plane, the
+ * depth test (pipeline/depth.h), and colour = (colour / w) / (1 / w), the
+ * perspective divide, as block.h describes.
  */
-#include "pipeline/stages.h"
+#include "pipeline/block.h"
 
-#include "pipeline/color.h"
 #include "pipeline/depth.h"
 
+#include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
-#define BLOCK 8
-
-static inline double plane_at(const rast_attr_plane *p, double x, double y)
-{
-    return p->a0 + p->dadx * x + p->dady * y;
-}
-
-static inline void shade_pixel(const rast_shade_setup *s, rast_raster_target *t, int px, int py)
-{
-    rast_framebuffer *fb = t->fb;
-    size_t idx = (size_t)py * (size_t)fb->width + (size_t)px;
-    double x = (double)px, y = (double)py;
-    if (t->coverage != NULL) {
-        t->coverage[idx]++;
-    }
-    t->pixels_tested++;
-    if (t->depth_test) {
-        uint32_t z = rast_depth_quantize(plane_at(&s->z, x, y), t->zr);
-        if (!rast_depth_test(z, fb->depth[idx])) {
-            return;
-        }
-        fb->depth[idx] = z;
-    }
-    /* With the test off GL writes no depth either. */
-    uint8_t *dst = fb->rgba + 4 * idx;
-    if (s->constant_mask == 0xfu) {
-        memcpy(dst, s->constant, 4);
-    } else {
-        double w = 1.0 / plane_at(&s->oow, x, y); /* the perspective divide */
-        for (int i = 0; i < 4; i++) {
-            dst[i] = (s->constant_mask & (1u << i)) ? s->constant[i]
-                                                    : rast_unorm8(plane_at(&s->cw[i], x, y) * w);
-        }
-    }
-    t->pixels_written++;
-}
-
-static inline int64_t max64(int64_t a, int64_t b)
+static int64_t max64(int64_t a, int64_t b)
 {
     return a > b ? a : b;
 }
 
-static inline int64_t min64(int64_t a, int64_t b)
+static int64_t min64(int64_t a, int64_t b)
 {
     return a < b ? a : b;
 }
 
-/* One block [bx, bx + bw) x [by, by + bh). */
-static void raster_block(const rast_setup_prim *p, rast_raster_target *t, int bx, int by, int bw,
-                         int bh)
+/* ceil(v / 256) for any sign. */
+static int64_t ceil_div_subpixel(int64_t v)
 {
-    int64_t e0[4];
-    bool full = true;
-    for (int i = 0; i < p->edge_count; i++) {
-        const rast_edge *e = &p->edge[i];
-        e0[i] = e->c + e->a * bx + e->b * by;
-        int64_t ax = e->a * (bw - 1), by_ = e->b * (bh - 1);
-        int64_t hi = e0[i] + max64(ax, 0) + max64(by_, 0);
-        int64_t lo = e0[i] + min64(ax, 0) + min64(by_, 0);
-        if (hi <= 0) {
-            return; /* the whole block is outside this edge */
-        }
-        if (lo <= 0) {
-            full = false;
+    int64_t q = v / RAST_SUBPIXEL_ONE;
+    return (v % RAST_SUBPIXEL_ONE != 0 && v > 0) ? q + 1 : q;
+}
+
+/* Steps below this keep every value of an edge that crosses a block inside
+ * 32 bits: such a value lies within 7 (|a| + |b|) of zero, twice over for
+ * the corner's distance to the far side. */
+#define NARROW_LIMIT (INT64_C(1) << 27)
+
+static rast_attr_plane scale_plane(rast_attr_plane p, double s)
+{
+    rast_attr_plane out = {p.a0 * s, p.dadx * s, p.dady * s};
+    return out;
+}
+
+bool rast_prim_make(const rast_setup_prim *s, bool depth_test, double zr, int width, int height,
+                    rast_prim *p)
+{
+    int64_t x0 = max64(s->x0, 0), y0 = max64(s->y0, 0);
+    int64_t x1 = min64(s->x1, width), y1 = min64(s->y1, height);
+    if (x0 >= x1 || y0 >= y1) {
+        return false;
+    }
+    p->x0 = (int32_t)x0;
+    p->y0 = (int32_t)y0;
+    p->x1 = (int32_t)x1;
+    p->y1 = (int32_t)y1;
+    p->edge_count = s->edge_count;
+    p->flags = depth_test ? RAST_PRIM_DEPTH_TEST : 0u;
+    for (int i = 0; i < s->edge_count; i++) {
+        p->c[i] = ceil_div_subpixel(s->edge[i].c);
+        p->a[i] = s->edge[i].a / RAST_SUBPIXEL_ONE;
+        p->b[i] = s->edge[i].b / RAST_SUBPIXEL_ONE;
+        if (p->a[i] <= -NARROW_LIMIT || p->a[i] >= NARROW_LIMIT || p->b[i] <= -NARROW_LIMIT ||
+            p->b[i] >= NARROW_LIMIT || llabs(p->a[i]) + llabs(p->b[i]) >= NARROW_LIMIT) {
+            p->flags |= RAST_PRIM_WIDE;
         }
     }
-    if (full) {
-        for (int y = by; y < by + bh; y++) {
-            for (int x = bx; x < bx + bw; x++) {
-                shade_pixel(&p->shade, t, x, y);
-            }
+    const rast_shade_setup *sh = &s->shade;
+    p->zr = zr;
+    if (zr <= RAST_DEPTH_GL_RANGE) {
+        /* GL's window depth in [0, 1], interpolated in float as llvmpipe
+         * does, and clamped to ZR's share of it. */
+        p->z = scale_plane(sh->z, 1.0 / RAST_DEPTH_GL_RANGE);
+        p->zmax = (float)(zr / RAST_DEPTH_GL_RANGE);
+    } else {
+        p->z = sh->z;
+        p->zmax = 1.0f;
+        p->flags |= RAST_PRIM_DEPTH_DOUBLE;
+    }
+    p->oow = sh->oow;
+    memcpy(p->cw, sh->cw, sizeof p->cw);
+    p->constant_mask = sh->constant_mask;
+    memcpy(p->constant, sh->constant, sizeof p->constant);
+    return true;
+}
+
+static float plane_at_f(const rast_attr_plane *pl, int x, int y)
+{
+    return (float)(pl->a0 + pl->dadx * (double)x + pl->dady * (double)y);
+}
+
+/* The crossing edges of p over the 8 x 8 block at (x, y) into job; false
+ * when the block is outside one edge. */
+static bool classify_edges(const rast_prim *p, int x, int y, rast_block_job *job)
+{
+    const int64_t span = RAST_BLOCK_SIZE - 1;
+    job->edge_count = 0;
+    for (int i = 0; i < p->edge_count; i++) {
+        int64_t e = p->c[i] + p->a[i] * x + p->b[i] * y;
+        int64_t ax = p->a[i] * span, by = p->b[i] * span;
+        int64_t hi = e + max64(ax, 0) + max64(by, 0);
+        int64_t lo = e + min64(ax, 0) + min64(by, 0);
+        if (hi <= 0) {
+            return false;
         }
+        if (lo > 0) {
+            continue; /* the whole block is inside this edge */
+        }
+        int k = job->edge_count++;
+        /* Narrow prims only reach here with |e| small; a wide one goes to
+         * the plain kernel, which ignores these values. */
+        job->e[k] = (p->flags & RAST_PRIM_WIDE) ? 0 : (int32_t)e;
+        job->ea[k] = (p->flags & RAST_PRIM_WIDE) ? 0 : (int32_t)p->a[i];
+        job->eb[k] = (p->flags & RAST_PRIM_WIDE) ? 0 : (int32_t)p->b[i];
+    }
+    return true;
+}
+
+static void shade_corner(const rast_prim *p, int x, int y, rast_block_job *job)
+{
+    job->z = plane_at_f(&p->z, x, y);
+    job->dzdx = (float)p->z.dadx;
+    job->dzdy = (float)p->z.dady;
+    if (p->constant_mask == 0xfu) {
+        return; /* neither 1/w nor colour is needed */
+    }
+    job->w = plane_at_f(&p->oow, x, y);
+    job->dwdx = (float)p->oow.dadx;
+    job->dwdy = (float)p->oow.dady;
+    for (int i = 0; i < 4; i++) {
+        job->c[i] = plane_at_f(&p->cw[i], x, y);
+        job->dcdx[i] = (float)p->cw[i].dadx;
+        job->dcdy[i] = (float)p->cw[i].dady;
+    }
+}
+
+void rast_prim_raster(const rast_prim *p, rast_rect rect, rast_block_kernel k, rast_block_target *t)
+{
+    int x0 = p->x0 > rect.x0 ? p->x0 : rect.x0;
+    int y0 = p->y0 > rect.y0 ? p->y0 : rect.y0;
+    int x1 = p->x1 < rect.x1 ? p->x1 : rect.x1;
+    int y1 = p->y1 < rect.y1 ? p->y1 : rect.y1;
+    if (x0 >= x1 || y0 >= y1) {
         return;
     }
-    int64_t row[4];
-    memcpy(row, e0, sizeof row);
-    for (int y = by; y < by + bh; y++) {
-        int64_t e[4];
-        memcpy(e, row, sizeof e);
-        for (int x = bx; x < bx + bw; x++) {
-            bool inside = true;
-            for (int i = 0; i < p->edge_count; i++) {
-                inside = inside && e[i] > 0;
-                e[i] += p->edge[i].a;
+    if ((p->flags & (RAST_PRIM_WIDE | RAST_PRIM_DEPTH_DOUBLE)) != 0 || t->coverage != NULL) {
+        k = rast_block_c;
+    }
+    rast_block_job job;
+    memset(&job, 0, sizeof job);
+    job.prim = p;
+    const int mask = RAST_BLOCK_SIZE - 1;
+    for (int by = y0 & ~mask; by < y1; by += RAST_BLOCK_SIZE) {
+        job.y = by;
+        job.row0 = y0 > by ? y0 - by : 0;
+        job.row1 = y1 - by < RAST_BLOCK_SIZE ? y1 - by : RAST_BLOCK_SIZE;
+        for (int bx = x0 & ~mask; bx < x1; bx += RAST_BLOCK_SIZE) {
+            int c0 = x0 > bx ? x0 - bx : 0;
+            int c1 = x1 - bx < RAST_BLOCK_SIZE ? x1 - bx : RAST_BLOCK_SIZE;
+            if (!classify_edges(p, bx, by, &job)) {
+                continue;
             }
-            if (inside) {
-                shade_pixel(&p->shade, t, x, y);
-            }
-        }
-        for (int i = 0; i < p->edge_count; i++) {
-            row[i] += p->edge[i].b;
+            job.x = bx;
+            job.col_mask = ((1u << c1) - 1u) & ~((1u << c0) - 1u);
+            shade_corner(p, bx, by, &job);
+            k(&job, t);
         }
     }
 }
 
-void rast_raster_prim(const rast_setup_prim *p, rast_raster_target *t, rast_rect region)
+void rast_raster_prim(const rast_setup_prim *s, rast_raster_target *t, rast_rect region)
 {
-    int64_t x0 = max64(max64(p->x0, region.x0), 0);
-    int64_t y0 = max64(max64(p->y0, region.y0), 0);
-    int64_t x1 = min64(min64(p->x1, region.x1), t->fb->width);
-    int64_t y1 = min64(min64(p->y1, region.y1), t->fb->height);
-    if (x0 >= x1 || y0 >= y1) {
+    rast_prim p;
+    if (!rast_prim_make(s, t->depth_test, t->zr, t->fb->width, t->fb->height, &p)) {
         return;
     }
-    for (int64_t by = y0; by < y1; by += BLOCK) {
-        int bh = (int)min64(BLOCK, y1 - by);
-        for (int64_t bx = x0; bx < x1; bx += BLOCK) {
-            int bw = (int)min64(BLOCK, x1 - bx);
-            raster_block(p, t, (int)bx, (int)by, bw, bh);
-        }
-    }
+    rast_block_target bt = {t->fb->rgba, t->fb->depth, t->fb->width, t->coverage, 0, 0};
+    rast_prim_raster(&p, region, rast_block_c, &bt);
+    t->pixels_tested += bt.tested;
+    t->pixels_written += bt.written;
 }

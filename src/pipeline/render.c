@@ -1,27 +1,31 @@
 /*
- * rast_render: the whole pipeline over a scene (see rast/pipeline.h).
+ * rast_renderer: the whole pipeline over a scene (see rast/pipeline.h).
  *
- * The framebuffer is cleared to the background (each channel
- * round(c . 255)) with depth 0, then every object is drawn in order, in
- * three passes that hand their results one way:
+ * Every object is drawn in order, in three passes that hand their results
+ * one way:
  *   1. vertex: every vertex to clip coordinates, and its clip code;
  *   2. clip: primitives assembled from the indices; those inside the volume
  *      go on as they are, the others are clipped (new vertices appended);
  *      every vertex that is drawn is divided by w and taken through T;
- *   3. raster: each primitive is set up and rasterised into the image.
- * The work buffers grow as needed and are reused from object to object:
- * nothing is allocated per primitive.
+ *   3. setup: each primitive is set up and queued, in order, for the tiler
+ *      (pipeline/tiler.h), whose worker threads clear the framebuffer to
+ *      the background (depth 0) tile by tile and rasterise into it.
+ * The work buffers and the tiler belong to the renderer and are kept from
+ * frame to frame: once they have grown, a frame allocates nothing.
  */
 #include "pipeline/stages.h"
 
+#include "pipeline/block.h"
 #include "pipeline/color.h"
 #include "pipeline/depth.h"
+#include "pipeline/tiler.h"
 
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 typedef struct work {
     rast_clip_vertex *clip;
@@ -37,14 +41,21 @@ typedef struct work {
     size_t source_cap;
 } work;
 
+struct rast_renderer {
+    int threads;
+    rast_tiler *tiler;
+    work w;
+};
+
 typedef struct render_ctx {
     const rast_scene *scene;
     rast_framebuffer *fb;
     rast_render_stats *stats;
-    rast_raster_target target;
+    rast_tiler *tiler;
+    double zr;
     rast_trace_state trace;
     bool tracing;
-    work w;
+    work *w;
 } render_ctx;
 
 static double now_ms(void)
@@ -151,7 +162,7 @@ static rast_status push_prim(work *w, const uint32_t *idx, size_t n, size_t sour
 static rast_status append_window(render_ctx *c, const rast_clip_vertex *v, size_t n,
                                  const rast_mat4 *t, uint32_t *first, bool *ok, rast_error *err)
 {
-    work *w = &c->w;
+    work *w = c->w;
     if (w->win_count + n > UINT32_MAX) {
         return rast_error_set(err, RAST_ELIMIT, "error: too many clipped vertices");
     }
@@ -204,7 +215,7 @@ static rast_status check_mesh(const rast_object *obj, rast_error *err)
 static rast_status clip_triangle(render_ctx *c, const rast_object *obj, size_t source,
                                  unsigned planes, const rast_mat4 *t, rast_error *err)
 {
-    const work *w = &c->w;
+    const work *w = c->w;
     const uint32_t *idx = obj->mesh.indices + 3 * source;
     rast_clip_vertex in[3] = {w->clip[idx[0]], w->clip[idx[1]], w->clip[idx[2]]};
     rast_clip_vertex poly[RAST_CLIP_MAX_VERTICES];
@@ -225,7 +236,7 @@ static rast_status clip_triangle(render_ctx *c, const rast_object *obj, size_t s
     }
     for (size_t k = 2; st == RAST_OK && ok && k < n; k++) {
         uint32_t tri[3] = {first + (uint32_t)k - 1, first + (uint32_t)k, first};
-        st = push_prim(&c->w, tri, 3, source, err);
+        st = push_prim(c->w, tri, 3, source, err);
     }
     return st;
 }
@@ -234,7 +245,7 @@ static rast_status clip_line(render_ctx *c, const rast_object *obj, size_t sourc
                              const rast_mat4 *t, rast_error *err)
 {
     const uint32_t *idx = obj->mesh.indices + 2 * source;
-    const work *w = &c->w;
+    const work *w = c->w;
     rast_clip_vertex out[2];
     if (!rast_clip_segment(&w->clip[idx[0]], &w->clip[idx[1]], w->code[idx[0]], w->code[idx[1]],
                            out)) {
@@ -248,7 +259,7 @@ static rast_status clip_line(render_ctx *c, const rast_object *obj, size_t sourc
     rast_status st = append_window(c, out, 2, t, &first, &ok, err);
     if (st == RAST_OK && ok) {
         uint32_t seg[2] = {first, first + 1};
-        st = push_prim(&c->w, seg, 2, source, err);
+        st = push_prim(c->w, seg, 2, source, err);
     }
     return st;
 }
@@ -258,7 +269,7 @@ static rast_status clip_pass(render_ctx *c, const rast_object *obj, const rast_m
                              rast_error *err)
 {
     const rast_mesh *m = &obj->mesh;
-    work *w = &c->w;
+    work *w = c->w;
     size_t per = prim_size(m->primitive);
     size_t count = m->index_count / per;
     rast_status st = RAST_OK;
@@ -312,12 +323,25 @@ static void count_triangle(rast_render_stats *stats, triangle_fate fate)
     }
 }
 
-static void raster_triangles(render_ctx *c, const rast_object *obj, rast_rect all)
+/* Queue one set-up primitive for the tiler (nothing when its box misses
+ * the framebuffer). */
+static rast_status emit(render_ctx *c, const rast_setup_prim *prim, bool depth_test,
+                        rast_error *err)
 {
-    const work *w = &c->w;
+    rast_prim p;
+    if (!rast_prim_make(prim, depth_test, c->zr, c->fb->width, c->fb->height, &p)) {
+        return RAST_OK;
+    }
+    return rast_tiler_push(c->tiler, &p, err);
+}
+
+static rast_status raster_triangles(render_ctx *c, const rast_object *obj, rast_error *err)
+{
+    const work *w = c->w;
     rast_setup_prim prim;
     triangle_fate fate = FATE_EMPTY;
-    for (size_t p = 0; p + 3 <= w->prim_count; p += 3) {
+    rast_status st = RAST_OK;
+    for (size_t p = 0; st == RAST_OK && p + 3 <= w->prim_count; p += 3) {
         if (p > 0 && w->source[p / 3] != w->source[p / 3 - 1]) {
             count_triangle(c->stats, fate); /* the previous triangle's last piece */
             fate = FATE_EMPTY;
@@ -326,7 +350,7 @@ static void raster_triangles(render_ctx *c, const rast_object *obj, rast_rect al
         const rast_window_vertex *v[3] = {&w->win[idx[0]], &w->win[idx[1]], &w->win[idx[2]]};
         rast_setup_result r = rast_setup_triangle(v, obj->cull, obj->shading, &prim);
         if (r == RAST_SETUP_OK) {
-            rast_raster_prim(&prim, &c->target, all);
+            st = emit(c, &prim, obj->depth_test, err);
             fate = FATE_DRAWN;
         } else if (r == RAST_SETUP_CULLED && fate == FATE_EMPTY) {
             fate = FATE_CULLED;
@@ -335,22 +359,21 @@ static void raster_triangles(render_ctx *c, const rast_object *obj, rast_rect al
     if (w->prim_count > 0) {
         count_triangle(c->stats, fate);
     }
+    return st;
 }
 
 /* Pass 3. */
-static void raster_pass(render_ctx *c, const rast_object *obj)
+static rast_status raster_pass(render_ctx *c, const rast_object *obj, rast_error *err)
 {
     const rast_mesh *m = &obj->mesh;
-    const work *w = &c->w;
-    rast_rect all = {0, 0, c->fb->width, c->fb->height};
-    c->target.depth_test = obj->depth_test;
+    const work *w = c->w;
     if (m->primitive == RAST_TRIANGLES) {
-        raster_triangles(c, obj, all);
-        return;
+        return raster_triangles(c, obj, err);
     }
     size_t per = prim_size(m->primitive);
     rast_setup_prim prim;
-    for (size_t p = 0; p + per <= w->prim_count; p += per) {
+    rast_status st = RAST_OK;
+    for (size_t p = 0; st == RAST_OK && p + per <= w->prim_count; p += per) {
         const uint32_t *idx = w->prim + p;
         rast_setup_result r = (m->primitive == RAST_LINES)
                                   ? rast_setup_line(&w->win[idx[0]], &w->win[idx[1]], obj->shading,
@@ -359,13 +382,14 @@ static void raster_pass(render_ctx *c, const rast_object *obj)
         if (r != RAST_SETUP_OK) {
             continue;
         }
-        rast_raster_prim(&prim, &c->target, all);
+        st = emit(c, &prim, obj->depth_test, err);
         if (m->primitive == RAST_LINES) {
             c->stats->lines_drawn++;
         } else {
             c->stats->points_drawn++;
         }
     }
+    return st;
 }
 
 /* An error of the stages (out of memory, a limit) names no place: put it
@@ -396,7 +420,7 @@ static rast_status render_object(render_ctx *c, size_t index, rast_error *err)
         rast_trace_object(&c->trace, c->scene, index, &mats);
     }
     const rast_mesh *m = &obj->mesh;
-    work *w = &c->w;
+    work *w = c->w;
 
     double t0 = now_ms();
     rast_mat4 to_clip = rast_object_clip_matrix(&mats);
@@ -429,12 +453,12 @@ static rast_status render_object(render_ctx *c, size_t index, rast_error *err)
     }
     double t2 = now_ms();
 
-    raster_pass(c, obj);
+    st = raster_pass(c, obj, err);
     double t3 = now_ms();
     c->stats->ms_vertex += t1 - t0;
     c->stats->ms_clip += t2 - t1;
     c->stats->ms_raster += t3 - t2;
-    return RAST_OK;
+    return st;
 }
 
 static rast_status check_inputs(const rast_scene *scene, const rast_framebuffer *fb,
@@ -471,9 +495,76 @@ static rast_status check_inputs(const rast_scene *scene, const rast_framebuffer 
     return RAST_OK;
 }
 
-rast_status rast_render(const rast_scene *scene, rast_framebuffer *fb,
-                        const rast_render_options *options, rast_render_stats *stats,
-                        rast_error *err)
+int rast_default_threads(void)
+{
+    const char *env = getenv("RAST_THREADS");
+    if (env != NULL && *env != '\0') {
+        char *end = NULL;
+        long n = strtol(env, &end, 10);
+        if (*end == '\0' && n >= 1 && n <= RAST_MAX_THREADS) {
+            return (int)n;
+        }
+    }
+    long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+    if (cpus < 1) {
+        return 1;
+    }
+    return cpus > RAST_MAX_THREADS ? RAST_MAX_THREADS : (int)cpus;
+}
+
+rast_status rast_renderer_create(int threads, rast_renderer **out, rast_error *err)
+{
+    *out = NULL;
+    if (threads < 0 || threads > RAST_MAX_THREADS) {
+        return rast_error_set(err, RAST_EINVAL,
+                              "error: %d threads: give 1 to %d, or 0 for the default", threads,
+                              RAST_MAX_THREADS);
+    }
+    rast_renderer *r = calloc(1, sizeof *r);
+    if (r == NULL) {
+        return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the renderer");
+    }
+    r->threads = threads == 0 ? rast_default_threads() : threads;
+    rast_status st = rast_tiler_create(r->threads, &r->tiler, err);
+    if (st != RAST_OK) {
+        free(r);
+        return st;
+    }
+    *out = r;
+    return RAST_OK;
+}
+
+void rast_renderer_destroy(rast_renderer *r)
+{
+    if (r == NULL) {
+        return;
+    }
+    rast_tiler_destroy(r->tiler);
+    work_free(&r->w);
+    free(r);
+}
+
+int rast_renderer_threads(const rast_renderer *r)
+{
+    return r->threads;
+}
+
+static void trace_begin(render_ctx *c, const rast_render_options *options)
+{
+    if (options == NULL || options->trace == NULL) {
+        return;
+    }
+    c->tracing = true;
+    c->trace.out = options->trace;
+    c->trace.limit = options->trace_all     ? SIZE_MAX
+                     : options->trace_limit ? options->trace_limit
+                                            : 300;
+    rast_trace_begin(&c->trace, c->scene);
+}
+
+rast_status rast_renderer_render(rast_renderer *r, const rast_scene *scene, rast_framebuffer *fb,
+                                 const rast_render_options *options, rast_render_stats *stats,
+                                 rast_error *err)
 {
     rast_render_stats local;
     if (stats == NULL) {
@@ -485,35 +576,49 @@ rast_status rast_render(const rast_scene *scene, rast_framebuffer *fb,
         return st;
     }
     double start = now_ms();
+    rast_simd simd = rast_simd_choose();
+    stats->threads = r->threads;
+    stats->simd = rast_simd_name(simd);
     render_ctx c;
     memset(&c, 0, sizeof c);
     c.scene = scene;
     c.fb = fb;
     c.stats = stats;
-    c.target.fb = fb;
-    c.target.zr = scene->viewport.zr;
-    if (options != NULL && options->trace != NULL) {
-        c.tracing = true;
-        c.trace.out = options->trace;
-        c.trace.limit = options->trace_all     ? SIZE_MAX
-                        : options->trace_limit ? options->trace_limit
-                                               : 300;
-        rast_trace_begin(&c.trace, scene);
-    }
+    c.tiler = r->tiler;
+    c.zr = scene->viewport.zr;
+    c.w = &r->w;
+    trace_begin(&c, options);
 
     uint8_t background[4];
     rast_color_to_rgba8(scene->background, background);
-    rast_framebuffer_clear(fb, background, RAST_DEPTH_CLEAR);
-
+    st = rast_tiler_begin(r->tiler, fb, background, RAST_DEPTH_CLEAR, rast_simd_kernel(simd), err);
+    if (st != RAST_OK) {
+        return st;
+    }
     for (size_t i = 0; st == RAST_OK && i < scene->object_count; i++) {
         st = locate_error(render_object(&c, i, err), &scene->objects[i], err);
         if (st == RAST_OK && options != NULL && options->progress != NULL) {
             options->progress(options->progress_context, i + 1, scene->object_count);
         }
     }
-    work_free(&c.w);
-    stats->pixels_tested = c.target.pixels_tested;
-    stats->pixels_written = c.target.pixels_written;
+    /* Also after an error: the workers finish what was queued. */
+    rast_tiler_finish(r->tiler, &stats->pixels_tested, &stats->pixels_written);
     stats->ms_total = now_ms() - start;
+    return st;
+}
+
+rast_status rast_render(const rast_scene *scene, rast_framebuffer *fb,
+                        const rast_render_options *options, rast_render_stats *stats,
+                        rast_error *err)
+{
+    if (stats != NULL) {
+        memset(stats, 0, sizeof *stats);
+    }
+    rast_renderer *r = NULL;
+    rast_status st = rast_renderer_create(options != NULL ? options->threads : 0, &r, err);
+    if (st == RAST_OK) {
+        st = rast_renderer_render(r, scene, fb, options, stats, err);
+    }
+    rast_renderer_destroy(r);
     return st;
 }

@@ -118,7 +118,10 @@ static void intersecting_planes_nearer_wins(void **state)
                 /* The stored depth is the larger of the two. */
                 double zr_ = (x + 0.5) / 16.0, zg = 1 - zr_;
                 double want = (0.2 + 0.6 * (zr_ > zg ? zr_ : zg)) * ZR;
-                assert_true(fabs((double)c.fb.depth[y * 16 + x] - want) <= 1.0);
+                /* Within two units: depth is interpolated in float, as
+                 * llvmpipe does (the corner value, the row and the column
+                 * term each round to a float, half a unit at most). */
+                assert_true(fabs((double)c.fb.depth[y * 16 + x] - want) <= 2.0);
             }
         }
         assert_int_equal(c.t.pixels_tested, 256);

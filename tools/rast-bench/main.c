@@ -94,7 +94,7 @@ static void run_scenes(const bench_options *o, bench_scene *scenes, size_t n, be
     }
     for (size_t i = 0; i < n; i++) {
         progress(&scenes[i], BENCH_RAST);
-        bench_rast_run(&scenes[i], o->warmup, o->frames);
+        bench_rast_run(&scenes[i], o->threads, o->warmup, o->frames);
         if (!o->no_osmesa && gl_st == RAST_OK) {
             progress(&scenes[i], BENCH_LLVMPIPE);
             bench_gl_run(&gl, BENCH_LLVMPIPE, &scenes[i], o->warmup, o->frames, o->client_arrays);

@@ -1,4 +1,4 @@
-/* rast_run.h: rast_render into a preallocated framebuffer, frame after frame. */
+/* rast_run.h: one rast_renderer into a preallocated framebuffer, frame after frame. */
 #include "rast_run.h"
 
 #include "timing.h"
@@ -29,7 +29,12 @@ static rast_status keep_first(bench_run *run, const rast_framebuffer *fb, rast_e
     return RAST_OK;
 }
 
-void bench_rast_run(bench_scene *bs, int warmup, int frames)
+int bench_rast_threads(int requested)
+{
+    return requested < 1 ? 1 : requested;
+}
+
+void bench_rast_run(bench_scene *bs, int threads, int warmup, int frames)
 {
     bench_run *run = &bs->runs[BENCH_RAST];
     const rast_scene *sc = &bs->scene;
@@ -42,11 +47,15 @@ void bench_rast_run(bench_scene *bs, int warmup, int frames)
         record_error(run, RAST_ENOMEM, &(rast_error){RAST_ENOMEM, "out of memory for the times"});
         return;
     }
+    rast_renderer *renderer = NULL;
     rast_status st = rast_framebuffer_init(&fb, sc->width, sc->height, &err);
+    if (st == RAST_OK) {
+        st = rast_renderer_create(bench_rast_threads(threads), &renderer, &err);
+    }
     for (int i = 0; st == RAST_OK && i < warmup + frames; i++) {
         rast_render_stats stats;
         bench_clock c = bench_clock_start();
-        st = rast_render(sc, &fb, NULL, &stats, &err);
+        st = rast_renderer_render(renderer, sc, &fb, NULL, &stats, &err);
         double wall = 0.0, cpu = 0.0;
         bench_clock_stop(c, &wall, &cpu);
         if (st == RAST_OK && i == 0) {
@@ -62,5 +71,6 @@ void bench_rast_run(bench_scene *bs, int warmup, int frames)
     }
     bench_samples_summarise(&samples, run);
     bench_samples_free(&samples);
+    rast_renderer_destroy(renderer);
     rast_framebuffer_free(&fb);
 }

@@ -1,6 +1,8 @@
 /* report.h: the numbers, in words and in JSON. */
 #include "report.h"
 
+#include "rast_run.h"
+
 #include <string.h>
 
 /* What rast-bench says about what it times, in both reports. */
@@ -29,12 +31,27 @@ static double per_second(uint64_t count, double ms)
     return ms > 0.0 ? (double)count / (ms / 1000.0) : 0.0;
 }
 
+/* The block kernel rast ran (the same for every scene of one run). */
+static const char *rast_kernel(const bench_report *r)
+{
+    for (size_t i = 0; i < r->scene_count; i++) {
+        if (r->scenes[i].stats.simd != NULL) {
+            return r->scenes[i].stats.simd;
+        }
+    }
+    return "no";
+}
+
 /* ---- text ---- */
 
 static void text_threads(FILE *f, const bench_report *r)
 {
     const bench_options *o = r->options;
-    fprintf(f, "rast      1 thread: rast's pipeline is single-threaded\n");
+    int rt = bench_rast_threads(o->threads);
+    fprintf(f,
+            "rast      %d worker thread%s rasterise 64x64 tiles; setup and binning on the calling "
+            "thread; %s kernel\n",
+            rt, rt == 1 ? "" : "s", rast_kernel(r));
     if (asked(r, BENCH_LLVMPIPE)) {
         const bench_driver *d = &r->drivers[BENCH_LLVMPIPE];
         int lp = d->used ? d->lp_num_threads : o->threads;
@@ -61,12 +78,6 @@ static void text_threads(FILE *f, const bench_report *r)
         fprintf(f, "GL input  %s\n",
                 o->client_arrays ? "the scene's arrays of doubles, every frame (as rast-osmesa)"
                                  : "meshes in buffer objects, filled once (floats)");
-    }
-    if (o->threads > 1) {
-        fprintf(f,
-                "note: --threads %d asked for, but rast's pipeline is single-threaded: rast ran on "
-                "1 thread%s\n",
-                o->threads, asked(r, BENCH_LLVMPIPE) ? ", llvmpipe on the threads asked for" : "");
     }
 }
 
@@ -179,12 +190,11 @@ static void json_key_string(FILE *f, const char *key, const char *value, bool co
 static void json_threads(FILE *f, const bench_report *r)
 {
     const bench_options *o = r->options;
-    fprintf(f, "  \"renderers\": {\n    \"rast\": {\"threads\": 1, \"threads_requested\": %d, ",
-            o->threads);
+    fprintf(f, "  \"renderers\": {\n    \"rast\": {\"threads\": %d, \"threads_requested\": %d, ",
+            bench_rast_threads(o->threads), o->threads);
+    json_key_string(f, "simd", rast_kernel(r), true);
     json_key_string(f, "note",
-                    o->threads > 1 ? "rast's pipeline is single-threaded: it ran on 1 thread, not "
-                                     "the threads asked for"
-                                   : "rast's pipeline is single-threaded",
+                    "worker threads rasterise 64x64 tiles; setup and binning on the calling thread",
                     false);
     fputc('}', f);
     for (int k = BENCH_LLVMPIPE; k < BENCH_RENDERER_COUNT; k++) {

@@ -1,0 +1,126 @@
+/*
+ * pipeline/block.h - the rasteriser's inner loop: one primitive over one
+ * 8 x 8 block of pixels.
+ *
+ * A set-up primitive (stages.h) is first made compact and ready for the hot
+ * path (rast_prim_make): its box cut to the framebuffer, its edge functions
+ * divided by 256, and its planes kept in double. The rasteriser (raster.c)
+ * walks the 8 x 8 blocks of a rectangle, always aligned to multiples of 8 in
+ * window coordinates, and for each block hands a kernel a rast_block_job:
+ *
+ *   coverage  the edges that cross the block, as 32-bit values at its
+ *             corner with their steps (the edges wholly inside it are left
+ *             out, a block outside one edge never reaches a kernel);
+ *   shading   every attribute at the block's corner in float, from its
+ *             double plane, with its float steps per pixel.
+ *
+ * Inside the block every value is a fixed sequence of float operations
+ * from the corner value, the same in every kernel:
+ *
+ *   row value  r = corner + dady * (float)row
+ *   pixel      v = r + dadx * (float)column
+ *
+ * so the plain C kernel and the SIMD kernels (block_sse2.c, block_avx2.c)
+ * write the same bytes, and since blocks sit on a fixed grid, so does any
+ * split of the image into tiles and threads. docs/pipeline.md, "The block
+ * kernels", gives the arithmetic and why it stays within llvmpipe's float
+ * rounding.
+ */
+#ifndef RAST_PIPELINE_BLOCK_H
+#define RAST_PIPELINE_BLOCK_H
+
+#include "pipeline/stages.h"
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#define RAST_BLOCK_SIZE 8
+
+/* Flags of a rast_prim. */
+enum {
+    RAST_PRIM_DEPTH_TEST = 1u << 0,
+    /* Edge steps too large for 32-bit values inside a block: only the plain
+     * kernel, in 64-bit arithmetic, draws it. */
+    RAST_PRIM_WIDE = 1u << 1,
+    /* A depth range past 2^24 - 1: depth in double, plain kernel only. */
+    RAST_PRIM_DEPTH_DOUBLE = 1u << 2,
+};
+
+/* A primitive ready for the blocks. The edges are those of rast_setup_prim
+ * divided by 256, exactly: since a and b are multiples of 256,
+ * c + a px + b py > 0  <=>  ceil(c / 256) + (a/256) px + (b/256) py > 0. */
+typedef struct rast_prim {
+    int32_t x0, y0, x1, y1; /* the box inside the framebuffer, [x0, x1) x [y0, y1) */
+    int32_t edge_count;
+    uint32_t flags;
+    int64_t c[4];
+    int64_t a[4], b[4];
+    rast_attr_plane z;      /* GL's window depth z / (2^24 - 1), or T's z with DEPTH_DOUBLE */
+    float zmax;             /* the clamp of the scaled depth: ZR / (2^24 - 1) */
+    double zr;              /* ZR, for DEPTH_DOUBLE */
+    rast_attr_plane oow;    /* 1 / w */
+    rast_attr_plane cw[4];  /* colour / w */
+    unsigned constant_mask; /* bit i: channel i is the constant below */
+    uint8_t constant[4];
+} rast_prim;
+
+/* Make p from a set-up primitive for a framebuffer of width x height with
+ * depth range zr. false when its box misses the framebuffer. */
+bool rast_prim_make(const rast_setup_prim *s, bool depth_test, double zr, int width, int height,
+                    rast_prim *p);
+
+/* Where a block's pixels go, and what they met. */
+typedef struct rast_block_target {
+    uint8_t *rgba;      /* the framebuffer, row 0 at the bottom */
+    uint32_t *depth;    /* the same, one value per pixel */
+    int width;          /* pixels per row */
+    uint32_t *coverage; /* test hook (stages.h); plain kernel only */
+    uint64_t tested, written;
+} rast_block_target;
+
+/* One block of one primitive for a kernel. */
+typedef struct rast_block_job {
+    int x, y;             /* the block's corner pixel (multiples of 8) */
+    int row0, row1;       /* rows to visit, [row0, row1) in 0..8 */
+    unsigned col_mask;    /* bit k: column k is inside the box */
+    int edge_count;       /* edges crossing the block */
+    int32_t e[4];         /* their values at the corner pixel */
+    int32_t ea[4], eb[4]; /* their steps per column and per row */
+    float z, dzdx, dzdy;
+    float w, dwdx, dwdy;
+    float c[4], dcdx[4], dcdy[4];
+    const rast_prim *prim;
+} rast_block_job;
+
+typedef void (*rast_block_kernel)(const rast_block_job *job, rast_block_target *t);
+
+/* The plain C kernel, built everywhere, and the reference for the others. */
+void rast_block_c(const rast_block_job *job, rast_block_target *t);
+#if defined(__x86_64__) || defined(__i386__)
+#define RAST_HAVE_X86_KERNELS 1
+void rast_block_sse2(const rast_block_job *job, rast_block_target *t);
+void rast_block_avx2(const rast_block_job *job, rast_block_target *t);
+#endif
+
+/* The SIMD paths. */
+typedef enum rast_simd {
+    RAST_SIMD_C,
+    RAST_SIMD_SSE2,
+    RAST_SIMD_AVX2,
+} rast_simd;
+
+/* The path to use: RAST_SIMD=c|sse2|avx2 in the environment when it names
+ * one this CPU runs, else the best this CPU runs. */
+rast_simd rast_simd_choose(void);
+/* Whether this CPU (and this build) runs s. */
+bool rast_simd_supported(rast_simd s);
+const char *rast_simd_name(rast_simd s);
+rast_block_kernel rast_simd_kernel(rast_simd s);
+
+/* Draw p over the pixels of rect (aligned or not) with the kernel k; prims
+ * the kernel cannot take (RAST_PRIM_WIDE, RAST_PRIM_DEPTH_DOUBLE, or a
+ * coverage hook) go to the plain kernel. */
+void rast_prim_raster(const rast_prim *p, rast_rect rect, rast_block_kernel k,
+                      rast_block_target *t);
+
+#endif

@@ -1,0 +1,30 @@
+/* The block kernel with AVX2 (8 lanes), chosen at run time: block_simd.h. */
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+
+#define W  8
+#define VF __m256
+#define VI __m256i
+
+#define vf_set1(a)      _mm256_set1_ps(a)
+#define vf_load(p)      _mm256_loadu_ps(p)
+#define vf_add(a, b)    _mm256_add_ps(a, b)
+#define vf_mul(a, b)    _mm256_mul_ps(a, b)
+#define vf_div(a, b)    _mm256_div_ps(a, b)
+#define vf_max(a, b)    _mm256_max_ps(a, b)
+#define vf_min(a, b)    _mm256_min_ps(a, b)
+#define vf_cvt(a)       _mm256_cvtps_epi32(a)
+#define vi_set1(a)      _mm256_set1_epi32((int)(a))
+#define vi_load(p)      _mm256_loadu_si256((const __m256i *)(const void *)(p))
+#define vi_store(p, v)  _mm256_storeu_si256((__m256i *)(void *)(p), v)
+#define vi_add(a, b)    _mm256_add_epi32(a, b)
+#define vi_cmpgt(a, b)  _mm256_cmpgt_epi32(a, b)
+#define vi_and(a, b)    _mm256_and_si256(a, b)
+#define vi_or(a, b)     _mm256_or_si256(a, b)
+#define vi_andnot(m, a) _mm256_andnot_si256(m, a)
+#define vi_slli(a, n)   _mm256_slli_epi32(a, n)
+#define vi_bits(a)      _mm256_movemask_ps(_mm256_castsi256_ps(a))
+#define KERNEL          rast_block_avx2
+
+#include "pipeline/block_simd.h"
+#endif

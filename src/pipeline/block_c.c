@@ -1,0 +1,107 @@
+/*
+ * The plain C block kernel: the reference every SIMD kernel must match byte
+ * for byte (block.h gives the arithmetic). It decides coverage from the
+ * primitive's own 64-bit edges, so it also draws the primitives whose edges
+ * do not fit the SIMD kernels' 32 bits, and it keeps the test hook that
+ * counts coverage.
+ */
+#include "pipeline/block.h"
+
+#include "pipeline/color.h"
+#include "pipeline/depth.h"
+
+#include <string.h>
+
+static bool inside(const rast_prim *p, int px, int py)
+{
+    for (int i = 0; i < p->edge_count; i++) {
+        if (p->c[i] + p->a[i] * px + p->b[i] * py <= 0) {
+            return false;
+        }
+    }
+    return true;
+}
+
+/* GL's window depth (float) to the 24-bit value: clamp, scale, round. */
+static uint32_t depth_of(const rast_prim *p, float zw, int px, int py)
+{
+    if ((p->flags & RAST_PRIM_DEPTH_DOUBLE) != 0) {
+        double z = p->z.a0 + p->z.dadx * (double)px + p->z.dady * (double)py;
+        return rast_depth_quantize(z, p->zr);
+    }
+    float c = zw > 0.0f ? zw : 0.0f; /* NaN lands on 0 */
+    c = c < p->zmax ? c : p->zmax;
+    return (uint32_t)rast_round_half_even((double)(c * 16777215.0f));
+}
+
+/* One channel in float to 0..255: rast_unorm8's rule, in float. */
+static uint8_t unorm8_f(float f)
+{
+    if (!(f > 0.0f)) {
+        return 0;
+    }
+    if (f >= 1.0f) {
+        return 255;
+    }
+    return (uint8_t)rast_round_half_even((double)(f * 255.0f));
+}
+
+typedef struct row_values {
+    float z, w, c[4];
+} row_values;
+
+static row_values row_start(const rast_block_job *j, int r)
+{
+    float fr = (float)r;
+    row_values v;
+    v.z = j->z + j->dzdy * fr;
+    v.w = j->w + j->dwdy * fr;
+    for (int i = 0; i < 4; i++) {
+        v.c[i] = j->c[i] + j->dcdy[i] * fr;
+    }
+    return v;
+}
+
+static void shade(const rast_block_job *j, const row_values *v, int k, rast_block_target *t, int px,
+                  int py)
+{
+    const rast_prim *p = j->prim;
+    size_t idx = (size_t)py * (size_t)t->width + (size_t)px;
+    float fk = (float)k;
+    if (t->coverage != NULL) {
+        t->coverage[idx]++;
+    }
+    t->tested++;
+    if ((p->flags & RAST_PRIM_DEPTH_TEST) != 0) {
+        uint32_t z = depth_of(p, v->z + j->dzdx * fk, px, py);
+        if (!rast_depth_test(z, t->depth[idx])) {
+            return;
+        }
+        t->depth[idx] = z; /* with the test off GL writes no depth either */
+    }
+    uint8_t *dst = t->rgba + 4 * idx;
+    if (p->constant_mask == 0xfu) {
+        memcpy(dst, p->constant, 4);
+    } else {
+        float ow = 1.0f / (v->w + j->dwdx * fk); /* the perspective divide */
+        for (int i = 0; i < 4; i++) {
+            dst[i] = (p->constant_mask & (1u << i)) ? p->constant[i]
+                                                    : unorm8_f((v->c[i] + j->dcdx[i] * fk) * ow);
+        }
+    }
+    t->written++;
+}
+
+void rast_block_c(const rast_block_job *j, rast_block_target *t)
+{
+    for (int r = j->row0; r < j->row1; r++) {
+        row_values v = row_start(j, r);
+        int py = j->y + r;
+        for (int k = 0; k < RAST_BLOCK_SIZE; k++) {
+            int px = j->x + k;
+            if ((j->col_mask & (1u << k)) != 0 && inside(j->prim, px, py)) {
+                shade(j, &v, k, t, px, py);
+            }
+        }
+    }
+}

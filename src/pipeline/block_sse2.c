@@ -1,0 +1,30 @@
+/* The block kernel with SSE2 (4 lanes), x86-64's baseline: block_simd.h. */
+#if defined(__x86_64__) || defined(__i386__)
+#include <emmintrin.h>
+
+#define W  4
+#define VF __m128
+#define VI __m128i
+
+#define vf_set1(a)      _mm_set1_ps(a)
+#define vf_load(p)      _mm_loadu_ps(p)
+#define vf_add(a, b)    _mm_add_ps(a, b)
+#define vf_mul(a, b)    _mm_mul_ps(a, b)
+#define vf_div(a, b)    _mm_div_ps(a, b)
+#define vf_max(a, b)    _mm_max_ps(a, b)
+#define vf_min(a, b)    _mm_min_ps(a, b)
+#define vf_cvt(a)       _mm_cvtps_epi32(a)
+#define vi_set1(a)      _mm_set1_epi32((int)(a))
+#define vi_load(p)      _mm_loadu_si128((const __m128i *)(const void *)(p))
+#define vi_store(p, v)  _mm_storeu_si128((__m128i *)(void *)(p), v)
+#define vi_add(a, b)    _mm_add_epi32(a, b)
+#define vi_cmpgt(a, b)  _mm_cmpgt_epi32(a, b)
+#define vi_and(a, b)    _mm_and_si128(a, b)
+#define vi_or(a, b)     _mm_or_si128(a, b)
+#define vi_andnot(m, a) _mm_andnot_si128(m, a)
+#define vi_slli(a, n)   _mm_slli_epi32(a, n)
+#define vi_bits(a)      _mm_movemask_ps(_mm_castsi128_ps(a))
+#define KERNEL          rast_block_sse2
+
+#include "pipeline/block_simd.h"
+#endif

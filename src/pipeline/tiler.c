@@ -1,0 +1,386 @@
+/*
+ * The tiler: chunks of binned primitives, and the worker threads that draw
+ * them tile by tile (see pipeline/tiler.h).
+ *
+ * Hand-over. The caller fills one chunk while the workers draw the other.
+ * submit() waits until every worker has finished the previous chunk, then
+ * publishes the new one under the lock and wakes them; each worker takes
+ * tiles from a shared counter until none is left, and the last one to
+ * finish signals the caller. The lock orders everything a chunk holds
+ * (written by the caller before submit, read by the workers after they
+ * wake), and every pixel is written by the one worker that took its tile.
+ */
+#include "pipeline/tiler.h"
+
+#include <pthread.h>
+#include <stdatomic.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define WORKER_STACK (512 * 1024)
+
+typedef struct bin {
+    uint32_t *idx;
+    uint32_t count, cap;
+} bin;
+
+typedef struct chunk {
+    rast_prim *prims; /* RAST_TILER_CHUNK of them */
+    uint32_t count;
+    bin *bins;         /* one per tile */
+    uint32_t *touched; /* the tiles whose bin is not empty */
+    uint32_t touched_count;
+} chunk;
+
+/* Counters of one worker, a cache line each so that they share none. */
+typedef struct worker_slot {
+    rast_tiler *tiler;
+    pthread_t thread;
+    uint64_t tested, written;
+    char pad[40];
+} worker_slot;
+
+struct rast_tiler {
+    int threads, started;
+    worker_slot *workers;
+    pthread_mutex_t lock;
+    pthread_cond_t wake, done;
+    unsigned long generation; /* chunks handed over so far */
+    int busy;                 /* workers still drawing the current one */
+    bool quit;
+    /* The chunk being drawn. */
+    chunk *current;
+    bool all_tiles;
+    uint32_t task_count;
+    atomic_uint next_task;
+    /* The frame. */
+    chunk chunks[2];
+    int filling;
+    size_t tile_cap;
+    uint8_t *cleared; /* per tile: drawn (and so cleared) this frame */
+    rast_framebuffer *fb;
+    int tiles_x, tiles_y;
+    uint8_t background[4];
+    uint32_t depth_clear;
+    rast_block_kernel kernel;
+};
+
+static rast_rect tile_rect(const rast_tiler *t, uint32_t tile)
+{
+    int tx = (int)(tile % (uint32_t)t->tiles_x), ty = (int)(tile / (uint32_t)t->tiles_x);
+    rast_rect r = {tx * RAST_TILE_SIZE, ty * RAST_TILE_SIZE, (tx + 1) * RAST_TILE_SIZE,
+                   (ty + 1) * RAST_TILE_SIZE};
+    r.x1 = r.x1 < t->fb->width ? r.x1 : t->fb->width;
+    r.y1 = r.y1 < t->fb->height ? r.y1 : t->fb->height;
+    return r;
+}
+
+static void clear_rect(const rast_tiler *t, rast_rect r)
+{
+    rast_framebuffer *fb = t->fb;
+    for (int y = r.y0; y < r.y1; y++) {
+        size_t row = (size_t)y * (size_t)fb->width;
+        for (int x = r.x0; x < r.x1; x++) {
+            memcpy(fb->rgba + 4 * (row + (size_t)x), t->background, 4);
+            fb->depth[row + (size_t)x] = t->depth_clear;
+        }
+    }
+}
+
+static void draw_tile(rast_tiler *t, chunk *c, uint32_t tile, worker_slot *w)
+{
+    rast_rect r = tile_rect(t, tile);
+    if (!t->cleared[tile]) {
+        clear_rect(t, r);
+        t->cleared[tile] = 1;
+    }
+    bin *b = &c->bins[tile];
+    rast_block_target bt = {t->fb->rgba, t->fb->depth, t->fb->width, NULL, 0, 0};
+    for (uint32_t k = 0; k < b->count; k++) {
+        rast_prim_raster(&c->prims[b->idx[k]], r, t->kernel, &bt);
+    }
+    b->count = 0;
+    w->tested += bt.tested;
+    w->written += bt.written;
+}
+
+static void *worker_main(void *arg)
+{
+    worker_slot *w = arg;
+    rast_tiler *t = w->tiler;
+    unsigned long seen = 0;
+    for (;;) {
+        pthread_mutex_lock(&t->lock);
+        while (!t->quit && t->generation == seen) {
+            pthread_cond_wait(&t->wake, &t->lock);
+        }
+        if (t->quit) {
+            pthread_mutex_unlock(&t->lock);
+            return NULL;
+        }
+        seen = t->generation;
+        chunk *c = t->current;
+        bool all = t->all_tiles;
+        uint32_t n = t->task_count;
+        pthread_mutex_unlock(&t->lock);
+        for (;;) {
+            uint32_t i = atomic_fetch_add(&t->next_task, 1u);
+            if (i >= n) {
+                break;
+            }
+            draw_tile(t, c, all ? i : c->touched[i], w);
+        }
+        pthread_mutex_lock(&t->lock);
+        if (--t->busy == 0) {
+            pthread_cond_signal(&t->done);
+        }
+        pthread_mutex_unlock(&t->lock);
+    }
+}
+
+/* Wait for the chunk being drawn; call with the lock held. */
+static void wait_idle_locked(rast_tiler *t)
+{
+    while (t->busy > 0) {
+        pthread_cond_wait(&t->done, &t->lock);
+    }
+}
+
+static void submit(rast_tiler *t, chunk *c, bool all_tiles)
+{
+    pthread_mutex_lock(&t->lock);
+    wait_idle_locked(t);
+    t->current = c;
+    t->all_tiles = all_tiles;
+    t->task_count = all_tiles ? (uint32_t)(t->tiles_x * t->tiles_y) : c->touched_count;
+    atomic_store(&t->next_task, 0u);
+    t->busy = t->threads;
+    t->generation++;
+    pthread_cond_broadcast(&t->wake);
+    pthread_mutex_unlock(&t->lock);
+}
+
+static void chunk_free(chunk *c, size_t tiles)
+{
+    for (size_t i = 0; c->bins != NULL && i < tiles; i++) {
+        free(c->bins[i].idx);
+    }
+    free(c->bins);
+    free(c->touched);
+    free(c->prims);
+    memset(c, 0, sizeof *c);
+}
+
+static void stop_workers(rast_tiler *t)
+{
+    pthread_mutex_lock(&t->lock);
+    t->quit = true;
+    pthread_cond_broadcast(&t->wake);
+    pthread_mutex_unlock(&t->lock);
+    for (int i = 0; i < t->started; i++) {
+        pthread_join(t->workers[i].thread, NULL);
+    }
+    t->started = 0;
+}
+
+void rast_tiler_destroy(rast_tiler *t)
+{
+    if (t == NULL) {
+        return;
+    }
+    stop_workers(t);
+    pthread_mutex_destroy(&t->lock);
+    pthread_cond_destroy(&t->wake);
+    pthread_cond_destroy(&t->done);
+    for (int i = 0; i < 2; i++) {
+        chunk_free(&t->chunks[i], t->tile_cap);
+    }
+    free(t->cleared);
+    free(t->workers);
+    free(t);
+}
+
+rast_status rast_tiler_create(int threads, rast_tiler **out, rast_error *err)
+{
+    *out = NULL;
+    rast_tiler *t = calloc(1, sizeof *t);
+    if (t == NULL) {
+        return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the renderer");
+    }
+    t->threads = threads;
+    pthread_mutex_init(&t->lock, NULL);
+    pthread_cond_init(&t->wake, NULL);
+    pthread_cond_init(&t->done, NULL);
+    atomic_init(&t->next_task, 0u);
+    t->workers = calloc((size_t)threads, sizeof *t->workers);
+    for (int i = 0; i < 2 && t->workers != NULL; i++) {
+        t->chunks[i].prims = malloc(RAST_TILER_CHUNK * sizeof *t->chunks[i].prims);
+        if (t->chunks[i].prims == NULL) {
+            rast_tiler_destroy(t);
+            return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the renderer");
+        }
+    }
+    if (t->workers == NULL) {
+        rast_tiler_destroy(t);
+        return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the renderer");
+    }
+    /* A worker needs little stack (a block's job and its vectors); asking
+     * for less than the usual 8 MiB keeps many threads cheap in address
+     * space, which matters under a memory limit. */
+    pthread_attr_t attr;
+    pthread_attr_init(&attr);
+    pthread_attr_setstacksize(&attr, WORKER_STACK);
+    for (int i = 0; i < threads; i++) {
+        t->workers[i].tiler = t;
+        if (pthread_create(&t->workers[i].thread, &attr, worker_main, &t->workers[i]) != 0) {
+            pthread_attr_destroy(&attr);
+            rast_tiler_destroy(t);
+            return rast_error_set(err, RAST_ENOMEM,
+                                  "error: out of memory: cannot start %d rendering threads",
+                                  threads);
+        }
+        t->started++;
+    }
+    pthread_attr_destroy(&attr);
+    *out = t;
+    return RAST_OK;
+}
+
+/* Room for `tiles` bins in both chunks and their flags. */
+static rast_status grow_tiles(rast_tiler *t, size_t tiles, rast_error *err)
+{
+    if (tiles <= t->tile_cap) {
+        return RAST_OK;
+    }
+    for (int i = 0; i < 2; i++) {
+        chunk *c = &t->chunks[i];
+        bin *bins = realloc(c->bins, tiles * sizeof *bins);
+        if (bins != NULL) {
+            memset(bins + t->tile_cap, 0, (tiles - t->tile_cap) * sizeof *bins);
+            c->bins = bins;
+        }
+        uint32_t *touched = realloc(c->touched, tiles * sizeof *touched);
+        if (touched != NULL) {
+            c->touched = touched;
+        }
+        if (bins == NULL || touched == NULL) {
+            return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the tiles");
+        }
+    }
+    uint8_t *cleared = realloc(t->cleared, tiles);
+    if (cleared == NULL) {
+        return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the tiles");
+    }
+    t->cleared = cleared;
+    t->tile_cap = tiles;
+    return RAST_OK;
+}
+
+rast_status rast_tiler_begin(rast_tiler *t, rast_framebuffer *fb, const uint8_t background[4],
+                             uint32_t depth_clear, rast_block_kernel k, rast_error *err)
+{
+    t->fb = fb;
+    t->tiles_x = (fb->width + RAST_TILE_SIZE - 1) / RAST_TILE_SIZE;
+    t->tiles_y = (fb->height + RAST_TILE_SIZE - 1) / RAST_TILE_SIZE;
+    size_t tiles = (size_t)t->tiles_x * (size_t)t->tiles_y;
+    rast_status st = grow_tiles(t, tiles, err);
+    if (st != RAST_OK) {
+        return st;
+    }
+    memset(t->cleared, 0, tiles);
+    memcpy(t->background, background, 4);
+    t->depth_clear = depth_clear;
+    t->kernel = k;
+    t->filling = 0;
+    for (int i = 0; i < 2; i++) {
+        t->chunks[i].count = 0;
+        t->chunks[i].touched_count = 0;
+    }
+    for (int i = 0; i < t->threads; i++) {
+        t->workers[i].tested = 0;
+        t->workers[i].written = 0;
+    }
+    return RAST_OK;
+}
+
+/* Hand the chunk being filled to the workers and start the other. */
+static void flush(rast_tiler *t)
+{
+    submit(t, &t->chunks[t->filling], false);
+    t->filling ^= 1;
+    chunk *next = &t->chunks[t->filling];
+    next->count = 0;
+    next->touched_count = 0;
+}
+
+/* Whether p can reach the pixels of tile r: false when the whole tile is
+ * outside one edge (a large triangle's box holds many tiles it misses). */
+static bool touches(const rast_prim *p, rast_rect r)
+{
+    for (int i = 0; i < p->edge_count; i++) {
+        int64_t x = p->a[i] > 0 ? r.x1 - 1 : r.x0, y = p->b[i] > 0 ? r.y1 - 1 : r.y0;
+        if (p->c[i] + p->a[i] * x + p->b[i] * y <= 0) {
+            return false;
+        }
+    }
+    return true;
+}
+
+static rast_status bin_push(chunk *c, uint32_t tile, uint32_t id, rast_error *err)
+{
+    bin *b = &c->bins[tile];
+    if (b->count == b->cap) {
+        uint32_t cap = b->cap < 16 ? 16 : b->cap * 2;
+        uint32_t *idx = realloc(b->idx, cap * sizeof *idx);
+        if (idx == NULL) {
+            return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the tiles");
+        }
+        b->idx = idx;
+        b->cap = cap;
+    }
+    if (b->count == 0) {
+        c->touched[c->touched_count++] = tile;
+    }
+    b->idx[b->count++] = id;
+    return RAST_OK;
+}
+
+rast_status rast_tiler_push(rast_tiler *t, const rast_prim *p, rast_error *err)
+{
+    if (t->chunks[t->filling].count == RAST_TILER_CHUNK) {
+        flush(t);
+    }
+    chunk *c = &t->chunks[t->filling];
+    uint32_t id = c->count++;
+    c->prims[id] = *p;
+    int tx0 = p->x0 / RAST_TILE_SIZE, tx1 = (p->x1 - 1) / RAST_TILE_SIZE;
+    int ty0 = p->y0 / RAST_TILE_SIZE, ty1 = (p->y1 - 1) / RAST_TILE_SIZE;
+    bool one = tx0 == tx1 && ty0 == ty1;
+    for (int ty = ty0; ty <= ty1; ty++) {
+        for (int tx = tx0; tx <= tx1; tx++) {
+            uint32_t tile = (uint32_t)(ty * t->tiles_x + tx);
+            if (!one && !touches(p, tile_rect(t, tile))) {
+                continue;
+            }
+            rast_status st = bin_push(c, tile, id, err);
+            if (st != RAST_OK) {
+                return st;
+            }
+        }
+    }
+    return RAST_OK;
+}
+
+void rast_tiler_finish(rast_tiler *t, uint64_t *tested, uint64_t *written)
+{
+    submit(t, &t->chunks[t->filling], true);
+    pthread_mutex_lock(&t->lock);
+    wait_idle_locked(t);
+    pthread_mutex_unlock(&t->lock);
+    *tested = 0;
+    *written = 0;
+    for (int i = 0; i < t->threads; i++) {
+        *tested += t->workers[i].tested;
+        *written += t->workers[i].written;
+    }
+}
