@@ -24,7 +24,11 @@
 #define vi_andnot(m, a) _mm256_andnot_si256(m, a)
 #define vi_slli(a, n)   _mm256_slli_epi32(a, n)
 #define vi_bits(a)      _mm256_movemask_ps(_mm256_castsi256_ps(a))
-#define KERNEL          rast_block_avx2
+#define vi_mul_lanes(a, f)                                                                         \
+    _mm256_mullo_epi32(                                                                            \
+        _mm256_set1_epi32(a),                                                                      \
+        _mm256_setr_epi32((f), (f) + 1, (f) + 2, (f) + 3, (f) + 4, (f) + 5, (f) + 6, (f) + 7))
+#define KERNEL rast_block_avx2
 
 #include "pipeline/block_simd.h"
 #endif

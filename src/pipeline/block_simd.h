@@ -25,6 +25,7 @@
  *   vf_set1 vf_load vf_add vf_mul vf_div vf_max vf_min vf_cvt (to VI)
  *   vi_set1 vi_load vi_store vi_add vi_cmpgt vi_and vi_or vi_andnot vi_slli
  *   vi_bits (the lanes' sign bits as an int)
+ *   vi_mul_lanes(a, first) (a * (first + k) in lane k)
  */
 #include "pipeline/block.h"
 
@@ -41,27 +42,20 @@ typedef struct simd_block {
 
 static void block_init(const rast_block_job *j, simd_block *s)
 {
+    static const float lanes[RAST_BLOCK_SIZE] = {0, 1, 2, 3, 4, 5, 6, 7};
+    static const int32_t bits[RAST_BLOCK_SIZE] = {1, 2, 4, 8, 16, 32, 64, 128};
     for (int g = 0; g < GROUPS; g++) {
-        float lane[W];
-        int32_t col[W], de[4][W];
-        for (int k = 0; k < W; k++) {
-            int column = g * W + k;
-            lane[k] = (float)column;
-            col[k] = (j->col_mask >> column) & 1u ? -1 : 0;
-            for (int e = 0; e < j->edge_count; e++) {
-                de[e][k] = j->ea[e] * column; /* exact in 32 bits (block.h) */
-            }
-        }
-        VF l = vf_load(lane);
+        VF l = vf_load(lanes + g * W);
         s->dz[g] = vf_mul(vf_set1(j->dzdx), l);
         s->dw[g] = vf_mul(vf_set1(j->dwdx), l);
         for (int i = 0; i < 4; i++) {
             s->dc[i][g] = vf_mul(vf_set1(j->dcdx[i]), l);
         }
         for (int e = 0; e < j->edge_count; e++) {
-            s->de[e][g] = vi_load(de[e]);
+            s->de[e][g] = vi_mul_lanes(j->ea[e], g * W); /* exact in 32 bits (block.h) */
         }
-        s->col[g] = vi_load(col);
+        VI inside = vi_and(vi_set1((int32_t)j->col_mask), vi_load(bits + g * W));
+        s->col[g] = vi_cmpgt(inside, vi_set1(0));
     }
 }
 

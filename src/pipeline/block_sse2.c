@@ -24,7 +24,9 @@
 #define vi_andnot(m, a) _mm_andnot_si128(m, a)
 #define vi_slli(a, n)   _mm_slli_epi32(a, n)
 #define vi_bits(a)      _mm_movemask_ps(_mm_castsi128_ps(a))
-#define KERNEL          rast_block_sse2
+#define vi_mul_lanes(a, f)                                                                         \
+    _mm_set_epi32((a) * ((f) + 3), (a) * ((f) + 2), (a) * ((f) + 1), (a) * (f))
+#define KERNEL rast_block_sse2
 
 #include "pipeline/block_simd.h"
 #endif

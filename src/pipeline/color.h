@@ -20,15 +20,19 @@
 #include <stdint.h>
 
 /* The nearest integer to v, ties to even (as SSE's cvtps2dq rounds in its
- * default mode), whatever the FPU rounding mode is. For |v| < 2^52. */
+ * default mode), whatever the FPU rounding mode is. For |v| < 2^52: the
+ * truncation and the fraction are exact there, so only integer steps and
+ * exact compares decide. */
 static inline double rast_round_half_even(double v)
 {
-    double r = floor(v);
-    double d = v - r; /* exact: the fraction of v */
-    if (d > 0.5 || (d == 0.5 && ((int64_t)r & 1) != 0)) {
-        r += 1.0; /* past halfway, or exactly halfway with r odd */
+    int64_t t = (int64_t)v;   /* towards zero */
+    double d = v - (double)t; /* exact: the fraction, with v's sign */
+    if (d > 0.5 || (d == 0.5 && (t & 1) != 0)) {
+        t += 1; /* past halfway up, or halfway with t odd */
+    } else if (d < -0.5 || (d == -0.5 && (t & 1) != 0)) {
+        t -= 1;
     }
-    return r;
+    return (double)t;
 }
 
 /* One channel to 0..255. */

@@ -32,7 +32,10 @@ typedef struct work {
     unsigned *code;
     size_t clip_cap, code_cap;
     rast_window_vertex *win;
-    size_t win_cap, win_count;
+    /* For each window vertex, its snapped x and y (rast_snap_vertex), or
+     * NO_SNAP in x when it has none. */
+    int64_t *snap;
+    size_t win_cap, win_count, snap_cap;
     uint32_t *prim;
     size_t prim_cap, prim_count;
     /* For each primitive in prim, the mesh primitive it came from: the
@@ -120,11 +123,27 @@ static rast_status reserve_clip(work *w, size_t n, rast_error *err)
     return st;
 }
 
+#define NO_SNAP INT64_MIN
+
 static rast_status reserve_win(work *w, size_t n, rast_error *err)
 {
     void *p = NULL;
     rast_status st = grow(w->win, &w->win_cap, n, sizeof *w->win, &p, err);
     w->win = p;
+    if (st == RAST_OK) {
+        st = grow(w->snap, &w->snap_cap, 2 * n, sizeof *w->snap, &p, err);
+        w->snap = p;
+    }
+    return st;
+}
+
+/* Window vertex i: T of clip vertex v, and its snapped position. */
+static rast_status window_vertex(work *w, size_t i, const rast_clip_vertex *v, const rast_mat4 *t)
+{
+    rast_status st = rast_viewport_stage(v, t, &w->win[i]);
+    if (st == RAST_OK && !rast_snap_vertex(&w->win[i], &w->snap[2 * i], &w->snap[2 * i + 1])) {
+        w->snap[2 * i] = NO_SNAP;
+    }
     return st;
 }
 
@@ -133,6 +152,7 @@ static void work_free(work *w)
     free(w->clip);
     free(w->code);
     free(w->win);
+    free(w->snap);
     free(w->prim);
     free(w->source);
     memset(w, 0, sizeof *w);
@@ -172,7 +192,7 @@ static rast_status append_window(render_ctx *c, const rast_clip_vertex *v, size_
     }
     *ok = true;
     for (size_t i = 0; i < n; i++) {
-        if (rast_viewport_stage(&v[i], t, &w->win[w->win_count + i]) != RAST_OK) {
+        if (window_vertex(w, w->win_count + i, &v[i], t) != RAST_OK) {
             *ok = false;
             return RAST_OK;
         }
@@ -328,11 +348,11 @@ static void count_triangle(rast_render_stats *stats, triangle_fate fate)
 static rast_status emit(render_ctx *c, const rast_setup_prim *prim, bool depth_test,
                         rast_error *err)
 {
-    rast_prim p;
-    if (!rast_prim_make(prim, depth_test, c->zr, c->fb->width, c->fb->height, &p)) {
+    rast_prim *p = rast_tiler_next(c->tiler);
+    if (!rast_prim_make(prim, depth_test, c->zr, c->fb->width, c->fb->height, p)) {
         return RAST_OK;
     }
-    return rast_tiler_push(c->tiler, &p, err);
+    return rast_tiler_commit(c->tiler, err);
 }
 
 static rast_status raster_triangles(render_ctx *c, const rast_object *obj, rast_error *err)
@@ -348,7 +368,16 @@ static rast_status raster_triangles(render_ctx *c, const rast_object *obj, rast_
         }
         const uint32_t *idx = w->prim + p;
         const rast_window_vertex *v[3] = {&w->win[idx[0]], &w->win[idx[1]], &w->win[idx[2]]};
-        rast_setup_result r = rast_setup_triangle(v, obj->cull, obj->shading, &prim);
+        int64_t x[3], y[3];
+        rast_setup_result r = RAST_SETUP_OK;
+        for (int k = 0; k < 3; k++) {
+            x[k] = w->snap[2 * idx[k]];
+            y[k] = w->snap[2 * idx[k] + 1];
+            r = x[k] == NO_SNAP ? RAST_SETUP_OUT_OF_RANGE : r;
+        }
+        if (r == RAST_SETUP_OK) {
+            r = rast_setup_triangle_snapped(v, x, y, obj->cull, obj->shading, &prim);
+        }
         if (r == RAST_SETUP_OK) {
             st = emit(c, &prim, obj->depth_test, err);
             fate = FATE_DRAWN;
@@ -441,7 +470,7 @@ static rast_status render_object(render_ctx *c, size_t index, rast_error *err)
         return st;
     }
     for (size_t i = 0; i < m->vertex_count; i++) {
-        if (w->code[i] == 0 && rast_viewport_stage(&w->clip[i], &mats.t, &w->win[i]) != RAST_OK) {
+        if (w->code[i] == 0 && window_vertex(w, i, &w->clip[i], &mats.t) != RAST_OK) {
             w->code[i] = RAST_CLIP_DEGENERATE;
         }
     }

@@ -154,17 +154,34 @@ static void shade_triangle(const rast_window_vertex *const v[3], bool flat, rast
     }
 }
 
+bool rast_snap_vertex(const rast_window_vertex *v, int64_t *x, int64_t *y)
+{
+    if (!coord_ok(v->x) || !coord_ok(v->y)) {
+        return false;
+    }
+    *x = rast_snap(v->x);
+    *y = rast_snap(v->y);
+    return true;
+}
+
 rast_setup_result rast_setup_triangle(const rast_window_vertex *const v[3], rast_cull cull,
                                       rast_shading shading, rast_setup_prim *out)
 {
     int64_t x[3], y[3];
     for (int i = 0; i < 3; i++) {
-        if (!coord_ok(v[i]->x) || !coord_ok(v[i]->y)) {
+        if (!rast_snap_vertex(v[i], &x[i], &y[i])) {
             return RAST_SETUP_OUT_OF_RANGE;
         }
-        x[i] = rast_snap(v[i]->x);
-        y[i] = rast_snap(v[i]->y);
     }
+    return rast_setup_triangle_snapped(v, x, y, cull, shading, out);
+}
+
+rast_setup_result rast_setup_triangle_snapped(const rast_window_vertex *const v[3],
+                                              const int64_t sx[3], const int64_t sy[3],
+                                              rast_cull cull, rast_shading shading,
+                                              rast_setup_prim *out)
+{
+    int64_t x[3] = {sx[0], sx[1], sx[2]}, y[3] = {sy[0], sy[1], sy[2]};
     int64_t area = rast_snapped_area(x, y);
     if (area == 0) {
         return RAST_SETUP_EMPTY;

@@ -345,14 +345,20 @@ static rast_status bin_push(chunk *c, uint32_t tile, uint32_t id, rast_error *er
     return RAST_OK;
 }
 
-rast_status rast_tiler_push(rast_tiler *t, const rast_prim *p, rast_error *err)
+rast_prim *rast_tiler_next(rast_tiler *t)
 {
     if (t->chunks[t->filling].count == RAST_TILER_CHUNK) {
         flush(t);
     }
     chunk *c = &t->chunks[t->filling];
+    return &c->prims[c->count];
+}
+
+rast_status rast_tiler_commit(rast_tiler *t, rast_error *err)
+{
+    chunk *c = &t->chunks[t->filling];
     uint32_t id = c->count++;
-    c->prims[id] = *p;
+    const rast_prim *p = &c->prims[id];
     int tx0 = p->x0 / RAST_TILE_SIZE, tx1 = (p->x1 - 1) / RAST_TILE_SIZE;
     int ty0 = p->y0 / RAST_TILE_SIZE, ty1 = (p->y1 - 1) / RAST_TILE_SIZE;
     bool one = tx0 == tx1 && ty0 == ty1;

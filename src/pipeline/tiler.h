@@ -41,8 +41,12 @@ void rast_tiler_destroy(rast_tiler *t);
  * drawn with kernel k. */
 rast_status rast_tiler_begin(rast_tiler *t, rast_framebuffer *fb, const uint8_t background[4],
                              uint32_t depth_clear, rast_block_kernel k, rast_error *err);
-/* Queue one primitive; when its chunk fills, hand it to the workers. */
-rast_status rast_tiler_push(rast_tiler *t, const rast_prim *p, rast_error *err);
+/* Where the next primitive goes (after handing a full chunk to the
+ * workers); it is queued only by rast_tiler_commit, so a primitive that
+ * turns out to draw nothing is simply not committed. */
+rast_prim *rast_tiler_next(rast_tiler *t);
+/* Queue the primitive written at rast_tiler_next into the bins it touches. */
+rast_status rast_tiler_commit(rast_tiler *t, rast_error *err);
 /* Draw what is queued, clear the tiles nothing touched, wait for the
  * workers and add up their pixel counts. Also after a failed push. */
 void rast_tiler_finish(rast_tiler *t, uint64_t *tested, uint64_t *written);

@@ -84,7 +84,10 @@ def main():
     need(isinstance(m.get("cpu_model"), str), "machine.cpu_model is not a string")
     rs = doc.get("renderers", {})
     need(sorted(rs) == sorted(renderers), f"renderers are {sorted(rs)}, not {sorted(renderers)}")
-    need(rs.get("rast", {}).get("threads") == 1, "renderers.rast.threads is not 1")
+    want_rast = max(threads, 1) if threads is not None else 1
+    need(rs.get("rast", {}).get("threads") == want_rast,
+         f"renderers.rast.threads is not {want_rast}")
+    need(rs.get("rast", {}).get("simd") in ("c", "sse2", "avx2"), "renderers.rast.simd")
     if "llvmpipe" in renderers:
         lp = rs.get("llvmpipe", {})
         need(str(lp.get("gl_renderer", "")).startswith("llvmpipe"), "llvmpipe's GL_RENDERER")

@@ -40,20 +40,21 @@ bench_test(text_smoke ${CHECK} --code 0
   --has "^  ratio llvmpipe/rast [0-9]+\\.[0-9]+: rast is [0-9]+\\.[0-9]+x (faster|slower)$"
   --has "tiny\\.scene  64x64: 4 triangles, [1-9][0-9]* pixels written per frame$"
   --has "^rast-bench [0-9.]+: 2 timed frames per renderer and scene, after 1 warm-up$"
-  --has "^rast      1 thread: rast's pipeline is single-threaded$"
+  --has "^rast      1 worker thread for the 64x64 tiles, setup and binning on the calling thread, (c|sse2|avx2) kernel$"
   --has "^llvmpipe  LP_NUM_THREADS=1: 1 rasteriser thread"
   --has "^          llvmpipe .*Mesa [0-9]+\\.[0-9]+"
   --has "^GL input  meshes in buffer objects"
   --lacks "softpipe|note: --threads"
   -- ${BENCH} ${TINY} ${QUICK})
-# --threads 2: llvmpipe gets LP_NUM_THREADS=2, rast says it ran on one.
+# --threads 2: llvmpipe gets LP_NUM_THREADS=2, rast two workers.
 bench_test(text_threads ${CHECK} --code 0
   --has "^llvmpipe  LP_NUM_THREADS=2: 2 rasteriser threads"
-  --has "^note: --threads 2 asked for, but rast's pipeline is single-threaded: rast ran on 1 thread"
+  --has "^rast      2 worker threads for the 64x64 tiles"
   --has "^  llvmpipe +${ROW}  same as rast's"
   -- ${BENCH} ${TINY} ${QUICK} --threads 2)
 bench_test(text_threads_zero ${CHECK} --code 0
   --has "^llvmpipe  LP_NUM_THREADS=0: everything on the calling thread$"
+  --has "^rast      1 worker thread for the"
   --lacks "^note:"
   -- ${BENCH} ${TINY} ${QUICK} --threads=0)
 # --no-osmesa: rast alone, no comparison and no ratio.

@@ -49,8 +49,8 @@ static void text_threads(FILE *f, const bench_report *r)
     const bench_options *o = r->options;
     int rt = bench_rast_threads(o->threads);
     fprintf(f,
-            "rast      %d worker thread%s rasterise 64x64 tiles; setup and binning on the calling "
-            "thread; %s kernel\n",
+            "rast      %d worker thread%s for the 64x64 tiles, setup and binning on the calling "
+            "thread, %s kernel\n",
             rt, rt == 1 ? "" : "s", rast_kernel(r));
     if (asked(r, BENCH_LLVMPIPE)) {
         const bench_driver *d = &r->drivers[BENCH_LLVMPIPE];
