@@ -55,7 +55,9 @@
  *   lines_in/points_in, lines_drawn/points_drawn  the same for lines, points;
  *   pixels_tested      covered pixels (each meets the depth test, if on);
  *   pixels_written     those written (that passed the test, if on);
- *   ms_vertex, ms_clip (clipping, divide and T), ms_raster (setup and
+ *   ms_vertex (the vertex stage, with the divide and T of the vertices
+ *   inside the volume), ms_clip (clipping, and T of the clipped vertices),
+ *   ms_raster (setup and
  *   binning; the worker threads rasterise meanwhile), ms_total (all of it,
  *   with clearing the framebuffer and waiting for the workers): wall-clock
  *   times (CLOCK_MONOTONIC) on the calling thread;

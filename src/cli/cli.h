@@ -20,6 +20,7 @@ typedef struct render_args {
     const char *scene;     /* NULL: the embedded default scene; "-": standard input */
     const char *output;    /* -o */
     const char *depth_out; /* --depth-out */
+    int threads;           /* --threads, 0 when not given */
     int width, height;     /* --size, 0 when not given */
     bool stats, trace, trace_all, quiet, rgb;
 } render_args;

@@ -1,6 +1,8 @@
 /* The arguments of `rast render`, checked before any work starts. */
 #include "cli.h"
 
+#include "rast/pipeline.h"
+
 #include "args/args.h"
 
 #include "rast/scene.h"
@@ -19,7 +21,9 @@ static const char render_usage_text[] =
     "  --size WxH             image size in pixels, overriding the scene's (1..16384)\n"
     "  --depth-out D.png      also write the z-buffer as 16-bit grey, near bright\n"
     "  --rgb                  write RGB instead of RGBA\n"
-    "  --stats                print counts and times per stage on stderr\n"
+    "  --threads N            worker threads that rasterise (1..256; default: RAST_THREADS\n"
+    "                         from the environment, else the number of online CPUs)\n"
+    "  --stats                print counts, times per stage, threads and kernel on stderr\n"
     "  --trace                print every vertex's way through the pipeline (stdout)\n"
     "  --trace-all            the same, however many vertices there are\n"
     "  -q, --quiet            print nothing but errors\n"
@@ -67,7 +71,7 @@ static bool parse_flag(const char *arg, render_args *out)
 
 static bool parse_valued(int argc, char **argv, int *i, render_args *out, bool *handled)
 {
-    const char *names[] = {"-o", "--output", "--size", "--depth-out"};
+    const char *names[] = {"-o", "--output", "--size", "--depth-out", "--threads"};
     *handled = false;
     for (size_t k = 0; k < sizeof names / sizeof names[0]; k++) {
         const char *v = NULL;
@@ -84,8 +88,11 @@ static bool parse_valued(int argc, char **argv, int *i, render_args *out, bool *
             if (!rast_args_size(v, &out->width, &out->height)) {
                 return usage_error("--size wants WxH with each from 1 to 16384, not '%s'", v);
             }
-        } else {
+        } else if (k == 3) {
             out->depth_out = v;
+        } else if (!rast_args_int(v, 1, RAST_MAX_THREADS, &out->threads)) {
+            return usage_error("--threads wants a whole number from 1 to %d, not '%s'",
+                               RAST_MAX_THREADS, v);
         }
         return true;
     }

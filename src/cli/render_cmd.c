@@ -75,6 +75,7 @@ static rast_status render_scene(const render_args *a, rast_scene *scene, rast_er
     opt.trace_all = a->trace_all;
     opt.progress = progress_update;
     opt.progress_context = &prog;
+    opt.threads = a->threads; /* 0: RAST_THREADS or the online CPUs */
     rast_render_stats stats = {0};
     st = rast_render(scene, &fb, &opt, &stats, err);
     progress_end(&prog);

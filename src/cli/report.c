@@ -18,4 +18,6 @@ void report_stats(FILE *out, const rast_render_stats *s)
     fprintf(out, "time:      vertex %.3f ms, clip %.3f ms, raster %.3f ms, total %.3f ms\n",
             s->ms_vertex, s->ms_clip, s->ms_raster, s->ms_total);
     fprintf(out, "rate:      %.0f triangles per second\n", per_s);
+    fprintf(out, "threads:   %d workers, %s kernel\n", s->threads,
+            s->simd != NULL ? s->simd : "no");
 }

@@ -434,6 +434,34 @@ static rast_status locate_error(rast_status st, const rast_object *obj, rast_err
     return rast_error_at(err, st, obj->loc.file, obj->loc.line, obj->loc.col, "%s", msg);
 }
 
+/* Pass 1 for one object, split into tasks of VERTEX_TASK vertices that the
+ * worker threads share: clip coordinates and clip codes, then window
+ * coordinates for the vertices inside the volume (clipped primitives
+ * append their own vertices after these in pass 2). */
+#define VERTEX_TASK 8192
+
+typedef struct vertex_job {
+    const rast_mesh *mesh;
+    rast_mat4 to_clip, t;
+    work *w;
+} vertex_job;
+
+static void vertex_task(void *ctx, size_t task)
+{
+    const vertex_job *job = ctx;
+    work *w = job->w;
+    size_t first = task * VERTEX_TASK;
+    size_t end = first + VERTEX_TASK < job->mesh->vertex_count ? first + VERTEX_TASK
+                                                               : job->mesh->vertex_count;
+    rast_vertex_stage_range(job->mesh, &job->to_clip, w->clip, first, end);
+    for (size_t i = first; i < end; i++) {
+        w->code[i] = rast_clip_code(w->clip[i].clip);
+        if (w->code[i] == 0 && window_vertex(w, i, &w->clip[i], &job->t) != RAST_OK) {
+            w->code[i] = RAST_CLIP_DEGENERATE;
+        }
+    }
+}
+
 static rast_status render_object(render_ctx *c, size_t index, rast_error *err)
 {
     const rast_object *obj = &c->scene->objects[index];
@@ -452,28 +480,21 @@ static rast_status render_object(render_ctx *c, size_t index, rast_error *err)
     work *w = c->w;
 
     double t0 = now_ms();
-    rast_mat4 to_clip = rast_object_clip_matrix(&mats);
     st = reserve_clip(w, m->vertex_count, err);
+    if (st == RAST_OK) {
+        st = reserve_win(w, m->vertex_count, err);
+    }
     if (st != RAST_OK) {
         return st;
     }
-    rast_vertex_stage(m, &to_clip, w->clip);
-    for (size_t i = 0; i < m->vertex_count; i++) {
-        w->code[i] = rast_clip_code(w->clip[i].clip);
+    vertex_job job = {m, rast_object_clip_matrix(&mats), mats.t, w};
+    size_t tasks = (m->vertex_count + VERTEX_TASK - 1) / VERTEX_TASK;
+    if (tasks > 1) {
+        rast_tiler_parallel(c->tiler, vertex_task, &job, tasks);
+    } else if (tasks == 1) {
+        vertex_task(&job, 0);
     }
     double t1 = now_ms();
-
-    /* Window coordinates of the vertices inside the volume; clipped
-     * primitives append their own vertices after these. */
-    st = reserve_win(w, m->vertex_count, err);
-    if (st != RAST_OK) {
-        return st;
-    }
-    for (size_t i = 0; i < m->vertex_count; i++) {
-        if (w->code[i] == 0 && window_vertex(w, i, &w->clip[i], &mats.t) != RAST_OK) {
-            w->code[i] = RAST_CLIP_DEGENERATE;
-        }
-    }
     w->win_count = m->vertex_count;
     w->prim_count = 0;
     st = clip_pass(c, obj, &mats.t, err);

@@ -47,6 +47,10 @@ rast_color rast_color_clamp(rast_color c);
 /* out[i] = (positions[i], 1) . clip_matrix with the clamped colour, for every
  * vertex of the mesh. */
 void rast_vertex_stage(const rast_mesh *mesh, const rast_mat4 *clip_matrix, rast_clip_vertex *out);
+/* The same for vertices first .. end - 1 only (the renderer splits the
+ * vertices among its threads). */
+void rast_vertex_stage_range(const rast_mesh *mesh, const rast_mat4 *clip_matrix,
+                             rast_clip_vertex *out, size_t first, size_t end);
 
 /* ---- clip.c ---------------------------------------------------------- */
 

@@ -48,7 +48,9 @@ struct rast_tiler {
     unsigned long generation; /* chunks handed over so far */
     int busy;                 /* workers still drawing the current one */
     bool quit;
-    /* The chunk being drawn. */
+    /* The work handed over: a chunk to draw, or tasks when fn is set. */
+    rast_task_fn fn;
+    void *fn_ctx;
     chunk *current;
     bool all_tiles;
     uint32_t task_count;
@@ -60,7 +62,7 @@ struct rast_tiler {
     uint8_t *cleared; /* per tile: drawn (and so cleared) this frame */
     rast_framebuffer *fb;
     int tiles_x, tiles_y;
-    uint8_t background[4];
+    uint8_t clear_row[4 * RAST_TILE_SIZE]; /* one tile's row of the background */
     uint32_t depth_clear;
     rast_block_kernel kernel;
 };
@@ -78,11 +80,12 @@ static rast_rect tile_rect(const rast_tiler *t, uint32_t tile)
 static void clear_rect(const rast_tiler *t, rast_rect r)
 {
     rast_framebuffer *fb = t->fb;
+    size_t n = (size_t)(r.x1 - r.x0);
     for (int y = r.y0; y < r.y1; y++) {
-        size_t row = (size_t)y * (size_t)fb->width;
-        for (int x = r.x0; x < r.x1; x++) {
-            memcpy(fb->rgba + 4 * (row + (size_t)x), t->background, 4);
-            fb->depth[row + (size_t)x] = t->depth_clear;
+        size_t at = (size_t)y * (size_t)fb->width + (size_t)r.x0;
+        memcpy(fb->rgba + 4 * at, t->clear_row, 4 * n);
+        for (size_t x = 0; x < n; x++) {
+            fb->depth[at + x] = t->depth_clear;
         }
     }
 }
@@ -122,13 +125,19 @@ static void *worker_main(void *arg)
         chunk *c = t->current;
         bool all = t->all_tiles;
         uint32_t n = t->task_count;
+        rast_task_fn fn = t->fn;
+        void *ctx = t->fn_ctx;
         pthread_mutex_unlock(&t->lock);
         for (;;) {
             uint32_t i = atomic_fetch_add(&t->next_task, 1u);
             if (i >= n) {
                 break;
             }
-            draw_tile(t, c, all ? i : c->touched[i], w);
+            if (fn != NULL) {
+                fn(ctx, i);
+            } else {
+                draw_tile(t, c, all ? i : c->touched[i], w);
+            }
         }
         pthread_mutex_lock(&t->lock);
         if (--t->busy == 0) {
@@ -150,6 +159,7 @@ static void submit(rast_tiler *t, chunk *c, bool all_tiles)
 {
     pthread_mutex_lock(&t->lock);
     wait_idle_locked(t);
+    t->fn = NULL;
     t->current = c;
     t->all_tiles = all_tiles;
     t->task_count = all_tiles ? (uint32_t)(t->tiles_x * t->tiles_y) : c->touched_count;
@@ -288,7 +298,9 @@ rast_status rast_tiler_begin(rast_tiler *t, rast_framebuffer *fb, const uint8_t 
         return st;
     }
     memset(t->cleared, 0, tiles);
-    memcpy(t->background, background, 4);
+    for (int x = 0; x < RAST_TILE_SIZE; x++) {
+        memcpy(t->clear_row + 4 * x, background, 4);
+    }
     t->depth_clear = depth_clear;
     t->kernel = k;
     t->filling = 0;
@@ -375,6 +387,30 @@ rast_status rast_tiler_commit(rast_tiler *t, rast_error *err)
         }
     }
     return RAST_OK;
+}
+
+void rast_tiler_parallel(rast_tiler *t, rast_task_fn fn, void *ctx, size_t tasks)
+{
+    pthread_mutex_lock(&t->lock);
+    wait_idle_locked(t);
+    t->fn = fn;
+    t->fn_ctx = ctx;
+    t->task_count = (uint32_t)tasks;
+    atomic_store(&t->next_task, 0u);
+    t->busy = t->threads;
+    t->generation++;
+    pthread_cond_broadcast(&t->wake);
+    pthread_mutex_unlock(&t->lock);
+    for (;;) {
+        uint32_t i = atomic_fetch_add(&t->next_task, 1u);
+        if (i >= tasks) {
+            break;
+        }
+        fn(ctx, i);
+    }
+    pthread_mutex_lock(&t->lock);
+    wait_idle_locked(t);
+    pthread_mutex_unlock(&t->lock);
 }
 
 void rast_tiler_finish(rast_tiler *t, uint64_t *tested, uint64_t *written)

@@ -29,7 +29,7 @@
 #include "rast/status.h"
 
 #define RAST_TILE_SIZE   64
-#define RAST_TILER_CHUNK 16384
+#define RAST_TILER_CHUNK 4096
 
 typedef struct rast_tiler rast_tiler;
 
@@ -47,6 +47,12 @@ rast_status rast_tiler_begin(rast_tiler *t, rast_framebuffer *fb, const uint8_t 
 rast_prim *rast_tiler_next(rast_tiler *t);
 /* Queue the primitive written at rast_tiler_next into the bins it touches. */
 rast_status rast_tiler_commit(rast_tiler *t, rast_error *err);
+/* Run fn(ctx, k) for k = 0 .. tasks - 1 on the workers and the calling
+ * thread, after the workers have finished the chunk they are drawing;
+ * return when every task is done. The tasks must touch disjoint data. */
+typedef void (*rast_task_fn)(void *ctx, size_t task);
+void rast_tiler_parallel(rast_tiler *t, rast_task_fn fn, void *ctx, size_t tasks);
+
 /* Draw what is queued, clear the tiles nothing touched, wait for the
  * workers and add up their pixel counts. Also after a failed push. */
 void rast_tiler_finish(rast_tiler *t, uint64_t *tested, uint64_t *written);

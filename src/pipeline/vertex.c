@@ -33,7 +33,13 @@ rast_color rast_color_clamp(rast_color c)
 
 void rast_vertex_stage(const rast_mesh *mesh, const rast_mat4 *clip_matrix, rast_clip_vertex *out)
 {
-    for (size_t i = 0; i < mesh->vertex_count; i++) {
+    rast_vertex_stage_range(mesh, clip_matrix, out, 0, mesh->vertex_count);
+}
+
+void rast_vertex_stage_range(const rast_mesh *mesh, const rast_mat4 *clip_matrix,
+                             rast_clip_vertex *out, size_t first, size_t end)
+{
+    for (size_t i = first; i < end; i++) {
         out[i].clip = rast_vec4_mul_mat4(rast_vec4_point(mesh->positions[i]), *clip_matrix);
         /* Without colours every vertex is white, GL's initial current colour. */
         rast_color c = {1.0, 1.0, 1.0, 1.0};
