@@ -56,6 +56,21 @@ foreach(scene IN LISTS RAST_CORPUS)
   set_tests_properties(render_${name} PROPERTIES LABELS render FIXTURES_SETUP render_${name})
 endforeach()
 
+# ---- the same bytes whatever the kernel and the number of threads ----
+# same_bytes_<scene>: every scene of the corpus, and outside the sanitizer
+# build (far too slow there) every benchmark scene too.
+set(SAME_SCENES ${RAST_CORPUS})
+if(NOT RAST_SANITIZE)
+  file(GLOB RAST_BENCH_CORPUS CONFIGURE_DEPENDS ${RENDER_SCENES}/bench/*.scene)
+  list(APPEND SAME_SCENES ${RAST_BENCH_CORPUS})
+endif()
+foreach(scene IN LISTS SAME_SCENES)
+  get_filename_component(name ${scene} NAME_WE)
+  add_test(NAME same_bytes_${name}
+    COMMAND ${RENDER_DIR}/same_bytes.sh ${RAST_RENDER} ${scene} ${RENDER_OUT}/same-bytes)
+  set_tests_properties(same_bytes_${name} PROPERTIES LABELS "render;threads" TIMEOUT 600)
+endforeach()
+
 # rast_pixel_test(SCENE WHAT X Y R G B [A] [--tol N]): pixel_<SCENE>_<WHAT>.
 function(rast_pixel_test scene what)
   set(test pixel_${scene}_${what})
