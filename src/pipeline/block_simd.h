@@ -38,10 +38,17 @@ typedef struct simd_block {
     VF dz[GROUPS], dw[GROUPS], dc[4][GROUPS];
     VI de[4][GROUPS];
     VI col[GROUPS]; /* all ones on the lanes inside the box */
+    /* 1/w does not vary (a primitive parallel to the image plane): then
+     * w + dwdy row + dwdx column is exactly w in every lane, and ow holds
+     * its one division for the whole block. */
+    bool flat_w;
+    VF ow;
 } simd_block;
 
 static void block_init(const rast_block_job *j, simd_block *s)
 {
+    s->flat_w = j->dwdx == 0.0f && j->dwdy == 0.0f;
+    s->ow = vf_div(vf_set1(1.0f), vf_set1(j->w));
     static const float lanes[RAST_BLOCK_SIZE] = {0, 1, 2, 3, 4, 5, 6, 7};
     static const int32_t bits[RAST_BLOCK_SIZE] = {1, 2, 4, 8, 16, 32, 64, 128};
     for (int g = 0; g < GROUPS; g++) {
@@ -87,8 +94,8 @@ static VI colours(const rast_block_job *j, const simd_block *s, const float rc[4
 {
     const rast_prim *p = j->prim;
     VI out = vi_set1(0);
-    VF ow = vf_set1(0.0f);
-    if (p->constant_mask != 0xfu) {
+    VF ow = s->ow;
+    if (p->constant_mask != 0xfu && !s->flat_w) {
         ow = vf_div(vf_set1(1.0f), vf_add(vf_set1(rw), s->dw[g])); /* the perspective divide */
     }
     for (int i = 0; i < 4; i++) {
