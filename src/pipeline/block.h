@@ -42,41 +42,35 @@ enum {
     /* Edge steps too large for 32-bit values inside a block: only the plain
      * kernel, in 64-bit arithmetic, draws it. */
     RAST_PRIM_WIDE = 1u << 1,
-    /* A depth range past 2^24 - 1: depth in double, plain kernel only. */
-    RAST_PRIM_DEPTH_DOUBLE = 1u << 2,
 };
 
-/* A primitive ready for the blocks. The edges are those of rast_setup_prim
- * divided by 256, exactly: since a and b are multiples of 256,
- * c + a px + b py > 0  <=>  ceil(c / 256) + (a/256) px + (b/256) py > 0. */
+/* A primitive ready for the blocks: the set-up primitive, its box cut to
+ * the framebuffer, and how it is drawn. Setup writes s in place (the
+ * renderer sets up straight into the tiler's chunk). */
 typedef struct rast_prim {
-    int32_t x0, y0, x1, y1; /* the box inside the framebuffer, [x0, x1) x [y0, y1) */
-    int32_t edge_count;
+    rast_setup_prim s;
+    int32_t x0, y0, x1, y1; /* s's box inside the framebuffer, [x0, x1) x [y0, y1) */
     uint32_t flags;
-    int64_t c[4];
-    int64_t a[4], b[4];
-    rast_attr_plane z;      /* GL's window depth z / (2^24 - 1), or T's z with DEPTH_DOUBLE */
-    float zmax;             /* the clamp of the scaled depth: ZR / (2^24 - 1) */
-    double zr;              /* ZR, for DEPTH_DOUBLE */
-    rast_attr_plane oow;    /* 1 / w */
-    rast_attr_plane cw[4];  /* colour / w */
-    unsigned constant_mask; /* bit i: channel i is the constant below */
-    uint8_t constant[4];
 } rast_prim;
 
-/* Make p from a set-up primitive for a framebuffer of width x height with
- * depth range zr. false when its box misses the framebuffer. */
-bool rast_prim_make(const rast_setup_prim *s, bool depth_test, double zr, int width, int height,
-                    rast_prim *p);
+/* Finish p, whose s is set up, for a framebuffer of width x height. false
+ * when its box misses the framebuffer (then there is nothing to draw). */
+bool rast_prim_finish(rast_prim *p, bool depth_test, int width, int height);
 
 /* Where a block's pixels go, and what they met. */
 typedef struct rast_block_target {
     uint8_t *rgba;      /* the framebuffer, row 0 at the bottom */
     uint32_t *depth;    /* the same, one value per pixel */
     int width;          /* pixels per row */
+    double zr;          /* the depth range ZR */
+    float zmax;         /* GL's window depth is clamped to ZR / (2^24 - 1) */
+    bool depth_double;  /* ZR past 2^24 - 1: depth in double, plain kernel only */
     uint32_t *coverage; /* test hook (stages.h); plain kernel only */
     uint64_t tested, written;
 } rast_block_target;
+
+/* A target over fb with depth range zr, counters at 0. */
+rast_block_target rast_block_target_of(rast_framebuffer *fb, double zr);
 
 /* One block of one primitive for a kernel. */
 typedef struct rast_block_job {
@@ -117,9 +111,9 @@ bool rast_simd_supported(rast_simd s);
 const char *rast_simd_name(rast_simd s);
 rast_block_kernel rast_simd_kernel(rast_simd s);
 
-/* Draw p over the pixels of rect (aligned or not) with the kernel k; prims
- * the kernel cannot take (RAST_PRIM_WIDE, RAST_PRIM_DEPTH_DOUBLE, or a
- * coverage hook) go to the plain kernel. */
+/* Draw p over the pixels of rect (aligned or not) with the kernel k; what
+ * the SIMD kernels cannot take (RAST_PRIM_WIDE, a target's depth_double or
+ * coverage hook) goes to the plain kernel. */
 void rast_prim_raster(const rast_prim *p, rast_rect rect, rast_block_kernel k,
                       rast_block_target *t);
 

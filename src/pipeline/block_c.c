@@ -14,8 +14,9 @@
 
 static bool inside(const rast_prim *p, int px, int py)
 {
-    for (int i = 0; i < p->edge_count; i++) {
-        if (p->c[i] + p->a[i] * px + p->b[i] * py <= 0) {
+    for (int i = 0; i < p->s.edge_count; i++) {
+        const rast_edge *e = &p->s.edge[i];
+        if (e->c + e->a * px + e->b * py <= 0) {
             return false;
         }
     }
@@ -23,14 +24,14 @@ static bool inside(const rast_prim *p, int px, int py)
 }
 
 /* GL's window depth (float) to the 24-bit value: clamp, scale, round. */
-static uint32_t depth_of(const rast_prim *p, float zw, int px, int py)
+static uint32_t depth_of(const rast_prim *p, const rast_block_target *t, float zw, int px, int py)
 {
-    if ((p->flags & RAST_PRIM_DEPTH_DOUBLE) != 0) {
-        double z = p->z.a0 + p->z.dadx * (double)px + p->z.dady * (double)py;
-        return rast_depth_quantize(z, p->zr);
+    if (t->depth_double) {
+        const rast_attr_plane *z = &p->s.shade.z;
+        return rast_depth_quantize(z->a0 + z->dadx * (double)px + z->dady * (double)py, t->zr);
     }
     float c = zw > 0.0f ? zw : 0.0f; /* NaN lands on 0 */
-    c = c < p->zmax ? c : p->zmax;
+    c = c < t->zmax ? c : t->zmax;
     return (uint32_t)rast_round_half_even((double)(c * 16777215.0f));
 }
 
@@ -66,6 +67,7 @@ static void shade(const rast_block_job *j, const row_values *v, int k, rast_bloc
                   int py)
 {
     const rast_prim *p = j->prim;
+    const rast_shade_setup *sh = &p->s.shade;
     size_t idx = (size_t)py * (size_t)t->width + (size_t)px;
     float fk = (float)k;
     if (t->coverage != NULL) {
@@ -73,20 +75,20 @@ static void shade(const rast_block_job *j, const row_values *v, int k, rast_bloc
     }
     t->tested++;
     if ((p->flags & RAST_PRIM_DEPTH_TEST) != 0) {
-        uint32_t z = depth_of(p, v->z + j->dzdx * fk, px, py);
+        uint32_t z = depth_of(p, t, v->z + j->dzdx * fk, px, py);
         if (!rast_depth_test(z, t->depth[idx])) {
             return;
         }
         t->depth[idx] = z; /* with the test off GL writes no depth either */
     }
     uint8_t *dst = t->rgba + 4 * idx;
-    if (p->constant_mask == 0xfu) {
-        memcpy(dst, p->constant, 4);
+    if (sh->constant_mask == 0xfu) {
+        memcpy(dst, sh->constant, 4);
     } else {
         float ow = 1.0f / (v->w + j->dwdx * fk); /* the perspective divide */
         for (int i = 0; i < 4; i++) {
-            dst[i] = (p->constant_mask & (1u << i)) ? p->constant[i]
-                                                    : unorm8_f((v->c[i] + j->dcdx[i] * fk) * ow);
+            dst[i] = (sh->constant_mask & (1u << i)) ? sh->constant[i]
+                                                     : unorm8_f((v->c[i] + j->dcdx[i] * fk) * ow);
         }
     }
     t->written++;

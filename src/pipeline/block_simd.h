@@ -92,7 +92,7 @@ static VI unorm8(VF c)
 /* The RGBA8 colours of group g, as one int per pixel (r in the low byte). */
 static VI colours(const rast_block_job *j, const simd_block *s, const float rc[4], float rw, int g)
 {
-    const rast_prim *p = j->prim;
+    const rast_shade_setup *p = &j->prim->s.shade;
     VI out = vi_set1(0);
     VF ow = s->ow;
     if (p->constant_mask != 0xfu && !s->flat_w) {
@@ -121,7 +121,7 @@ static void group(const rast_block_job *j, const simd_block *s, int r, int g, VI
     VI pass = cov;
     if ((p->flags & RAST_PRIM_DEPTH_TEST) != 0) {
         VF z = vf_add(vf_set1(j->z + j->dzdy * fr), s->dz[g]);
-        VI q = depth_of(z, vf_set1(p->zmax));
+        VI q = depth_of(z, vf_set1(t->zmax));
         VI stored = vi_load(t->depth + idx);
         pass = vi_and(cov, vi_cmpgt(q, stored));
         vi_store(t->depth + idx, blend(pass, q, stored));

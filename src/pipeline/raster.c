@@ -34,27 +34,14 @@ static int64_t min64(int64_t a, int64_t b)
     return a < b ? a : b;
 }
 
-/* ceil(v / 256) for any sign. */
-static int64_t ceil_div_subpixel(int64_t v)
-{
-    int64_t q = v / RAST_SUBPIXEL_ONE;
-    return (v % RAST_SUBPIXEL_ONE != 0 && v > 0) ? q + 1 : q;
-}
-
 /* Steps below this keep every value of an edge that crosses a block inside
  * 32 bits: such a value lies within 7 (|a| + |b|) of zero, twice over for
  * the corner's distance to the far side. */
 #define NARROW_LIMIT (INT64_C(1) << 27)
 
-static rast_attr_plane scale_plane(rast_attr_plane p, double s)
+bool rast_prim_finish(rast_prim *p, bool depth_test, int width, int height)
 {
-    rast_attr_plane out = {p.a0 * s, p.dadx * s, p.dady * s};
-    return out;
-}
-
-bool rast_prim_make(const rast_setup_prim *s, bool depth_test, double zr, int width, int height,
-                    rast_prim *p)
-{
+    const rast_setup_prim *s = &p->s;
     int64_t x0 = max64(s->x0, 0), y0 = max64(s->y0, 0);
     int64_t x1 = min64(s->x1, width), y1 = min64(s->y1, height);
     if (x0 >= x1 || y0 >= y1) {
@@ -64,40 +51,33 @@ bool rast_prim_make(const rast_setup_prim *s, bool depth_test, double zr, int wi
     p->y0 = (int32_t)y0;
     p->x1 = (int32_t)x1;
     p->y1 = (int32_t)y1;
-    p->edge_count = s->edge_count;
     p->flags = depth_test ? RAST_PRIM_DEPTH_TEST : 0u;
     for (int i = 0; i < s->edge_count; i++) {
-        p->c[i] = ceil_div_subpixel(s->edge[i].c);
-        p->a[i] = s->edge[i].a / RAST_SUBPIXEL_ONE;
-        p->b[i] = s->edge[i].b / RAST_SUBPIXEL_ONE;
-        if (p->a[i] <= -NARROW_LIMIT || p->a[i] >= NARROW_LIMIT || p->b[i] <= -NARROW_LIMIT ||
-            p->b[i] >= NARROW_LIMIT || llabs(p->a[i]) + llabs(p->b[i]) >= NARROW_LIMIT) {
+        if (llabs(s->edge[i].a) + llabs(s->edge[i].b) >= NARROW_LIMIT) {
             p->flags |= RAST_PRIM_WIDE;
         }
     }
-    const rast_shade_setup *sh = &s->shade;
-    p->zr = zr;
-    if (zr <= RAST_DEPTH_GL_RANGE) {
-        /* GL's window depth in [0, 1], interpolated in float as llvmpipe
-         * does, and clamped to ZR's share of it. */
-        p->z = scale_plane(sh->z, 1.0 / RAST_DEPTH_GL_RANGE);
-        p->zmax = (float)(zr / RAST_DEPTH_GL_RANGE);
-    } else {
-        p->z = sh->z;
-        p->zmax = 1.0f;
-        p->flags |= RAST_PRIM_DEPTH_DOUBLE;
-    }
-    p->oow = sh->oow;
-    memcpy(p->cw, sh->cw, sizeof p->cw);
-    p->constant_mask = sh->constant_mask;
-    memcpy(p->constant, sh->constant, sizeof p->constant);
     return true;
 }
 
-static float plane_at_f(const rast_attr_plane *pl, int x, int y)
+rast_block_target rast_block_target_of(rast_framebuffer *fb, double zr)
 {
-    return (float)(pl->a0 + pl->dadx * (double)x + pl->dady * (double)y);
+    rast_block_target t = {fb->rgba, fb->depth, fb->width, zr, 1.0f, false, NULL, 0, 0};
+    if (zr <= RAST_DEPTH_GL_RANGE) {
+        t.zmax = (float)(zr / RAST_DEPTH_GL_RANGE);
+    } else {
+        t.depth_double = true;
+    }
+    return t;
 }
+
+static double plane_at(const rast_attr_plane *pl, int x, int y)
+{
+    return pl->a0 + pl->dadx * (double)x + pl->dady * (double)y;
+}
+
+/* 1 / (2^24 - 1): T's z to GL's window depth. */
+#define GL_DEPTH_SCALE (1.0 / RAST_DEPTH_GL_RANGE)
 
 /* The crossing edges of p over the 8 x 8 block at (x, y) into job; false
  * when the block is outside one edge. */
@@ -105,9 +85,10 @@ static bool classify_edges(const rast_prim *p, int x, int y, rast_block_job *job
 {
     const int64_t span = RAST_BLOCK_SIZE - 1;
     job->edge_count = 0;
-    for (int i = 0; i < p->edge_count; i++) {
-        int64_t e = p->c[i] + p->a[i] * x + p->b[i] * y;
-        int64_t ax = p->a[i] * span, by = p->b[i] * span;
+    for (int i = 0; i < p->s.edge_count; i++) {
+        const rast_edge *ed = &p->s.edge[i];
+        int64_t e = ed->c + ed->a * x + ed->b * y;
+        int64_t ax = ed->a * span, by = ed->b * span;
         int64_t hi = e + max64(ax, 0) + max64(by, 0);
         int64_t lo = e + min64(ax, 0) + min64(by, 0);
         if (hi <= 0) {
@@ -120,27 +101,29 @@ static bool classify_edges(const rast_prim *p, int x, int y, rast_block_job *job
         /* Narrow prims only reach here with |e| small; a wide one goes to
          * the plain kernel, which ignores these values. */
         job->e[k] = (p->flags & RAST_PRIM_WIDE) ? 0 : (int32_t)e;
-        job->ea[k] = (p->flags & RAST_PRIM_WIDE) ? 0 : (int32_t)p->a[i];
-        job->eb[k] = (p->flags & RAST_PRIM_WIDE) ? 0 : (int32_t)p->b[i];
+        job->ea[k] = (p->flags & RAST_PRIM_WIDE) ? 0 : (int32_t)ed->a;
+        job->eb[k] = (p->flags & RAST_PRIM_WIDE) ? 0 : (int32_t)ed->b;
     }
     return true;
 }
 
-static void shade_corner(const rast_prim *p, int x, int y, rast_block_job *job)
+/* The attributes at the block's corner, in float, and their float steps:
+ * depth as GL's window depth z / (2^24 - 1), as llvmpipe interpolates it. */
+static void shade_corner(const rast_shade_setup *sh, int x, int y, rast_block_job *job)
 {
-    job->z = plane_at_f(&p->z, x, y);
-    job->dzdx = (float)p->z.dadx;
-    job->dzdy = (float)p->z.dady;
-    if (p->constant_mask == 0xfu) {
+    job->z = (float)(plane_at(&sh->z, x, y) * GL_DEPTH_SCALE);
+    job->dzdx = (float)(sh->z.dadx * GL_DEPTH_SCALE);
+    job->dzdy = (float)(sh->z.dady * GL_DEPTH_SCALE);
+    if (sh->constant_mask == 0xfu) {
         return; /* neither 1/w nor colour is needed */
     }
-    job->w = plane_at_f(&p->oow, x, y);
-    job->dwdx = (float)p->oow.dadx;
-    job->dwdy = (float)p->oow.dady;
+    job->w = (float)plane_at(&sh->oow, x, y);
+    job->dwdx = (float)sh->oow.dadx;
+    job->dwdy = (float)sh->oow.dady;
     for (int i = 0; i < 4; i++) {
-        job->c[i] = plane_at_f(&p->cw[i], x, y);
-        job->dcdx[i] = (float)p->cw[i].dadx;
-        job->dcdy[i] = (float)p->cw[i].dady;
+        job->c[i] = (float)plane_at(&sh->cw[i], x, y);
+        job->dcdx[i] = (float)sh->cw[i].dadx;
+        job->dcdy[i] = (float)sh->cw[i].dady;
     }
 }
 
@@ -153,7 +136,7 @@ void rast_prim_raster(const rast_prim *p, rast_rect rect, rast_block_kernel k, r
     if (x0 >= x1 || y0 >= y1) {
         return;
     }
-    if ((p->flags & (RAST_PRIM_WIDE | RAST_PRIM_DEPTH_DOUBLE)) != 0 || t->coverage != NULL) {
+    if ((p->flags & RAST_PRIM_WIDE) != 0 || t->depth_double || t->coverage != NULL) {
         k = rast_block_c;
     }
     rast_block_job job;
@@ -172,7 +155,7 @@ void rast_prim_raster(const rast_prim *p, rast_rect rect, rast_block_kernel k, r
             }
             job.x = bx;
             job.col_mask = ((1u << c1) - 1u) & ~((1u << c0) - 1u);
-            shade_corner(p, bx, by, &job);
+            shade_corner(&p->s.shade, bx, by, &job);
             k(&job, t);
         }
     }
@@ -181,10 +164,12 @@ void rast_prim_raster(const rast_prim *p, rast_rect rect, rast_block_kernel k, r
 void rast_raster_prim(const rast_setup_prim *s, rast_raster_target *t, rast_rect region)
 {
     rast_prim p;
-    if (!rast_prim_make(s, t->depth_test, t->zr, t->fb->width, t->fb->height, &p)) {
+    p.s = *s;
+    if (!rast_prim_finish(&p, t->depth_test, t->fb->width, t->fb->height)) {
         return;
     }
-    rast_block_target bt = {t->fb->rgba, t->fb->depth, t->fb->width, t->coverage, 0, 0};
+    rast_block_target bt = rast_block_target_of(t->fb, t->zr);
+    bt.coverage = t->coverage;
     rast_prim_raster(&p, region, rast_block_c, &bt);
     t->pixels_tested += bt.tested;
     t->pixels_written += bt.written;

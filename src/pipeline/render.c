@@ -343,13 +343,11 @@ static void count_triangle(rast_render_stats *stats, triangle_fate fate)
     }
 }
 
-/* Queue one set-up primitive for the tiler (nothing when its box misses
- * the framebuffer). */
-static rast_status emit(render_ctx *c, const rast_setup_prim *prim, bool depth_test,
-                        rast_error *err)
+/* Queue the primitive just set up in the tiler's next slot (nothing when
+ * its box misses the framebuffer). */
+static rast_status emit(render_ctx *c, rast_prim *p, bool depth_test, rast_error *err)
 {
-    rast_prim *p = rast_tiler_next(c->tiler);
-    if (!rast_prim_make(prim, depth_test, c->zr, c->fb->width, c->fb->height, p)) {
+    if (!rast_prim_finish(p, depth_test, c->fb->width, c->fb->height)) {
         return RAST_OK;
     }
     return rast_tiler_commit(c->tiler, err);
@@ -358,7 +356,6 @@ static rast_status emit(render_ctx *c, const rast_setup_prim *prim, bool depth_t
 static rast_status raster_triangles(render_ctx *c, const rast_object *obj, rast_error *err)
 {
     const work *w = c->w;
-    rast_setup_prim prim;
     triangle_fate fate = FATE_EMPTY;
     rast_status st = RAST_OK;
     for (size_t p = 0; st == RAST_OK && p + 3 <= w->prim_count; p += 3) {
@@ -375,11 +372,12 @@ static rast_status raster_triangles(render_ctx *c, const rast_object *obj, rast_
             y[k] = w->snap[2 * idx[k] + 1];
             r = x[k] == NO_SNAP ? RAST_SETUP_OUT_OF_RANGE : r;
         }
+        rast_prim *slot = rast_tiler_next(c->tiler); /* set up in place */
         if (r == RAST_SETUP_OK) {
-            r = rast_setup_triangle_snapped(v, x, y, obj->cull, obj->shading, &prim);
+            r = rast_setup_triangle_snapped(v, x, y, obj->cull, obj->shading, &slot->s);
         }
         if (r == RAST_SETUP_OK) {
-            st = emit(c, &prim, obj->depth_test, err);
+            st = emit(c, slot, obj->depth_test, err);
             fate = FATE_DRAWN;
         } else if (r == RAST_SETUP_CULLED && fate == FATE_EMPTY) {
             fate = FATE_CULLED;
@@ -400,18 +398,18 @@ static rast_status raster_pass(render_ctx *c, const rast_object *obj, rast_error
         return raster_triangles(c, obj, err);
     }
     size_t per = prim_size(m->primitive);
-    rast_setup_prim prim;
     rast_status st = RAST_OK;
     for (size_t p = 0; st == RAST_OK && p + per <= w->prim_count; p += per) {
         const uint32_t *idx = w->prim + p;
+        rast_prim *slot = rast_tiler_next(c->tiler); /* set up in place */
         rast_setup_result r = (m->primitive == RAST_LINES)
                                   ? rast_setup_line(&w->win[idx[0]], &w->win[idx[1]], obj->shading,
-                                                    c->fb->height, &prim)
-                                  : rast_setup_point(&w->win[idx[0]], c->fb->height, &prim);
+                                                    c->fb->height, &slot->s)
+                                  : rast_setup_point(&w->win[idx[0]], c->fb->height, &slot->s);
         if (r != RAST_SETUP_OK) {
             continue;
         }
-        st = emit(c, &prim, obj->depth_test, err);
+        st = emit(c, slot, obj->depth_test, err);
         if (m->primitive == RAST_LINES) {
             c->stats->lines_drawn++;
         } else {
@@ -641,7 +639,8 @@ rast_status rast_renderer_render(rast_renderer *r, const rast_scene *scene, rast
 
     uint8_t background[4];
     rast_color_to_rgba8(scene->background, background);
-    st = rast_tiler_begin(r->tiler, fb, background, RAST_DEPTH_CLEAR, rast_simd_kernel(simd), err);
+    st = rast_tiler_begin(r->tiler, fb, c.zr, background, RAST_DEPTH_CLEAR, rast_simd_kernel(simd),
+                          err);
     if (st != RAST_OK) {
         return st;
     }

@@ -21,7 +21,8 @@
  * (cross = 0) it belongs to the edge only if the edge goes down (a left
  * edge of the triangle: walking it, the interior lies towards +x) or is
  * horizontal going right (a bottom edge, y up). The edge constant carries a
- * +1 for those edges, so the test is E > 0 everywhere. This is llvmpipe's
+ * +1 for those edges, so the test is E > 0 everywhere; stages.h says how
+ * the edge is then divided by 256, exactly. This is llvmpipe's
  * rule (the "c++ for dcdx < 0, and for dcdx == 0 with dcdy < 0 under
  * bottom_edge_rule") carried over from its y-down raster to our y-up one:
  * OSMesa draws into a y-down surface with the viewport flipped and
@@ -56,6 +57,13 @@ static int64_t floor_div_subpixel(int64_t v)
     return (v % RAST_SUBPIXEL_ONE != 0 && v < 0) ? q - 1 : q;
 }
 
+/* ceil(v / 256) for any sign. */
+static int64_t ceil_div_subpixel(int64_t v)
+{
+    int64_t q = v / RAST_SUBPIXEL_ONE;
+    return (v % RAST_SUBPIXEL_ONE != 0 && v > 0) ? q + 1 : q;
+}
+
 void rast_setup_edges(const int64_t *x, const int64_t *y, int n, rast_setup_prim *out)
 {
     int64_t minx = x[0], maxx = x[0], miny = y[0], maxy = y[0];
@@ -65,9 +73,9 @@ void rast_setup_edges(const int64_t *x, const int64_t *y, int n, rast_setup_prim
         /* Left edges (going down) and bottom edges (horizontal, going right)
          * keep the centres on them. */
         int64_t bias = (dy < 0 || (dy == 0 && dx > 0)) ? 1 : 0;
-        out->edge[i].a = -dy * RAST_SUBPIXEL_ONE;
-        out->edge[i].b = dx * RAST_SUBPIXEL_ONE;
-        out->edge[i].c = dy * x[i] - dx * y[i] + bias;
+        out->edge[i].a = -dy;
+        out->edge[i].b = dx;
+        out->edge[i].c = ceil_div_subpixel(dy * x[i] - dx * y[i] + bias);
         minx = x[i] < minx ? x[i] : minx;
         maxx = x[i] > maxx ? x[i] : maxx;
         miny = y[i] < miny ? y[i] : miny;

@@ -124,7 +124,12 @@ rast_status rast_viewport_stage(const rast_clip_vertex *v, const rast_mat4 *t,
 #define RAST_MAX_WINDOW_COORD RAST_SCENE_MAX_VIEWPORT_REACH /* 2^21 */
 
 /* E(px, py) = c + a px + b py at the centre of pixel (px, py); the pixel is
- * inside the edge when E > 0 (the fill rule lives in c). */
+ * inside the edge when E > 0 (the fill rule lives in c). The steps are the
+ * edge's snapped deltas (a = -dy, b = dx, in 1/256 pixel) and c is the
+ * exact cross product at the first corner divided by 256, rounded up: since
+ * a pixel centre is 256 px away, cross(B - A, P - A) + bias > 0 holds
+ * exactly when 256 (a px + b py) > -(cross at the origin + bias), i.e. when
+ * c + a px + b py > 0 with c = ceil((cross at the origin + bias) / 256). */
 typedef struct rast_edge {
     int64_t c, a, b;
 } rast_edge;

@@ -64,6 +64,7 @@ struct rast_tiler {
     int tiles_x, tiles_y;
     uint8_t clear_row[4 * RAST_TILE_SIZE]; /* one tile's row of the background */
     uint32_t depth_clear;
+    double zr;
     rast_block_kernel kernel;
 };
 
@@ -98,7 +99,7 @@ static void draw_tile(rast_tiler *t, chunk *c, uint32_t tile, worker_slot *w)
         t->cleared[tile] = 1;
     }
     bin *b = &c->bins[tile];
-    rast_block_target bt = {t->fb->rgba, t->fb->depth, t->fb->width, NULL, 0, 0};
+    rast_block_target bt = rast_block_target_of(t->fb, t->zr);
     for (uint32_t k = 0; k < b->count; k++) {
         rast_prim_raster(&c->prims[b->idx[k]], r, t->kernel, &bt);
     }
@@ -286,10 +287,12 @@ static rast_status grow_tiles(rast_tiler *t, size_t tiles, rast_error *err)
     return RAST_OK;
 }
 
-rast_status rast_tiler_begin(rast_tiler *t, rast_framebuffer *fb, const uint8_t background[4],
-                             uint32_t depth_clear, rast_block_kernel k, rast_error *err)
+rast_status rast_tiler_begin(rast_tiler *t, rast_framebuffer *fb, double zr,
+                             const uint8_t background[4], uint32_t depth_clear, rast_block_kernel k,
+                             rast_error *err)
 {
     t->fb = fb;
+    t->zr = zr;
     t->tiles_x = (fb->width + RAST_TILE_SIZE - 1) / RAST_TILE_SIZE;
     t->tiles_y = (fb->height + RAST_TILE_SIZE - 1) / RAST_TILE_SIZE;
     size_t tiles = (size_t)t->tiles_x * (size_t)t->tiles_y;
@@ -329,9 +332,10 @@ static void flush(rast_tiler *t)
  * outside one edge (a large triangle's box holds many tiles it misses). */
 static bool touches(const rast_prim *p, rast_rect r)
 {
-    for (int i = 0; i < p->edge_count; i++) {
-        int64_t x = p->a[i] > 0 ? r.x1 - 1 : r.x0, y = p->b[i] > 0 ? r.y1 - 1 : r.y0;
-        if (p->c[i] + p->a[i] * x + p->b[i] * y <= 0) {
+    for (int i = 0; i < p->s.edge_count; i++) {
+        const rast_edge *e = &p->s.edge[i];
+        int64_t x = e->a > 0 ? r.x1 - 1 : r.x0, y = e->b > 0 ? r.y1 - 1 : r.y0;
+        if (e->c + e->a * x + e->b * y <= 0) {
             return false;
         }
     }

@@ -37,10 +37,11 @@ typedef struct rast_tiler rast_tiler;
 rast_status rast_tiler_create(int threads, rast_tiler **out, rast_error *err);
 void rast_tiler_destroy(rast_tiler *t);
 
-/* Start a frame into fb, cleared to `background` with depth `depth_clear`,
- * drawn with kernel k. */
-rast_status rast_tiler_begin(rast_tiler *t, rast_framebuffer *fb, const uint8_t background[4],
-                             uint32_t depth_clear, rast_block_kernel k, rast_error *err);
+/* Start a frame into fb with depth range zr, cleared to `background` with
+ * depth `depth_clear`, drawn with kernel k. */
+rast_status rast_tiler_begin(rast_tiler *t, rast_framebuffer *fb, double zr,
+                             const uint8_t background[4], uint32_t depth_clear, rast_block_kernel k,
+                             rast_error *err);
 /* Where the next primitive goes (after handing a full chunk to the
  * workers); it is queued only by rast_tiler_commit, so a primitive that
  * turns out to draw nothing is simply not committed. */
