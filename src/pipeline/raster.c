@@ -81,49 +81,73 @@ static double plane_at(const rast_attr_plane *pl, int x, int y)
 
 /* The crossing edges of p over the 8 x 8 block at (x, y) into job; false
  * when the block is outside one edge. */
-static bool classify_edges(const rast_prim *p, int x, int y, rast_block_job *job)
+/* One edge over the blocks of one primitive: its value at the current
+ * block's corner, stepped by exact integer additions, and the offsets to
+ * its largest and smallest values over an 8 x 8 block. */
+typedef struct edge_walk {
+    int64_t e, step_x, step_y, hi, lo;
+} edge_walk;
+
+static void edge_walk_init(const rast_edge *ed, int x, int y, edge_walk *w)
 {
     const int64_t span = RAST_BLOCK_SIZE - 1;
+    int64_t ax = ed->a * span, by = ed->b * span;
+    w->e = ed->c + ed->a * x + ed->b * y;
+    w->step_x = ed->a * RAST_BLOCK_SIZE;
+    w->step_y = ed->b * RAST_BLOCK_SIZE;
+    w->hi = max64(ax, 0) + max64(by, 0);
+    w->lo = min64(ax, 0) + min64(by, 0);
+}
+
+/* The edges crossing the block whose corner values ew[i].e hold, into job;
+ * false when the block is outside one edge. */
+static bool classify_edges(const rast_prim *p, const edge_walk *ew, rast_block_job *job)
+{
     job->edge_count = 0;
     for (int i = 0; i < p->s.edge_count; i++) {
-        const rast_edge *ed = &p->s.edge[i];
-        int64_t e = ed->c + ed->a * x + ed->b * y;
-        int64_t ax = ed->a * span, by = ed->b * span;
-        int64_t hi = e + max64(ax, 0) + max64(by, 0);
-        int64_t lo = e + min64(ax, 0) + min64(by, 0);
-        if (hi <= 0) {
+        int64_t e = ew[i].e;
+        if (e + ew[i].hi <= 0) {
             return false;
         }
-        if (lo > 0) {
+        if (e + ew[i].lo > 0) {
             continue; /* the whole block is inside this edge */
         }
         int k = job->edge_count++;
         /* Narrow prims only reach here with |e| small; a wide one goes to
          * the plain kernel, which ignores these values. */
-        job->e[k] = (p->flags & RAST_PRIM_WIDE) ? 0 : (int32_t)e;
-        job->ea[k] = (p->flags & RAST_PRIM_WIDE) ? 0 : (int32_t)ed->a;
-        job->eb[k] = (p->flags & RAST_PRIM_WIDE) ? 0 : (int32_t)ed->b;
+        bool wide = (p->flags & RAST_PRIM_WIDE) != 0;
+        job->e[k] = wide ? 0 : (int32_t)e;
+        job->ea[k] = wide ? 0 : (int32_t)p->s.edge[i].a;
+        job->eb[k] = wide ? 0 : (int32_t)p->s.edge[i].b;
     }
     return true;
 }
 
-/* The attributes at the block's corner, in float, and their float steps:
- * depth as GL's window depth z / (2^24 - 1), as llvmpipe interpolates it. */
+/* The float steps of every attribute, the same for every block: depth as
+ * GL's window depth z / (2^24 - 1), as llvmpipe interpolates it. */
+static void shade_steps(const rast_shade_setup *sh, rast_block_job *job)
+{
+    job->w = 1.0f; /* stays so when the colour is constant and 1/w unused */
+    job->dzdx = (float)(sh->z.dadx * GL_DEPTH_SCALE);
+    job->dzdy = (float)(sh->z.dady * GL_DEPTH_SCALE);
+    job->dwdx = (float)sh->oow.dadx;
+    job->dwdy = (float)sh->oow.dady;
+    for (int i = 0; i < 4; i++) {
+        job->dcdx[i] = (float)sh->cw[i].dadx;
+        job->dcdy[i] = (float)sh->cw[i].dady;
+    }
+}
+
+/* The attributes at the block's corner, from their double planes. */
 static void shade_corner(const rast_shade_setup *sh, int x, int y, rast_block_job *job)
 {
     job->z = (float)(plane_at(&sh->z, x, y) * GL_DEPTH_SCALE);
-    job->dzdx = (float)(sh->z.dadx * GL_DEPTH_SCALE);
-    job->dzdy = (float)(sh->z.dady * GL_DEPTH_SCALE);
     if (sh->constant_mask == 0xfu) {
         return; /* neither 1/w nor colour is needed */
     }
     job->w = (float)plane_at(&sh->oow, x, y);
-    job->dwdx = (float)sh->oow.dadx;
-    job->dwdy = (float)sh->oow.dady;
     for (int i = 0; i < 4; i++) {
         job->c[i] = (float)plane_at(&sh->cw[i], x, y);
-        job->dcdx[i] = (float)sh->cw[i].dadx;
-        job->dcdy[i] = (float)sh->cw[i].dady;
     }
 }
 
@@ -139,24 +163,38 @@ void rast_prim_raster(const rast_prim *p, rast_rect rect, rast_block_kernel k, r
     if ((p->flags & RAST_PRIM_WIDE) != 0 || t->depth_double || t->coverage != NULL) {
         k = rast_block_c;
     }
-    rast_block_job job;
-    memset(&job, 0, sizeof job);
-    job.prim = p;
     const int mask = RAST_BLOCK_SIZE - 1;
-    for (int by = y0 & ~mask; by < y1; by += RAST_BLOCK_SIZE) {
+    int bx0 = x0 & ~mask, by0 = y0 & ~mask;
+    edge_walk rows[4];
+    for (int i = 0; i < p->s.edge_count; i++) {
+        edge_walk_init(&p->s.edge[i], bx0, by0, &rows[i]);
+    }
+    rast_block_job job;
+    job.prim = p;
+    shade_steps(&p->s.shade, &job);
+    for (int by = by0; by < y1; by += RAST_BLOCK_SIZE) {
         job.y = by;
         job.row0 = y0 > by ? y0 - by : 0;
         job.row1 = y1 - by < RAST_BLOCK_SIZE ? y1 - by : RAST_BLOCK_SIZE;
-        for (int bx = x0 & ~mask; bx < x1; bx += RAST_BLOCK_SIZE) {
-            int c0 = x0 > bx ? x0 - bx : 0;
-            int c1 = x1 - bx < RAST_BLOCK_SIZE ? x1 - bx : RAST_BLOCK_SIZE;
-            if (!classify_edges(p, bx, by, &job)) {
+        edge_walk ew[4];
+        memcpy(ew, rows, sizeof ew);
+        for (int bx = bx0; bx < x1; bx += RAST_BLOCK_SIZE) {
+            bool hit = classify_edges(p, ew, &job);
+            for (int i = 0; i < p->s.edge_count; i++) {
+                ew[i].e += ew[i].step_x;
+            }
+            if (!hit) {
                 continue;
             }
+            int c0 = x0 > bx ? x0 - bx : 0;
+            int c1 = x1 - bx < RAST_BLOCK_SIZE ? x1 - bx : RAST_BLOCK_SIZE;
             job.x = bx;
             job.col_mask = ((1u << c1) - 1u) & ~((1u << c0) - 1u);
             shade_corner(&p->s.shade, bx, by, &job);
             k(&job, t);
+        }
+        for (int i = 0; i < p->s.edge_count; i++) {
+            rows[i].e += rows[i].step_y;
         }
     }
 }

@@ -68,7 +68,7 @@ void rast_setup_edges(const int64_t *x, const int64_t *y, int n, rast_setup_prim
 {
     int64_t minx = x[0], maxx = x[0], miny = y[0], maxy = y[0];
     for (int i = 0; i < n; i++) {
-        int j = (i + 1) % n;
+        int j = i + 1 < n ? i + 1 : 0;
         int64_t dx = x[j] - x[i], dy = y[j] - y[i];
         /* Left edges (going down) and bottom edges (horizontal, going right)
          * keep the centres on them. */
