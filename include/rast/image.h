@@ -18,6 +18,17 @@
  * of them were written, so a failure in the last leaves the first untouched
  * too (rast_png_stage_rgba, rast_png_stage_depth, rast_png_commit).
  *
+ * Compression: a level from RAST_PNG_LEVEL_MIN to RAST_PNG_LEVEL_MAX is
+ * zlib's level. 0 stores the rows uncompressed: the least work and the
+ * largest file (4 bytes a pixel for RGBA). 9 searches hardest for repeats:
+ * the smallest file, and many times slower than 1. The default, 1, is the
+ * fastest level that compresses. Above 0 every row is filtered against the
+ * row above it, which turns a rendered picture's flat areas into runs of
+ * zeros, so level 1 already writes a small part of the stored size. Every
+ * level reads back to the same pixels. The staged writers and
+ * rast_png_write_frame take the level; rast_png_write_rgba, _depth and
+ * _image write at RAST_PNG_LEVEL_DEFAULT.
+ *
  * Sizes: width and height run from 1 to RAST_IMAGE_MAX_SIZE. Zero or a
  * negative size is RAST_EINVAL; a larger one is RAST_ELIMIT.
  *
@@ -73,6 +84,10 @@ void rast_image_free(rast_image *img);
 
 typedef enum rast_png_format { RAST_PNG_RGB8, RAST_PNG_RGBA8 } rast_png_format;
 
+/* PNG compression levels (see the top of this header); a level outside
+ * MIN..MAX is RAST_EINVAL. */
+enum { RAST_PNG_LEVEL_MIN = 0, RAST_PNG_LEVEL_MAX = 9, RAST_PNG_LEVEL_DEFAULT = 1 };
+
 /* Write 8-bit RGB or RGBA, flipping the rows so the PNG's top row is the
  * framebuffer's last. RGB drops alpha. The file is replaced atomically; a
  * new file gets mode 0644, a replaced one keeps its mode. Errors name the
@@ -99,8 +114,10 @@ rast_status rast_png_write_image(const char *path, const rast_image *img, rast_p
  * picture there to protect.
  *
  *     rast_png_pending png, depth;
- *     if (rast_png_stage_rgba(&png, "out.png", w, h, rgba, RAST_PNG_RGBA8, &err) == RAST_OK) {
- *         if (rast_png_stage_depth(&depth, "depth.png", &fb, zr, &err) == RAST_OK) {
+ *     int level = RAST_PNG_LEVEL_DEFAULT;
+ *     if (rast_png_stage_rgba(&png, "out.png", w, h, rgba, RAST_PNG_RGBA8, level, &err) ==
+ *         RAST_OK) {
+ *         if (rast_png_stage_depth(&depth, "depth.png", &fb, zr, level, &err) == RAST_OK) {
  *             rast_png_pending both[2] = {png, depth};
  *             st = rast_png_commit(both, 2, &err);   // frees both
  *         } else {
@@ -113,13 +130,14 @@ typedef struct rast_png_pending {
     char *temp;   /* the finished temporary file; NULL when written in place */
 } rast_png_pending;
 
-/* Write the PNG that rast_png_write_rgba would, but leave it staged. On
- * failure nothing is left behind and *out is empty. */
+/* Write the PNG that rast_png_write_rgba would, at compression `level`, but
+ * leave it staged. On failure nothing is left behind and *out is empty. */
 rast_status rast_png_stage_rgba(rast_png_pending *out, const char *path, int width, int height,
-                                const uint8_t *rgba, rast_png_format format, rast_error *err);
+                                const uint8_t *rgba, rast_png_format format, int level,
+                                rast_error *err);
 /* The same for rast_png_write_depth. */
 rast_status rast_png_stage_depth(rast_png_pending *out, const char *path,
-                                 const rast_framebuffer *fb, double zr, rast_error *err);
+                                 const rast_framebuffer *fb, double zr, int level, rast_error *err);
 /* Rename every staged file over its target, in order, and free them all
  * (also on failure, when the files not yet renamed are removed). */
 rast_status rast_png_commit(rast_png_pending *files, size_t count, rast_error *err);
@@ -128,11 +146,11 @@ void rast_png_discard(rast_png_pending *pending);
 
 /* What a renderer writes at the end: fb's colour to colour_path and, when
  * depth_path is not NULL, its depth (rast_png_write_depth's scaling) to
- * depth_path, both staged before either is committed, so that a failure
- * leaves both targets as they were. */
+ * depth_path, both at compression `level` and both staged before either is
+ * committed, so that a failure leaves both targets as they were. */
 rast_status rast_png_write_frame(const char *colour_path, const char *depth_path,
                                  const rast_framebuffer *fb, rast_png_format format, double zr,
-                                 rast_error *err);
+                                 int level, rast_error *err);
 
 /* Read any PNG libpng understands (palette, grey, 16-bit, alpha, interlaced)
  * into 8-bit RGBA, bottom row first. Missing alpha reads as 255. On failure

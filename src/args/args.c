@@ -1,6 +1,7 @@
 /* Command-line pieces shared by the programs (see args/args.h). */
 #include "args/args.h"
 
+#include "rast/image.h"
 #include "rast/scene.h"
 
 #include <stddef.h>
@@ -44,6 +45,11 @@ static bool digits(const char *s, size_t n, long lo, long hi, int *out)
 bool rast_args_int(const char *s, long lo, long hi, int *out)
 {
     return digits(s, strlen(s), lo, hi, out);
+}
+
+bool rast_args_png_level(const char *s, int *level)
+{
+    return rast_args_int(s, RAST_PNG_LEVEL_MIN, RAST_PNG_LEVEL_MAX, level);
 }
 
 bool rast_args_size(const char *s, int *width, int *height)

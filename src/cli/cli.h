@@ -21,6 +21,7 @@ typedef struct render_args {
     const char *output;    /* -o */
     const char *depth_out; /* --depth-out */
     int width, height;     /* --size, 0 when not given */
+    int png_level;         /* --png-level, RAST_PNG_LEVEL_DEFAULT when not given */
     bool stats, trace, trace_all, quiet, rgb;
 } render_args;
 

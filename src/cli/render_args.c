@@ -3,6 +3,7 @@
 
 #include "args/args.h"
 
+#include "rast/image.h"
 #include "rast/scene.h"
 
 #include <stdarg.h>
@@ -18,7 +19,7 @@ static const char render_usage_text[] =
     "  -o, --output OUT.png   where to write the image (required)\n"
     "  --size WxH             image size in pixels, overriding the scene's (1..16384)\n"
     "  --depth-out D.png      also write the z-buffer as 16-bit grey, near bright\n"
-    "  --rgb                  write RGB instead of RGBA\n"
+    "  --rgb                  write RGB instead of RGBA\n" RAST_ARGS_PNG_LEVEL_HELP
     "  --stats                print counts and times per stage on stderr\n"
     "  --trace                print every vertex's way through the pipeline (stdout)\n"
     "  --trace-all            the same, however many vertices there are\n"
@@ -67,7 +68,7 @@ static bool parse_flag(const char *arg, render_args *out)
 
 static bool parse_valued(int argc, char **argv, int *i, render_args *out, bool *handled)
 {
-    const char *names[] = {"-o", "--output", "--size", "--depth-out"};
+    const char *names[] = {"-o", "--output", "--size", "--depth-out", "--png-level"};
     *handled = false;
     for (size_t k = 0; k < sizeof names / sizeof names[0]; k++) {
         const char *v = NULL;
@@ -84,8 +85,10 @@ static bool parse_valued(int argc, char **argv, int *i, render_args *out, bool *
             if (!rast_args_size(v, &out->width, &out->height)) {
                 return usage_error("--size wants WxH with each from 1 to 16384, not '%s'", v);
             }
-        } else {
+        } else if (k == 3) {
             out->depth_out = v;
+        } else if (!rast_args_png_level(v, &out->png_level)) {
+            return usage_error("%s, not '%s'", RAST_ARGS_PNG_LEVEL_BAD, v);
         }
         return true;
     }
@@ -95,6 +98,7 @@ static bool parse_valued(int argc, char **argv, int *i, render_args *out, bool *
 args_result render_args_parse(int argc, char **argv, render_args *out)
 {
     memset(out, 0, sizeof *out);
+    out->png_level = RAST_PNG_LEVEL_DEFAULT;
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i];
         bool handled = false;

@@ -80,7 +80,8 @@ static rast_status render_scene(const render_args *a, rast_scene *scene, rast_er
     progress_end(&prog);
     if (st == RAST_OK) {
         rast_png_format format = a->rgb ? RAST_PNG_RGB8 : RAST_PNG_RGBA8;
-        st = rast_png_write_frame(a->output, a->depth_out, &fb, format, scene->viewport.zr, err);
+        st = rast_png_write_frame(a->output, a->depth_out, &fb, format, scene->viewport.zr,
+                                  a->png_level, err);
     }
     if (st == RAST_OK && a->stats) {
         report_stats(stderr, &stats);

@@ -22,6 +22,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <zlib.h>
 
 /* ---- encoding ---------------------------------------------------------- */
 
@@ -36,6 +37,7 @@ typedef struct png_source {
     const rast_framebuffer *fb; /* for depth */
     double depth_scale;         /* 65535 / zr */
     int channels;               /* 3 or 4, for colour */
+    int level;                  /* RAST_PNG_LEVEL_MIN..RAST_PNG_LEVEL_MAX */
 } png_source;
 
 /* The framebuffer's row for PNG row png_y: PNG rows run top to bottom. */
@@ -64,6 +66,18 @@ static void fill_depth_row(const png_source *src, int png_y, uint8_t *row)
     }
 }
 
+/* zlib's level as given, with its default strategy, and every row
+ * filtered by UP (each byte minus the one above it): one subtraction a byte,
+ * and a rendered picture's flat areas and smooth gradients become runs of
+ * zeros that even level 1 packs well. Level 0 stores the rows as they are,
+ * so it filters nothing: a filter would cost time and save no byte. */
+static void set_compression(png_structp png, int level)
+{
+    png_set_compression_level(png, level);
+    png_set_compression_strategy(png, Z_DEFAULT_STRATEGY);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, level == 0 ? PNG_FILTER_NONE : PNG_FILTER_UP);
+}
+
 /* Encode src into io->fp. row is src->row_bytes long. */
 static int encode_png(rast_png_io *io, const png_source *src, uint8_t *row)
 {
@@ -87,6 +101,7 @@ static int encode_png(rast_png_io *io, const png_source *src, uint8_t *row)
     png_set_IHDR(png, info, (png_uint_32)src->width, (png_uint_32)src->height, src->bit_depth,
                  src->color_type, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                  PNG_FILTER_TYPE_DEFAULT);
+    set_compression(png, src->level);
     png_write_info(png, info);
     for (int y = 0; y < src->height; y++) {
         src->fill_row(src, y, row);
@@ -271,10 +286,24 @@ static rast_status check_path(const char *path, rast_error *err)
     return RAST_OK;
 }
 
+static rast_status check_level(const char *path, int level, rast_error *err)
+{
+    if (level < RAST_PNG_LEVEL_MIN || level > RAST_PNG_LEVEL_MAX) {
+        return rast_error_set(err, RAST_EINVAL,
+                              "%s: error: PNG compression level %d is not from %d to %d", path,
+                              level, RAST_PNG_LEVEL_MIN, RAST_PNG_LEVEL_MAX);
+    }
+    return RAST_OK;
+}
+
 static rast_status colour_source(const char *path, int width, int height, const uint8_t *rgba,
-                                 rast_png_format format, png_source *src, rast_error *err)
+                                 rast_png_format format, int level, png_source *src,
+                                 rast_error *err)
 {
     rast_status st = check_path(path, err);
+    if (st == RAST_OK) {
+        st = check_level(path, level, err);
+    }
     if (st == RAST_OK) {
         st = rast_image_check_size(width, height, path, NULL, err);
     }
@@ -294,14 +323,18 @@ static rast_status colour_source(const char *path, int width, int height, const 
         .fill_row = fill_colour_row,
         .rgba = rgba,
         .channels = channels,
+        .level = level,
     };
     return RAST_OK;
 }
 
-static rast_status depth_source(const char *path, const rast_framebuffer *fb, double zr,
+static rast_status depth_source(const char *path, const rast_framebuffer *fb, double zr, int level,
                                 png_source *src, rast_error *err)
 {
     rast_status st = check_path(path, err);
+    if (st == RAST_OK) {
+        st = check_level(path, level, err);
+    }
     if (st != RAST_OK) {
         return st;
     }
@@ -325,6 +358,7 @@ static rast_status depth_source(const char *path, const rast_framebuffer *fb, do
         .fill_row = fill_depth_row,
         .fb = fb,
         .depth_scale = 65535.0 / zr,
+        .level = level,
     };
     return RAST_OK;
 }
@@ -332,20 +366,21 @@ static rast_status depth_source(const char *path, const rast_framebuffer *fb, do
 /* ---- the public API ---------------------------------------------------- */
 
 rast_status rast_png_stage_rgba(rast_png_pending *out, const char *path, int width, int height,
-                                const uint8_t *rgba, rast_png_format format, rast_error *err)
+                                const uint8_t *rgba, rast_png_format format, int level,
+                                rast_error *err)
 {
     memset(out, 0, sizeof *out);
     png_source src;
-    rast_status st = colour_source(path, width, height, rgba, format, &src, err);
+    rast_status st = colour_source(path, width, height, rgba, format, level, &src, err);
     return st != RAST_OK ? st : stage(path, &src, out, err);
 }
 
 rast_status rast_png_stage_depth(rast_png_pending *out, const char *path,
-                                 const rast_framebuffer *fb, double zr, rast_error *err)
+                                 const rast_framebuffer *fb, double zr, int level, rast_error *err)
 {
     memset(out, 0, sizeof *out);
     png_source src;
-    rast_status st = depth_source(path, fb, zr, &src, err);
+    rast_status st = depth_source(path, fb, zr, level, &src, err);
     return st != RAST_OK ? st : stage(path, &src, out, err);
 }
 
@@ -385,7 +420,8 @@ rast_status rast_png_write_rgba(const char *path, int width, int height, const u
                                 rast_png_format format, rast_error *err)
 {
     rast_png_pending p;
-    rast_status st = rast_png_stage_rgba(&p, path, width, height, rgba, format, err);
+    rast_status st =
+        rast_png_stage_rgba(&p, path, width, height, rgba, format, RAST_PNG_LEVEL_DEFAULT, err);
     return write_staged(st, &p, err);
 }
 
@@ -393,7 +429,7 @@ rast_status rast_png_write_depth(const char *path, const rast_framebuffer *fb, d
                                  rast_error *err)
 {
     rast_png_pending p;
-    rast_status st = rast_png_stage_depth(&p, path, fb, zr, err);
+    rast_status st = rast_png_stage_depth(&p, path, fb, zr, RAST_PNG_LEVEL_DEFAULT, err);
     return write_staged(st, &p, err);
 }
 
@@ -408,16 +444,16 @@ rast_status rast_png_write_image(const char *path, const rast_image *img, rast_p
 
 rast_status rast_png_write_frame(const char *colour_path, const char *depth_path,
                                  const rast_framebuffer *fb, rast_png_format format, double zr,
-                                 rast_error *err)
+                                 int level, rast_error *err)
 {
     rast_png_pending files[2];
     size_t count = 0;
-    rast_status st =
-        rast_png_stage_rgba(&files[0], colour_path, fb->width, fb->height, fb->rgba, format, err);
+    rast_status st = rast_png_stage_rgba(&files[0], colour_path, fb->width, fb->height, fb->rgba,
+                                         format, level, err);
     if (st == RAST_OK) {
         count = 1;
         if (depth_path != NULL) {
-            st = rast_png_stage_depth(&files[1], depth_path, fb, zr, err);
+            st = rast_png_stage_depth(&files[1], depth_path, fb, zr, level, err);
             count = (st == RAST_OK) ? 2 : 1;
         }
     }

@@ -47,6 +47,17 @@ rast_cli_test(render_stdin --code 0 --stdin ${S}/default.scene --exists ${W}/std
 rast_cli_test(render_bad_scene_stdin --code 1 --stdin ${CMAKE_CURRENT_LIST_DIR}/bad.scene
               --stderr "^<stdin>:[0-9]+:[0-9]+: error: " --untouched ${W}/keep.png
               -- ${RAST} render - -o ${W}/keep.png)
+# --png-level: 0..9 reach the writer; anything else is a usage error that
+# writes nothing.
+add_test(NAME cli_render_png_level
+         COMMAND ${CMAKE_CURRENT_LIST_DIR}/png_level.sh ${RAST} ${W} render -q --size 160x120)
+set_tests_properties(cli_render_png_level PROPERTIES LABELS cli TIMEOUT 60)
+foreach(bad 10 -1 x 1.5 "")
+  string(MAKE_C_IDENTIFIER "png_level_bad_${bad}" name)
+  rast_cli_test(render_${name} --code 2 --stderr "--png-level (wants a whole number from 0 to 9|needs a value)"
+                --no-stdout --untouched ${W}/keep.png
+                -- ${RAST} render -q --png-level=${bad} -o ${W}/keep.png)
+endforeach()
 add_test(NAME cli_render_to_fifo COMMAND ${CMAKE_CURRENT_LIST_DIR}/special_target.sh ${RAST} ${W})
 set_tests_properties(cli_render_to_fifo PROPERTIES LABELS cli TIMEOUT 30)
 

@@ -49,6 +49,10 @@ osm_test(cli_unknown_option ${EXPECT} --code 2 --stderr "unknown option '--frobn
 osm_test(cli_needs_output ${EXPECT} --code 2 --stderr "no output file" -- ${OSM} ${OSM_DIR}/order.scene)
 osm_test(cli_bad_size ${EXPECT} --code 2 --stderr "--size" --absent ${W}/bad-size.png
          -- ${OSM} --size 0x10 -o ${W}/bad-size.png)
+osm_test(cli_png_level ${PROJECT_SOURCE_DIR}/tests/cli/png_level.sh ${OSM} ${W}
+         ${OSM_DIR}/order.scene --size 64x48)
+osm_test(cli_bad_png_level ${EXPECT} --code 2 --stderr "--png-level wants a whole number from 0 to 9, not '10'"
+         --untouched ${W}/keep.png -- ${OSM} --png-level 10 -o ${W}/keep.png)
 osm_test(cli_two_scenes ${EXPECT} --code 2 --stderr "more than one scene"
          -- ${OSM} a.scene b.scene -o ${W}/x.png)
 # A scene error: the parser's located message, exit 1, the output untouched.

@@ -616,9 +616,11 @@ static void staged_pair_fails_whole_when_one_fails(void **state)
     rast_framebuffer fb = {1, 1, rgba, &depth};
     rast_png_pending colour, zbuf;
     rast_error err;
-    assert_ok(rast_png_stage_rgba(&colour, keep, 1, 1, new_px, RAST_PNG_RGBA8, &err));
+    assert_ok(rast_png_stage_rgba(&colour, keep, 1, 1, new_px, RAST_PNG_RGBA8,
+                                  RAST_PNG_LEVEL_DEFAULT, &err));
     assert_non_null(colour.temp);
-    assert_int_equal(rast_png_stage_depth(&zbuf, folder, &fb, 255.0, &err), RAST_EIO);
+    assert_int_equal(rast_png_stage_depth(&zbuf, folder, &fb, 255.0, RAST_PNG_LEVEL_DEFAULT, &err),
+                     RAST_EIO);
     assert_non_null(strstr(err.message, folder));
     assert_null(zbuf.target);
     rast_png_discard(&colour);
@@ -644,8 +646,10 @@ static void staged_pair_commits_both(void **state)
     uint8_t rgba[4] = {10, 20, 30, 255};
     rast_framebuffer fb = {1, 1, rgba, &depth};
     rast_png_pending files[2];
-    assert_ok(rast_png_stage_rgba(&files[0], colour_path, 1, 1, rgba, RAST_PNG_RGBA8, NULL));
-    assert_ok(rast_png_stage_depth(&files[1], depth_path, &fb, 255.0, NULL));
+    assert_ok(rast_png_stage_rgba(&files[0], colour_path, 1, 1, rgba, RAST_PNG_RGBA8,
+                                  RAST_PNG_LEVEL_DEFAULT, NULL));
+    assert_ok(
+        rast_png_stage_depth(&files[1], depth_path, &fb, 255.0, RAST_PNG_LEVEL_DEFAULT, NULL));
     /* Staged only: neither target exists yet. */
     assert_int_equal(file_size(colour_path), -1);
     assert_int_equal(file_size(depth_path), -1);
@@ -672,8 +676,10 @@ static void failed_commit_leaves_no_temporary_files(void **state)
     path_in_dir(b, sizeof b, "commit-b.png");
     const uint8_t px[4] = {1, 2, 3, 255};
     rast_png_pending files[2];
-    assert_ok(rast_png_stage_rgba(&files[0], b, 1, 1, px, RAST_PNG_RGBA8, NULL));
-    assert_ok(rast_png_stage_rgba(&files[1], a, 1, 1, px, RAST_PNG_RGBA8, NULL));
+    assert_ok(
+        rast_png_stage_rgba(&files[0], b, 1, 1, px, RAST_PNG_RGBA8, RAST_PNG_LEVEL_DEFAULT, NULL));
+    assert_ok(
+        rast_png_stage_rgba(&files[1], a, 1, 1, px, RAST_PNG_RGBA8, RAST_PNG_LEVEL_DEFAULT, NULL));
     assert_int_equal(mkdir(b, 0755), 0);
     rast_error err;
     assert_int_equal(rast_png_commit(files, 2, &err), RAST_EIO);

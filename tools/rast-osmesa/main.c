@@ -1,12 +1,14 @@
 /*
  * rast-osmesa - the reference renderer: a rast scene drawn by OpenGL.
  *
- *     rast-osmesa [SCENE] -o OUT.png [--size WxH] [--rgb] [--depth-out D.png] [--verbose]
+ *     rast-osmesa [SCENE] -o OUT.png [--size WxH] [--rgb] [--depth-out D.png]
+ *                 [--png-level N] [--verbose]
  *
  * It reads SCENE with rast's own parser (no SCENE: rast's embedded default
  * scene; "-": standard input), draws it with OSMesa (Mesa's llvmpipe) using
  * only OpenGL 1.x fixed-function calls (gl_scene.c), and writes the PNG the
- * way `rast render` does: RGBA8 unless --rgb, the same --size rule. Compare
+ * way `rast render` does: RGBA8 unless --rgb, the same --size and
+ * --png-level rules. Compare
  * the two pictures with rast-diff (docs/validation.md).
  *
  * Exit codes, as rast's: 0 ok, 1 scene or render error, 2 usage. A failed
@@ -42,7 +44,7 @@ static const char usage_text[] =
     "  -o, --output OUT.png   where to write the image (required)\n"
     "  --size WxH             image size in pixels, overriding the scene's (1..16384)\n"
     "  --depth-out D.png      also write the depth buffer as 16-bit grey, near bright\n"
-    "  --rgb                  write RGB instead of RGBA\n"
+    "  --rgb                  write RGB instead of RGBA\n" RAST_ARGS_PNG_LEVEL_HELP
     "  -v, --verbose          print the renderer, Mesa's version, LP_NUM_THREADS and\n"
     "                         every GL call that builds a transform, on stderr\n"
     "  -h, --help             show this help and exit\n"
@@ -52,6 +54,7 @@ static const char usage_text[] =
 typedef struct osm_args {
     const char *scene, *output, *depth_out;
     int width, height;
+    int png_level;
     bool rgb, verbose;
 } osm_args;
 
@@ -78,7 +81,7 @@ static args_result usage_error(const char *fmt, ...)
 /* An option that takes a value; false with *bad set on a usage error. */
 static bool parse_valued(int argc, char **argv, int *i, osm_args *a, args_result *bad)
 {
-    static const char *const names[] = {"-o", "--output", "--size", "--depth-out"};
+    static const char *const names[] = {"-o", "--output", "--size", "--depth-out", "--png-level"};
     for (size_t k = 0; k < sizeof names / sizeof names[0]; k++) {
         const char *v = NULL;
         if (!rast_args_option(argc, argv, i, names[k], &v)) {
@@ -92,8 +95,10 @@ static bool parse_valued(int argc, char **argv, int *i, osm_args *a, args_result
             if (!rast_args_size(v, &a->width, &a->height)) {
                 *bad = usage_error("--size wants WxH with each from 1 to 16384, not '%s'", v);
             }
-        } else {
+        } else if (k == 3) {
             a->depth_out = v;
+        } else if (!rast_args_png_level(v, &a->png_level)) {
+            *bad = usage_error("%s, not '%s'", RAST_ARGS_PNG_LEVEL_BAD, v);
         }
         return true;
     }
@@ -103,6 +108,7 @@ static bool parse_valued(int argc, char **argv, int *i, osm_args *a, args_result
 static args_result parse_args(int argc, char **argv, osm_args *a)
 {
     memset(a, 0, sizeof *a);
+    a->png_level = RAST_PNG_LEVEL_DEFAULT;
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i];
         args_result bad = ARGS_RUN;
@@ -223,7 +229,8 @@ static rast_status write_outputs(const osm_args *a, const rast_scene *sc, const 
     rast_framebuffer fb = {fr->width, fr->height, fr->rgba, depth};
     double zr = sc->viewport.zr <= 16777215.0 ? sc->viewport.zr : 16777215.0;
     rast_png_format format = a->rgb ? RAST_PNG_RGB8 : RAST_PNG_RGBA8;
-    rast_status st = rast_png_write_frame(a->output, a->depth_out, &fb, format, zr, err);
+    rast_status st =
+        rast_png_write_frame(a->output, a->depth_out, &fb, format, zr, a->png_level, err);
     free(depth);
     return st;
 }
