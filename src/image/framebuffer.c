@@ -2,6 +2,8 @@
  * rast/image.h). */
 #include "rast/image.h"
 
+#include "image/pages.h"
+
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -42,8 +44,8 @@ rast_status rast_framebuffer_init(rast_framebuffer *fb, int width, int height, r
     if (st != RAST_OK) {
         return st;
     }
-    fb->rgba = calloc(n, 4);
-    fb->depth = calloc(n, sizeof *fb->depth);
+    fb->rgba = rast_pages_zeroed_(n, 4);
+    fb->depth = rast_pages_zeroed_(n, sizeof *fb->depth);
     if (fb->rgba == NULL || fb->depth == NULL) {
         rast_framebuffer_free(fb);
         return rast_error_set(err, RAST_ENOMEM, "error: out of memory for a %dx%d framebuffer",
