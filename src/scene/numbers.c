@@ -1,10 +1,9 @@
 /* Decimal numbers and hex colours (scene/numbers.h). */
 #include "scene/numbers.h"
 
-#include <errno.h>
+#include "scene/decimal.h"
+
 #include <math.h>
-#include <stdlib.h>
-#include <string.h>
 
 static bool scene_is_digit(char c)
 {
@@ -57,17 +56,12 @@ scene_num scene_parse_double(const char *s, size_t n, double *out, size_t *used)
     if (len == 0) {
         return SCENE_NUM_BAD;
     }
-    /* strtod wants a terminated string; a number longer than this buffer
-     * has more digits than a double can tell apart anyway. */
-    char buf[512];
-    if (len >= sizeof buf) {
+    /* A number this long has more digits than a double can tell apart. */
+    if (len >= SCENE_DECIMAL_MAX) {
         return SCENE_NUM_RANGE;
     }
-    memcpy(buf, s, len);
-    buf[len] = '\0';
-    errno = 0;
-    double v = strtod(buf, NULL);
-    /* ERANGE also reports underflow (1e-999 reads as 0): that is fine. */
+    /* Too small for a double reads as 0 (1e-999), as strtod has it. */
+    double v = scene_decimal_to_double(s, len);
     if (!isfinite(v)) {
         return SCENE_NUM_RANGE;
     }
