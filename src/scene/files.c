@@ -18,14 +18,19 @@ static void scene_reason(int e, char *why, size_t why_size)
     }
 }
 
-/* Read everything f holds into out; the caller has opened f. */
-static rast_status scene_read_stream(scene_mem *mem, FILE *f, scene_text *out, char *why,
-                                     size_t why_size)
+/* Read everything f holds into out; the caller has opened f. size is what
+ * fstat said the file holds (0 when unknown): the buffer starts that large,
+ * with room to see the end, so a file that does not grow is read without a
+ * copy. */
+static rast_status scene_read_stream(scene_mem *mem, FILE *f, size_t size, scene_text *out,
+                                     char *why, size_t why_size)
 {
     size_t cap = 0, len = 0;
+    size_t first = (size < (size_t)RAST_SCENE_MAX_FILE_BYTES) ? size : RAST_SCENE_MAX_FILE_BYTES;
     char *data = NULL;
     for (;;) {
-        if (!scene_reserve(mem, (void **)&data, &cap, len + 4096 + 1, 1)) {
+        size_t need = (cap == 0) ? first + 2 : len + 4096 + 1;
+        if (cap - len < 2 && !scene_reserve(mem, (void **)&data, &cap, need, 1)) {
             free(data);
             return RAST_ENOMEM;
         }
@@ -65,7 +70,7 @@ rast_status scene_read_file(scene_mem *mem, const char *path, bool allow_stdin, 
     out->len = 0;
     out->id = (scene_file_id){false, 0, 0};
     if (allow_stdin && strcmp(path, "-") == 0) {
-        return scene_read_stream(mem, stdin, out, why, why_size);
+        return scene_read_stream(mem, stdin, 0, out, why, why_size);
     }
     errno = 0;
     FILE *f = fopen(path, "rb");
@@ -75,11 +80,13 @@ rast_status scene_read_file(scene_mem *mem, const char *path, bool allow_stdin, 
     }
     struct stat sb;
     scene_file_id id = {false, 0, 0};
+    size_t size = 0;
     if (fstat(fileno(f), &sb) == 0) {
         id = scene_id_from_stat(&sb);
+        size = (S_ISREG(sb.st_mode) && sb.st_size > 0) ? (size_t)sb.st_size : 0;
     }
     errno = 0;
-    rast_status st = scene_read_stream(mem, f, out, why, why_size);
+    rast_status st = scene_read_stream(mem, f, size, out, why, why_size);
     fclose(f);
     out->id = id;
     return st;

@@ -3,7 +3,6 @@
 
 #include "scene/lexer.h"
 #include "scene/numbers.h"
-#include "scene/shapes.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -266,22 +265,34 @@ static rast_status obj_line(obj_reader *r, const char *line, size_t len)
                     " (rast reads v and f, and ignores vt, vn, o, g, s, usemtl, mtllib)");
 }
 
+/* The array at *p cut down to `bytes`; where that fails it stays as it is. */
+static void obj_shrink(void **p, size_t bytes)
+{
+    void *q = realloc(*p, bytes);
+    if (q != NULL) {
+        *p = q;
+    }
+}
+
+/* The mesh takes the reader's arrays as they are, cut to size: no copy.
+ * Its colours are the file's when every vertex has one, else all white. */
 static rast_status obj_finish(obj_reader *r, rast_mesh *out, bool *has_colors)
 {
     if (r->ni == 0) {
         return scene_fail(r->err, r->file, 1, 1, RAST_EPARSE,
                           "the OBJ file has no faces (rast draws its 'f' lines as triangles)");
     }
-    rast_status s = scene_mesh_alloc(r->mem, RAST_TRIANGLES, r->nv, r->ni, out);
-    if (s != RAST_OK) {
-        return scene_fail_nomem(r->err, r->file, 1, 1);
-    }
-    memcpy(out->positions, r->pos, r->nv * sizeof *r->pos);
-    memcpy(out->indices, r->idx, r->ni * sizeof *r->idx);
     *has_colors = (r->colored == r->nv);
-    if (*has_colors) {
-        memcpy(out->colors, r->col, r->nv * sizeof *r->col);
+    for (size_t i = 0; !*has_colors && r->colored > 0 && i < r->nv; i++) {
+        r->col[i] = (rast_color){1, 1, 1, 1};
     }
+    obj_shrink((void **)&r->pos, r->nv * sizeof *r->pos);
+    obj_shrink((void **)&r->col, r->nv * sizeof *r->col);
+    obj_shrink((void **)&r->idx, r->ni * sizeof *r->idx);
+    *out = (rast_mesh){RAST_TRIANGLES, r->nv, r->pos, r->col, r->ni, r->idx};
+    r->pos = NULL;
+    r->col = NULL;
+    r->idx = NULL;
     return RAST_OK;
 }
 

@@ -148,6 +148,13 @@ static void vertex_colours_and_w(void **state)
     assert_false(colored);
     assert_near(m.colors[0].r + m.colors[0].g + m.colors[0].b, 3.0, 0.0);
     scene_mesh_free(&m);
+    /* Colours on some vertices only: none are used, every vertex is white. */
+    assert_ok(parse("v 0 0 0 1 0 0\nv 1 0 0\nv 0 1 0 0 0 1\nf 1 2 3\n", &m, &err, &colored));
+    assert_false(colored);
+    for (size_t i = 0; i < 3; i++) {
+        assert_near(m.colors[i].r + m.colors[i].g + m.colors[i].b + m.colors[i].a, 4.0, 0.0);
+    }
+    scene_mesh_free(&m);
 }
 
 static void errors_are_located_in_the_obj(void **state)
