@@ -22,6 +22,7 @@ typedef struct render_args {
     const char *depth_out; /* --depth-out */
     int threads;           /* --threads, 0 when not given */
     int width, height;     /* --size, 0 when not given */
+    int png_level;         /* --png-level, RAST_PNG_LEVEL_DEFAULT when not given */
     bool stats, trace, trace_all, quiet, rgb;
 } render_args;
 

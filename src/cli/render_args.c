@@ -5,6 +5,7 @@
 
 #include "args/args.h"
 
+#include "rast/image.h"
 #include "rast/scene.h"
 
 #include <stdarg.h>
@@ -20,7 +21,7 @@ static const char render_usage_text[] =
     "  -o, --output OUT.png   where to write the image (required)\n"
     "  --size WxH             image size in pixels, overriding the scene's (1..16384)\n"
     "  --depth-out D.png      also write the z-buffer as 16-bit grey, near bright\n"
-    "  --rgb                  write RGB instead of RGBA\n"
+    "  --rgb                  write RGB instead of RGBA\n" RAST_ARGS_PNG_LEVEL_HELP
     "  --threads N            worker threads that rasterise (1..256; default: RAST_THREADS\n"
     "                         from the environment, else the number of online CPUs)\n"
     "  --stats                print counts, times per stage, threads and kernel on stderr\n"
@@ -71,7 +72,7 @@ static bool parse_flag(const char *arg, render_args *out)
 
 static bool parse_valued(int argc, char **argv, int *i, render_args *out, bool *handled)
 {
-    const char *names[] = {"-o", "--output", "--size", "--depth-out", "--threads"};
+    const char *names[] = {"-o", "--output", "--size", "--depth-out", "--png-level", "--threads"};
     *handled = false;
     for (size_t k = 0; k < sizeof names / sizeof names[0]; k++) {
         const char *v = NULL;
@@ -90,6 +91,10 @@ static bool parse_valued(int argc, char **argv, int *i, render_args *out, bool *
             }
         } else if (k == 3) {
             out->depth_out = v;
+        } else if (k == 4) {
+            if (!rast_args_png_level(v, &out->png_level)) {
+                return usage_error("%s, not '%s'", RAST_ARGS_PNG_LEVEL_BAD, v);
+            }
         } else if (!rast_args_int(v, 1, RAST_MAX_THREADS, &out->threads)) {
             return usage_error("--threads wants a whole number from 1 to %d, not '%s'",
                                RAST_MAX_THREADS, v);
@@ -102,6 +107,7 @@ static bool parse_valued(int argc, char **argv, int *i, render_args *out, bool *
 args_result render_args_parse(int argc, char **argv, render_args *out)
 {
     memset(out, 0, sizeof *out);
+    out->png_level = RAST_PNG_LEVEL_DEFAULT;
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i];
         bool handled = false;
