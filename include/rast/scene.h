@@ -145,6 +145,14 @@ typedef struct rast_viewport {
     double x0, y0, w, h, zr;
 } rast_viewport;
 
+/* A file the scene was read from, and which file it is (device and inode,
+ * as stat(2) gives them), so that a program can refuse to write over one of
+ * its own inputs whatever name the output is given. */
+typedef struct rast_scene_input {
+    const char *name; /* as messages name it; points into rast_scene.files */
+    unsigned long long dev, ino;
+} rast_scene_input;
+
 typedef struct rast_scene {
     int width, height;
     rast_color background;
@@ -157,10 +165,20 @@ typedef struct rast_scene {
      * OBJ files); rast_source_loc.file points into these. */
     char **files;
     size_t file_count;
+    /* Every file the loader opened and read, once each: the scene file (and
+     * standard input when it was redirected from a regular file), each
+     * included file and each OBJ file. Text from rast_scene_load_string is
+     * not among them (only the files it includes are); the default scene
+     * has none. */
+    rast_scene_input *inputs;
+    size_t input_count;
 } rast_scene;
 
-/* Parse a scene file. path "-" reads standard input. On failure *out is
- * left empty (nothing to free) and err holds `FILE:LINE:COL: error: ...`. */
+/* Parse a scene file. path "-" reads standard input. Only regular files are
+ * read (the scene file, its includes, its OBJ files): a folder, FIFO, socket
+ * or device is refused at once, without waiting on it; standard input may be
+ * anything, a pipe too. On failure *out is left empty (nothing to free) and
+ * err holds `FILE:LINE:COL: error: ...`. */
 rast_status rast_scene_load_file(const char *path, rast_scene *out, rast_error *err);
 /* Parse scene text; name is used in messages and to resolve includes
  * (relative to its folder). */

@@ -2,10 +2,12 @@
 #include "scene/files.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 /* The system's reason for errno e, copied into why. */
 static void scene_reason(int e, char *why, size_t why_size)
@@ -58,6 +60,79 @@ static scene_file_id scene_id_from_stat(const struct stat *sb)
     return id;
 }
 
+/* Why a file of this type is not read; NULL for a regular file. A folder
+ * keeps the system's own words. */
+static const char *scene_refusal(mode_t mode)
+{
+    if (S_ISREG(mode)) {
+        return NULL;
+    }
+    if (S_ISDIR(mode)) {
+        return strerror(EISDIR);
+    }
+    if (S_ISFIFO(mode)) {
+        return "a FIFO (named pipe), not a regular file";
+    }
+    if (S_ISSOCK(mode)) {
+        return "a socket, not a regular file";
+    }
+    if (S_ISCHR(mode) || S_ISBLK(mode)) {
+        return "a device, not a regular file";
+    }
+    return "not a regular file";
+}
+
+/* Open path for reading only when it is a regular file. The open does not
+ * wait (O_NONBLOCK: a FIFO with no writer would block it), the type is
+ * checked on the open file itself, and only then is blocking mode restored
+ * for the reads. Returns the descriptor (*sb its status), or -1 with why
+ * filled. */
+static int scene_open_regular(const char *path, struct stat *sb, char *why, size_t why_size)
+{
+    errno = 0;
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) {
+        int e = errno;
+        const char *refused = (stat(path, sb) == 0) ? scene_refusal(sb->st_mode) : NULL;
+        if (refused != NULL) { /* a socket cannot be opened at all */
+            snprintf(why, why_size, "%s", refused);
+        } else {
+            scene_reason(e, why, why_size);
+        }
+        return -1;
+    }
+    if (fstat(fd, sb) != 0) {
+        scene_reason(errno, why, why_size);
+        close(fd);
+        return -1;
+    }
+    const char *refused = scene_refusal(sb->st_mode);
+    if (refused != NULL) {
+        snprintf(why, why_size, "%s", refused);
+        close(fd);
+        return -1;
+    }
+    int flags = fcntl(fd, F_GETFL);
+    if (flags < 0 || fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0) {
+        scene_reason(errno, why, why_size);
+        close(fd);
+        return -1;
+    }
+    return fd;
+}
+
+/* Standard input is a regular file when it was redirected from one; then
+ * it has an identity like any other file. */
+static scene_file_id scene_stdin_id(void)
+{
+    struct stat sb;
+    scene_file_id none = {false, 0, 0};
+    if (fstat(STDIN_FILENO, &sb) != 0 || !S_ISREG(sb.st_mode)) {
+        return none;
+    }
+    return scene_id_from_stat(&sb);
+}
+
 rast_status scene_read_file(scene_mem *mem, const char *path, bool allow_stdin, scene_text *out,
                             char *why, size_t why_size)
 {
@@ -65,23 +140,25 @@ rast_status scene_read_file(scene_mem *mem, const char *path, bool allow_stdin, 
     out->len = 0;
     out->id = (scene_file_id){false, 0, 0};
     if (allow_stdin && strcmp(path, "-") == 0) {
-        return scene_read_stream(mem, stdin, out, why, why_size);
-    }
-    errno = 0;
-    FILE *f = fopen(path, "rb");
-    if (f == NULL) {
-        scene_reason(errno, why, why_size);
-        return RAST_EIO;
+        rast_status st = scene_read_stream(mem, stdin, out, why, why_size);
+        out->id = scene_stdin_id();
+        return st;
     }
     struct stat sb;
-    scene_file_id id = {false, 0, 0};
-    if (fstat(fileno(f), &sb) == 0) {
-        id = scene_id_from_stat(&sb);
+    int fd = scene_open_regular(path, &sb, why, why_size);
+    if (fd < 0) {
+        return RAST_EIO;
+    }
+    FILE *f = fdopen(fd, "rb");
+    if (f == NULL) {
+        scene_reason(errno, why, why_size);
+        close(fd);
+        return RAST_EIO;
     }
     errno = 0;
     rast_status st = scene_read_stream(mem, f, out, why, why_size);
     fclose(f);
-    out->id = id;
+    out->id = scene_id_from_stat(&sb);
     return st;
 }
 

@@ -19,9 +19,13 @@ typedef struct scene_text {
 } scene_text;
 
 /* Read the whole of path (with allow_stdin, "-" is standard input; else it
- * is a file called "-"). On failure returns
- * RAST_EIO (why says the system's reason), RAST_ELIMIT (the file is larger
- * than RAST_SCENE_MAX_FILE_BYTES) or RAST_ENOMEM, and out is empty. */
+ * is a file called "-"). Only a regular file is read: anything else (a
+ * folder, a FIFO, a socket, a device) is refused at once, without blocking;
+ * standard input may be anything. On failure returns RAST_EIO (why says the
+ * system's reason, or what kind of file it is), RAST_ELIMIT (the file is
+ * larger than RAST_SCENE_MAX_FILE_BYTES) or RAST_ENOMEM, and out is empty.
+ * out->id is the file's identity (standard input's when it is a regular
+ * file). */
 rast_status scene_read_file(scene_mem *mem, const char *path, bool allow_stdin, scene_text *out,
                             char *why, size_t why_size);
 

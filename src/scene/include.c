@@ -29,6 +29,25 @@ const char *scene_add_file(scene_parser *p, const char *name)
     return copy;
 }
 
+bool scene_add_input(scene_parser *p, const char *name, scene_file_id id)
+{
+    rast_scene *sc = p->scene;
+    if (!id.has_id) {
+        return true;
+    }
+    for (size_t i = 0; i < sc->input_count; i++) {
+        if (sc->inputs[i].dev == id.dev && sc->inputs[i].ino == id.ino) {
+            return true;
+        }
+    }
+    if (!scene_reserve(p->mem, (void **)&sc->inputs, &p->input_cap, sc->input_count + 1,
+                       sizeof *sc->inputs)) {
+        return false;
+    }
+    sc->inputs[sc->input_count++] = (rast_scene_input){name, id.dev, id.ino};
+    return true;
+}
+
 /* An include of a file already being read would never end. */
 static rast_status scene_check_cycle(scene_parser *p, const scene_token *at, scene_file_id id,
                                      const char *path)
@@ -57,7 +76,8 @@ static rast_status scene_include_path(scene_parser *p, const scene_token *at, co
     }
     s = scene_check_cycle(p, at, text.id, path);
     const char *name = NULL;
-    if (s == RAST_OK && (name = scene_add_file(p, path)) == NULL) {
+    if (s == RAST_OK &&
+        ((name = scene_add_file(p, path)) == NULL || !scene_add_input(p, name, text.id))) {
         s = scene_nomem(p, at);
     }
     if (s == RAST_OK) {

@@ -76,7 +76,8 @@ static rast_status scene_obj_file_mesh(scene_parser *p, scene_object_ctx *c)
         s = scene_fail_tok(p, &c->at, s, "cannot read OBJ file '%s': %s", path, why);
     }
     const char *name = NULL;
-    if (s == RAST_OK && (name = scene_add_file(p, path)) == NULL) {
+    if (s == RAST_OK &&
+        ((name = scene_add_file(p, path)) == NULL || !scene_add_input(p, name, text.id))) {
         s = scene_nomem(p, &c->at);
     }
     if (s == RAST_OK) {

@@ -363,19 +363,13 @@ static void scene_finish(scene_parser *p, const scene_file *root)
     }
 }
 
-rast_status scene_load_text(const char *text, size_t len, const char *name, scene_mem *mem,
-                            rast_scene *out, rast_error *err)
+/* Parse text as the scene file `name`. read is the identity of the file the
+ * text was read from (it becomes the scene's first input), or NULL for text
+ * handed over as a string. */
+static rast_status scene_load(const char *text, size_t len, const char *name,
+                              const scene_file_id *read, scene_mem *mem, rast_scene *out,
+                              rast_error *err)
 {
-    if (out == NULL) {
-        return rast_error_set(err, RAST_EINVAL, "rast_scene_load: no scene to fill");
-    }
-    rast_scene_init(out);
-    if (text == NULL) {
-        return rast_error_set(err, RAST_EINVAL, "rast_scene_load: no text");
-    }
-    if (name == NULL) {
-        name = "<string>";
-    }
     rast_scene sc;
     rast_scene_init(&sc);
     scene_parser p;
@@ -383,9 +377,10 @@ rast_status scene_load_text(const char *text, size_t len, const char *name, scen
     p.scene = &sc;
     p.err = err;
     p.mem = mem;
-    scene_file root = {NULL, scene_file_id_of(name), NULL, 0, 0};
+    scene_file root = {NULL, read != NULL ? *read : scene_file_id_of(name), NULL, 0, 0};
     rast_status s = RAST_OK;
-    if ((root.name = scene_add_file(&p, name)) == NULL) {
+    if ((root.name = scene_add_file(&p, name)) == NULL ||
+        (read != NULL && !scene_add_input(&p, root.name, root.id))) {
         s = rast_error_at(err, RAST_ENOMEM, name, 1, 1, "out of memory");
     }
     if (s == RAST_OK) {
@@ -405,6 +400,19 @@ rast_status scene_load_text(const char *text, size_t len, const char *name, scen
     return RAST_OK;
 }
 
+rast_status scene_load_text(const char *text, size_t len, const char *name, scene_mem *mem,
+                            rast_scene *out, rast_error *err)
+{
+    if (out == NULL) {
+        return rast_error_set(err, RAST_EINVAL, "rast_scene_load: no scene to fill");
+    }
+    rast_scene_init(out);
+    if (text == NULL) {
+        return rast_error_set(err, RAST_EINVAL, "rast_scene_load: no text");
+    }
+    return scene_load(text, len, name != NULL ? name : "<string>", NULL, mem, out, err);
+}
+
 rast_status scene_load_path(const char *path, scene_mem *mem, rast_scene *out, rast_error *err)
 {
     if (out == NULL || path == NULL) {
@@ -421,7 +429,7 @@ rast_status scene_load_path(const char *path, scene_mem *mem, rast_scene *out, r
     if (s != RAST_OK) {
         return rast_error_at(err, s, name, 1, 1, "cannot read scene file: %s", why);
     }
-    s = scene_load_text(text.data, text.len, name, mem, out, err);
+    s = scene_load(text.data, text.len, name, &text.id, mem, out, err);
     free(text.data);
     return s;
 }

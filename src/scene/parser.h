@@ -22,7 +22,7 @@ typedef struct scene_parser {
     rast_error *err;
     scene_mem *mem;
     const scene_file *file; /* the file being read now */
-    size_t object_cap, file_cap, view_cap;
+    size_t object_cap, file_cap, view_cap, input_cap;
     size_t vertices, indices, xforms; /* totals so far, for the limits */
     int includes;                     /* include statements run */
     int include_depth;
@@ -101,6 +101,10 @@ rast_status scene_parse_block(scene_parser *p, scene_lexer *lx, const scene_toke
 /* The scene's own copy of a file name, shared when a file is read twice;
  * NULL when out of memory. */
 const char *scene_add_file(scene_parser *p, const char *name);
+/* Record that the file `name` (the scene's own copy) with identity id was
+ * read, once per file; a file without an identity (a pipe) is not kept.
+ * False when out of memory. */
+bool scene_add_input(scene_parser *p, const char *name, scene_file_id id);
 
 /* include.c: an `include` statement. */
 rast_status scene_parse_include(scene_parser *p, const scene_stmt *st, size_t argc);

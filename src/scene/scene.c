@@ -45,6 +45,7 @@ void rast_scene_free(rast_scene *scene)
         free(scene->files[i]);
     }
     free(scene->files);
+    free(scene->inputs);
     rast_scene_init(scene);
 }
 

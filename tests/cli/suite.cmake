@@ -90,6 +90,11 @@ rast_cli_test(render_scene_is_a_folder --code 1
               --stderr "bad/parts:1:1: error: cannot read scene file: Is a directory"
               --untouched ${W}/keep.png
               -- ${RAST} render ${CMAKE_CURRENT_LIST_DIR}/bad/parts -o ${W}/keep.png)
+# A FIFO, a socket or a device as the scene, an include or an OBJ file is
+# refused at once; standard input still works from a pipe.
+add_test(NAME cli_inputs_not_regular
+         COMMAND ${CMAKE_CURRENT_LIST_DIR}/not_regular.sh ${RAST} ${W})
+set_tests_properties(cli_inputs_not_regular PROPERTIES LABELS cli TIMEOUT 90)
 add_test(NAME cli_out_of_memory
          COMMAND ${CMAKE_CURRENT_LIST_DIR}/out_of_memory.sh ${RAST} ${CMAKE_CURRENT_LIST_DIR} ${W})
 set_tests_properties(cli_out_of_memory PROPERTIES LABELS cli SKIP_RETURN_CODE 77 TIMEOUT 60)

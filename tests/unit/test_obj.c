@@ -243,6 +243,42 @@ static void obj_in_a_scene_is_relative_to_the_scene(void **state)
     rast_scene_free(&s);
 }
 
+/* The scene lists every file it read once, with the identity stat gives:
+ * the scene, an include, and an OBJ named twice under two spellings. */
+static void scene_lists_the_files_it_read(void **state)
+{
+    (void)state;
+    make_dirs();
+    test_write_file(WORK "/models/tri.obj", "v 0 0 0\nv 2 0 0\nv 0 2 0\nf 1 2 3\n");
+    test_write_file(WORK "/part.scene", "object obj \"./models/tri.obj\"\n");
+    test_write_file(WORK "/inputs.scene", "include \"part.scene\"\nobject obj models/tri.obj\n");
+    rast_scene s;
+    rast_error err = {0};
+    if (rast_scene_load_file(WORK "/inputs.scene", &s, &err) != RAST_OK) {
+        fail_msg("%s", err.message);
+    }
+    const char *want[] = {WORK "/inputs.scene", WORK "/part.scene", WORK "/./models/tri.obj"};
+    assert_int_equal(s.input_count, 3);
+    for (size_t i = 0; i < 3; i++) {
+        struct stat sb;
+        assert_int_equal(stat(want[i], &sb), 0);
+        assert_string_equal(s.inputs[i].name, want[i]);
+        assert_true(s.inputs[i].dev == (unsigned long long)sb.st_dev);
+        assert_true(s.inputs[i].ino == (unsigned long long)sb.st_ino);
+    }
+    rast_scene_free(&s);
+    assert_null(s.inputs);
+    /* Text given as a string is no input; the default scene reads nothing. */
+    assert_ok(rast_scene_load_string("object obj \"" WORK "/models/tri.obj\"\n", WORK "/x.scene",
+                                     &s, &err));
+    assert_int_equal(s.input_count, 1);
+    assert_string_equal(s.inputs[0].name, WORK "/models/tri.obj");
+    rast_scene_free(&s);
+    assert_ok(rast_scene_load_default(&s, &err));
+    assert_int_equal(s.input_count, 0);
+    rast_scene_free(&s);
+}
+
 static void obj_error_names_the_obj_and_the_scene(void **state)
 {
     (void)state;
@@ -349,6 +385,7 @@ int main(void)
         cmocka_unit_test(nul_bytes_are_refused),
         cmocka_unit_test(limits_are_enforced),
         cmocka_unit_test(obj_in_a_scene_is_relative_to_the_scene),
+        cmocka_unit_test(scene_lists_the_files_it_read),
         cmocka_unit_test(obj_error_names_the_obj_and_the_scene),
         cmocka_unit_test(shipped_house_model_faces_outward),
         cmocka_unit_test(mutated_obj_never_crashes),
