@@ -22,6 +22,7 @@ include(cmake/warnings.cmake)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 find_library(MATH_LIBRARY m REQUIRED)
+find_package(Threads REQUIRED) # pthread_sigmask, for the PNG writer's temporary files
 
 # The library: every module the command line, the tools and the tests share.
 # Each folder of src/ is one layer of the pipeline (see docs/architecture.md).
@@ -38,7 +39,7 @@ target_include_directories(rast
 target_compile_definitions(rast PUBLIC
   RAST_VERSION_STRING="${PROJECT_VERSION}"
   _POSIX_C_SOURCE=200809L)
-target_link_libraries(rast PUBLIC PkgConfig::PNG ${MATH_LIBRARY})
+target_link_libraries(rast PUBLIC PkgConfig::PNG ${MATH_LIBRARY} Threads::Threads)
 rast_set_warnings(rast)
 
 # Command-line pieces the programs share (rast, rast-osmesa, rast-bench).

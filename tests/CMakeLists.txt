@@ -27,6 +27,14 @@ foreach(src IN LISTS RAST_UNIT_TESTS)
     ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=STDOUT")
 endforeach()
 
+# The PNG writer's staging again with named temporary files, the way it
+# works on a filesystem without O_TMPFILE (rast/image.h).
+foreach(name IN ITEMS png png_staging)
+  add_test(NAME ${name}_named_temp COMMAND test_${name})
+  set_tests_properties(${name}_named_temp PROPERTIES LABELS unit
+    ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=STDOUT;RAST_TEST_NAMED_TEMP=1")
+endforeach()
+
 # Further suites (command-line and image comparison tests) add themselves here.
 file(GLOB RAST_TEST_SUITES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/suite.cmake)
 foreach(suite IN LISTS RAST_TEST_SUITES)

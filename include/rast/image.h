@@ -18,6 +18,20 @@
  * of them were written, so a failure in the last leaves the first untouched
  * too (rast_png_stage_rgba, rast_png_stage_depth, rast_png_commit).
  *
+ * No file but the finished one ever appears. Where the filesystem allows it
+ * (Linux's O_TMPFILE) the temporary file has no name until it is complete:
+ * the commit links it to a hidden name beside the target and renames that
+ * over the target at once, holding back SIGINT, SIGTERM, SIGHUP and SIGPIPE
+ * between the two, so only SIGKILL in that instant can leave the hidden name
+ * ".NAME.XXXXXX". Where O_TMPFILE is refused the temporary file is named
+ * ".NAME.XXXXXX" while it is written; a program that calls
+ * rast_png_remove_temps_on_signals has it removed when one of those four
+ * signals ends the process. (RAST_TEST_NAMED_TEMP=1 in the environment, for
+ * tests only, uses named temporary files everywhere.)
+ *
+ * A symbolic link is written through, as cp does: the file it leads to is
+ * replaced and the link stays; a link that leads nowhere is an error.
+ *
  * Sizes: width and height run from 1 to RAST_IMAGE_MAX_SIZE. Zero or a
  * negative size is RAST_EINVAL; a larger one is RAST_ELIMIT.
  *
@@ -38,6 +52,7 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 
 /* The largest width or height an image or framebuffer may have. */
 #define RAST_IMAGE_MAX_SIZE 16384
@@ -91,8 +106,8 @@ rast_status rast_png_write_image(const char *path, const rast_image *img, rast_p
 /* ---- several files at once ----
  *
  * A staged PNG is complete on disk in a temporary file beside its target
- * ("DIR/.NAME.XXXXXX"), flushed and synced; rast_png_commit renames each
- * over its target. Staging checks everything that can fail (the folder, the
+ * (unnamed, or "DIR/.NAME.XXXXXX"), flushed and synced; rast_png_commit
+ * gives each its target's name. Staging checks everything that can fail (the folder, the
  * name not being a folder, the encoding, the disk), so that a commit is
  * left with renames within one folder. A target that is not a regular file
  * (/dev/null, a FIFO) is written in place when staged: there is no earlier
@@ -109,8 +124,9 @@ rast_status rast_png_write_image(const char *path, const rast_image *img, rast_p
  *     }
  */
 typedef struct rast_png_pending {
-    char *target; /* the file to replace (a copy of the path) */
-    char *temp;   /* the finished temporary file; NULL when written in place */
+    char *target; /* the file to replace: a copy of the path, or a link's target */
+    char *temp;   /* the temporary file's name; NULL when unnamed or written in place */
+    int fd;       /* the temporary file, open until committed; -1 when written in place */
 } rast_png_pending;
 
 /* Write the PNG that rast_png_write_rgba would, but leave it staged. On
@@ -133,6 +149,23 @@ void rast_png_discard(rast_png_pending *pending);
 rast_status rast_png_write_frame(const char *colour_path, const char *depth_path,
                                  const rast_framebuffer *fb, rast_png_format format, double zr,
                                  rast_error *err);
+
+/* Write the PNG rast_png_write_rgba would write, or rast_png_write_depth,
+ * into an open stream (standard output, say) and flush it; the stream stays
+ * open. name stands for the stream in messages. Nothing is staged: a
+ * program that also writes files stages them first, streams, then commits
+ * them, so that a stream that fails leaves the files as they were. */
+rast_status rast_png_stream_rgba(FILE *out, const char *name, int width, int height,
+                                 const uint8_t *rgba, rast_png_format format, rast_error *err);
+rast_status rast_png_stream_depth(FILE *out, const char *name, const rast_framebuffer *fb,
+                                  double zr, rast_error *err);
+
+/* Remove named temporary files (see the top of this header) when SIGINT,
+ * SIGTERM, SIGHUP or SIGPIPE ends the process: the handler only unlinks
+ * them, then raises the signal again with its default action. Only signals
+ * whose action is still the default are taken; an ignored signal stays
+ * ignored. Call it once, early in main. */
+void rast_png_remove_temps_on_signals(void);
 
 /* Read any PNG libpng understands (palette, grey, 16-bit, alpha, interlaced)
  * into 8-bit RGBA, bottom row first. Missing alpha reads as 255. On failure

@@ -8,6 +8,8 @@
  */
 #include "cli.h"
 
+#include "rast/image.h"
+
 #include <stdio.h>
 #include <string.h>
 
@@ -35,6 +37,7 @@ void cli_usage(FILE *out)
 
 int main(int argc, char **argv)
 {
+    rast_png_remove_temps_on_signals();
     if (argc < 2) {
         cli_usage(stderr);
         return EXIT_USAGE;

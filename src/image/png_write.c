@@ -3,16 +3,19 @@
  * in image/png_internal.h).
  *
  * Every write is staged, then committed. Staging writes the PNG to a
- * temporary file made by mkstemp beside the target ("DIR/.NAME.XXXXXX"),
- * flushed, synced and closed with every step checked; committing renames it
- * over the target. Any failure removes the temporary file and leaves an
- * existing target untouched. A new file gets mode 0644; a replaced file
- * keeps its mode. A target that is not a regular file (/dev/null, a pipe) is
- * written in place instead, when staged.
+ * temporary file in the target's folder (image/temp_file.h: unnamed where
+ * the filesystem allows it), flushed and synced with every step checked;
+ * committing gives it the target's name. Any failure removes the temporary
+ * file and leaves an existing target untouched. A new file gets mode 0644;
+ * a replaced file keeps its mode. A symbolic link is written through: the
+ * file it leads to is replaced and the link stays. A target that is not a
+ * regular file (/dev/null, a pipe) is written in place instead, when
+ * staged.
  */
 #include "rast/image.h"
 
 #include "image/png_internal.h"
+#include "image/temp_file.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -99,24 +102,6 @@ static int encode_png(rast_png_io *io, const png_source *src, uint8_t *row)
 
 /* ---- staging: the PNG complete in a temporary file --------------------- */
 
-/* "DIR/.NAME.XXXXXX" for path "DIR/NAME" (DIR "." when path has no slash). */
-static char *temp_template(const char *path)
-{
-    const char *slash = strrchr(path, '/');
-    const char *name = (slash != NULL) ? slash + 1 : path;
-    size_t dir_len = (slash != NULL) ? (size_t)(slash - path) : 1;
-    const char *dir = (slash != NULL) ? path : ".";
-    if (slash == path) {
-        dir_len = 0; /* "/NAME": the root folder */
-    }
-    size_t len = dir_len + 2 + strlen(name) + 8;
-    char *t = malloc(len);
-    if (t != NULL) {
-        snprintf(t, len, "%.*s/.%s.XXXXXX", (int)dir_len, dir, name);
-    }
-    return t;
-}
-
 /* The mode the written file should have: the target's if it exists. */
 static mode_t target_mode(const char *path)
 {
@@ -143,21 +128,26 @@ static int finish_file(FILE *fp)
     return e;
 }
 
-/* Encode src into the already created temporary file fd, named tmp. */
-static rast_status fill_temp(int fd, const char *tmp, const char *path, const png_source *src,
-                             uint8_t *row, rast_error *err)
+/* Encode src into the temporary file fd, which stays open (the stream
+ * works on a duplicate). */
+static rast_status fill_temp(int fd, const char *path, const png_source *src, uint8_t *row,
+                             rast_error *err)
 {
-    rast_png_io io = {.fp = fdopen(fd, "wb"), .message = ""};
+    int copy = dup(fd);
+    rast_png_io io = {.fp = copy >= 0 ? fdopen(copy, "wb") : NULL, .message = ""};
     if (io.fp == NULL) {
         int e = errno;
-        close(fd);
-        return rast_error_set(err, RAST_EIO, "%s: error: cannot open %s: %s", path, tmp,
+        if (copy >= 0) {
+            close(copy);
+        }
+        return rast_error_set(err, RAST_EIO, "%s: error: cannot write the temporary file: %s", path,
                               strerror(e));
     }
     if (fchmod(fd, target_mode(path)) != 0) {
         int e = errno;
         fclose(io.fp);
-        return rast_error_set(err, RAST_EIO, "%s: error: cannot set the mode of %s: %s", path, tmp,
+        return rast_error_set(err, RAST_EIO,
+                              "%s: error: cannot set the mode of the temporary file: %s", path,
                               strerror(e));
     }
     errno = 0;
@@ -175,56 +165,61 @@ static rast_status fill_temp(int fd, const char *tmp, const char *path, const pn
     return RAST_OK;
 }
 
-/* Write src to a new temporary file beside path; *temp is its name. */
-static rast_status stage_to_temp(const char *path, const png_source *src, char **temp,
-                                 rast_error *err)
+/* Write src to a new temporary file for p->target, left open in p. */
+static rast_status stage_to_temp(rast_png_pending *p, const png_source *src, rast_error *err)
 {
     uint8_t *row = malloc(src->row_bytes);
-    char *tmp = temp_template(path);
-    if (row == NULL || tmp == NULL) {
-        free(row);
-        free(tmp);
-        return rast_error_set(err, RAST_ENOMEM, "%s: error: out of memory", path);
+    if (row == NULL) {
+        return rast_error_set(err, RAST_ENOMEM, "%s: error: out of memory", p->target);
     }
     rast_status st = RAST_OK;
-    int fd = mkstemp(tmp);
-    if (fd < 0) {
-        st = rast_error_set(err, RAST_EIO, "%s: error: cannot create a temporary file: %s", path,
-                            strerror(errno));
+    int e = temp_file_create(p);
+    if (e != 0) {
+        st = rast_error_set(err, RAST_EIO, "%s: error: cannot create a temporary file: %s",
+                            p->target, strerror(e));
     } else {
-        st = fill_temp(fd, tmp, path, src, row, err);
+        st = fill_temp(p->fd, p->target, src, row, err);
         if (st != RAST_OK) {
-            unlink(tmp);
+            temp_file_discard(p);
         }
     }
     free(row);
-    if (st != RAST_OK) {
-        free(tmp);
-        tmp = NULL;
-    }
-    *temp = tmp;
     return st;
 }
 
-static rast_status write_in_place(const char *path, const png_source *src, rast_error *err)
+/* Encode src into the open stream fp (named path in messages) and flush it. */
+static rast_status write_stream(FILE *fp, const char *path, const png_source *src, rast_error *err)
 {
     uint8_t *row = malloc(src->row_bytes);
     if (row == NULL) {
         return rast_error_set(err, RAST_ENOMEM, "%s: error: out of memory", path);
     }
+    rast_png_io io = {.fp = fp, .message = ""};
     rast_status st = RAST_OK;
-    rast_png_io io = {.fp = fopen(path, "wb"), .message = ""};
-    if (io.fp == NULL) {
-        st = rast_error_set(err, RAST_EIO, "%s: error: cannot open: %s", path, strerror(errno));
-    } else if (encode_png(&io, src, row) != 0) {
-        fclose(io.fp);
+    errno = 0;
+    if (encode_png(&io, src, row) != 0) {
+        int e = errno;
+        st = rast_error_set(err, RAST_EIO, "%s: error: writing the PNG failed: %s%s%s", path,
+                            io.message, e ? ": " : "", e ? strerror(e) : "");
+    } else if (fflush(fp) != 0 || ferror(fp)) {
         st = rast_error_set(err, RAST_EIO, "%s: error: writing the PNG failed: %s", path,
-                            io.message);
-    } else if (fclose(io.fp) != 0) {
+                            strerror(errno ? errno : EIO));
+    }
+    free(row);
+    return st;
+}
+
+static rast_status write_in_place(const char *path, const png_source *src, rast_error *err)
+{
+    FILE *fp = fopen(path, "wb");
+    if (fp == NULL) {
+        return rast_error_set(err, RAST_EIO, "%s: error: cannot open: %s", path, strerror(errno));
+    }
+    rast_status st = write_stream(fp, path, src, err);
+    if (fclose(fp) != 0 && st == RAST_OK) {
         st = rast_error_set(err, RAST_EIO, "%s: error: writing the PNG failed: %s", path,
                             strerror(errno));
     }
-    free(row);
     return st;
 }
 
@@ -235,26 +230,30 @@ static rast_status write_in_place(const char *path, const png_source *src, rast_
 static rast_status stage(const char *path, const png_source *src, rast_png_pending *out,
                          rast_error *err)
 {
+    char *target = NULL;
+    int e = temp_file_target(path, &target);
+    if (e != 0) {
+        return rast_error_set(err, e == ENOMEM ? RAST_ENOMEM : RAST_EIO,
+                              "%s: error: cannot write through the symbolic link: %s", path,
+                              strerror(e));
+    }
+    rast_status st = RAST_OK;
     struct stat sb;
-    bool exists = stat(path, &sb) == 0;
+    bool exists = stat(target, &sb) == 0;
+    out->target = target;
     if (exists && S_ISDIR(sb.st_mode)) {
-        return rast_error_set(err, RAST_EIO, "%s: error: cannot write: %s", path, strerror(EISDIR));
+        st = rast_error_set(err, RAST_EIO, "%s: error: cannot write: %s", path, strerror(EISDIR));
+    } else if (exists && !S_ISREG(sb.st_mode)) {
+        st = write_in_place(target, src, err);
+    } else {
+        st = stage_to_temp(out, src, err);
     }
-    char *target = malloc(strlen(path) + 1);
-    if (target == NULL) {
-        return rast_error_set(err, RAST_ENOMEM, "%s: error: out of memory", path);
-    }
-    strcpy(target, path);
-    char *temp = NULL;
-    rast_status st = (exists && !S_ISREG(sb.st_mode)) ? write_in_place(path, src, err)
-                                                      : stage_to_temp(path, src, &temp, err);
     if (st != RAST_OK) {
         free(target);
-        return st;
+        memset(out, 0, sizeof *out);
+        out->fd = -1;
     }
-    out->target = target;
-    out->temp = temp;
-    return RAST_OK;
+    return st;
 }
 
 /* ---- what to write ----------------------------------------------------- */
@@ -335,6 +334,7 @@ rast_status rast_png_stage_rgba(rast_png_pending *out, const char *path, int wid
                                 const uint8_t *rgba, rast_png_format format, rast_error *err)
 {
     memset(out, 0, sizeof *out);
+    out->fd = -1;
     png_source src;
     rast_status st = colour_source(path, width, height, rgba, format, &src, err);
     return st != RAST_OK ? st : stage(path, &src, out, err);
@@ -344,6 +344,7 @@ rast_status rast_png_stage_depth(rast_png_pending *out, const char *path,
                                  const rast_framebuffer *fb, double zr, rast_error *err)
 {
     memset(out, 0, sizeof *out);
+    out->fd = -1;
     png_source src;
     rast_status st = depth_source(path, fb, zr, &src, err);
     return st != RAST_OK ? st : stage(path, &src, out, err);
@@ -351,12 +352,12 @@ rast_status rast_png_stage_depth(rast_png_pending *out, const char *path,
 
 void rast_png_discard(rast_png_pending *pending)
 {
-    if (pending->temp != NULL) {
-        unlink(pending->temp);
+    if (pending->target != NULL) {
+        temp_file_discard(pending);
     }
-    free(pending->temp);
     free(pending->target);
     memset(pending, 0, sizeof *pending);
+    pending->fd = -1;
 }
 
 rast_status rast_png_commit(rast_png_pending *files, size_t count, rast_error *err)
@@ -364,12 +365,11 @@ rast_status rast_png_commit(rast_png_pending *files, size_t count, rast_error *e
     rast_status st = RAST_OK;
     for (size_t i = 0; i < count; i++) {
         rast_png_pending *f = &files[i];
-        if (st == RAST_OK && f->temp != NULL && rename(f->temp, f->target) != 0) {
+        bool staged = f->target != NULL && (f->temp != NULL || f->fd >= 0);
+        int e = (st == RAST_OK && staged) ? temp_file_commit(f) : 0;
+        if (e != 0) {
             st = rast_error_set(err, RAST_EIO, "%s: error: cannot rename the temporary file: %s",
-                                f->target, strerror(errno));
-        } else if (st == RAST_OK) {
-            free(f->temp); /* renamed: nothing to remove */
-            f->temp = NULL;
+                                f->target, strerror(e));
         }
         rast_png_discard(f);
     }
@@ -404,6 +404,22 @@ rast_status rast_png_write_image(const char *path, const rast_image *img, rast_p
         return rast_error_set(err, RAST_EINVAL, "%s: error: no image", path ? path : "(null)");
     }
     return rast_png_write_rgba(path, img->width, img->height, img->rgba, format, err);
+}
+
+rast_status rast_png_stream_rgba(FILE *out, const char *name, int width, int height,
+                                 const uint8_t *rgba, rast_png_format format, rast_error *err)
+{
+    png_source src;
+    rast_status st = colour_source(name, width, height, rgba, format, &src, err);
+    return st != RAST_OK ? st : write_stream(out, name, &src, err);
+}
+
+rast_status rast_png_stream_depth(FILE *out, const char *name, const rast_framebuffer *fb,
+                                  double zr, rast_error *err)
+{
+    png_source src;
+    rast_status st = depth_source(name, fb, zr, &src, err);
+    return st != RAST_OK ? st : write_stream(out, name, &src, err);
 }
 
 rast_status rast_png_write_frame(const char *colour_path, const char *depth_path,

@@ -90,6 +90,24 @@ rast_cli_test(render_scene_is_a_folder --code 1
               --stderr "bad/parts:1:1: error: cannot read scene file: Is a directory"
               --untouched ${W}/keep.png
               -- ${RAST} render ${CMAKE_CURRENT_LIST_DIR}/bad/parts -o ${W}/keep.png)
+# A render killed while it writes its PNG leaves the old file and nothing
+# else, with unnamed temporary files (SIGINT, SIGTERM, SIGHUP, SIGKILL) and
+# named ones (SIGINT, SIGTERM, SIGHUP).
+find_program(RAST_CLI_PYTHON3 python3)
+if(RAST_CLI_PYTHON3)
+  add_test(NAME cli_killed_while_writing
+           COMMAND ${RAST_CLI_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/killed_write.py ${RAST} ${W})
+  set_tests_properties(cli_killed_while_writing PROPERTIES LABELS cli TIMEOUT 900)
+else()
+  message(WARNING "python3 not found: cli_killed_while_writing is not run")
+endif()
+
+# -o through a symbolic link replaces the file it leads to and keeps the
+# link; a link that leads nowhere is refused and writes nothing.
+add_test(NAME cli_render_through_link
+         COMMAND ${CMAKE_CURRENT_LIST_DIR}/through_link.sh ${RAST} ${W})
+set_tests_properties(cli_render_through_link PROPERTIES LABELS cli)
+
 # A FIFO, a socket or a device as the scene, an include or an OBJ file is
 # refused at once; standard input still works from a pipe.
 add_test(NAME cli_inputs_not_regular

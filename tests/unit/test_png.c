@@ -617,7 +617,7 @@ static void staged_pair_fails_whole_when_one_fails(void **state)
     rast_png_pending colour, zbuf;
     rast_error err;
     assert_ok(rast_png_stage_rgba(&colour, keep, 1, 1, new_px, RAST_PNG_RGBA8, &err));
-    assert_non_null(colour.temp);
+    assert_true(colour.fd >= 0); /* staged, the file still open */
     assert_int_equal(rast_png_stage_depth(&zbuf, folder, &fb, 255.0, &err), RAST_EIO);
     assert_non_null(strstr(err.message, folder));
     assert_null(zbuf.target);

@@ -139,6 +139,7 @@ done:
 
 int main(int argc, char **argv)
 {
+    rast_png_remove_temps_on_signals();
     diff_options o;
     char msg[512];
     if (diff_options_parse(argc, argv, &o, msg, sizeof msg) != 0) {

@@ -247,6 +247,7 @@ static rast_status render(const osm_args *a, const rast_scene *sc, rast_error *e
 
 int main(int argc, char **argv)
 {
+    rast_png_remove_temps_on_signals();
     osm_args a;
     switch (parse_args(argc, argv, &a)) {
     case ARGS_HELP:
