@@ -42,8 +42,9 @@ target_compile_definitions(rast PUBLIC
 target_link_libraries(rast PUBLIC PkgConfig::PNG ${MATH_LIBRARY} Threads::Threads)
 rast_set_warnings(rast)
 
-# Command-line pieces the programs share (rast, rast-osmesa, rast-bench).
-add_library(rast_args STATIC src/args/args.c)
+# Command-line pieces the programs share (rast, rast-osmesa, rast-bench,
+# rast-diff).
+add_library(rast_args STATIC src/args/args.c src/args/outputs.c)
 target_include_directories(rast_args PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(rast_args PUBLIC rast::rast)
 rast_set_warnings(rast_args)

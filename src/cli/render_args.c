@@ -25,7 +25,9 @@ static const char render_usage_text[] =
     "  -q, --quiet            print nothing but errors\n"
     "  -h, --help             show this help and exit\n"
     "\n"
-    "A failed render writes nothing and leaves an existing OUT.png untouched.\n";
+    "A failed render writes nothing and leaves an existing OUT.png untouched. An\n"
+    "output that is the scene, a file it includes or reads, or the other output is\n"
+    "refused (exit 2) before rendering.\n";
 
 void cli_render_usage(FILE *out)
 {

@@ -2,12 +2,15 @@
  * rast render: scene file in, PNG out.
  *
  * The order of work is what keeps a failed render harmless: every argument is
- * checked, the scene is parsed and rendered in memory, and only then are the
+ * checked, the scene is parsed, the outputs are checked against the files it
+ * was read from and against each other, the scene is rendered in memory, and only then are the
  * PNG files written, each to a temporary file; the temporary files are
  * renamed over their targets only when all of them are complete
  * (rast/image.h).
  */
 #include "cli.h"
+
+#include "args/outputs.h"
 
 #include "rast/image.h"
 #include "rast/pipeline.h"
@@ -47,6 +50,19 @@ static bool check_outputs(const render_args *a)
             fprintf(stderr, "rast: error: cannot write '%s': %s\n", paths[i], strerror(errno));
             return false;
         }
+    }
+    return true;
+}
+
+/* Refuse, before rendering, outputs that are one of the scene's files or
+ * one file twice. */
+static bool outputs_distinct(const render_args *a, const rast_scene *scene)
+{
+    rast_output outputs[2] = {{"-o", a->output}, {"--depth-out", a->depth_out}};
+    char why[1024];
+    if (!rast_outputs_distinct(outputs, 2, scene->inputs, scene->input_count, why, sizeof why)) {
+        fprintf(stderr, "rast: error: %s; nothing was written\n", why);
+        return false;
     }
     return true;
 }
@@ -107,6 +123,10 @@ int cli_render(int argc, char **argv)
     rast_scene scene;
     int width = 0, height = 0;
     rast_status st = load_scene(&a, &scene, &err);
+    if (st == RAST_OK && !outputs_distinct(&a, &scene)) {
+        rast_scene_free(&scene);
+        return EXIT_USAGE;
+    }
     if (st == RAST_OK) {
         if (a.width > 0) {
             rast_scene_resize(&scene, a.width, a.height);

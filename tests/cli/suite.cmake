@@ -108,6 +108,22 @@ add_test(NAME cli_render_through_link
          COMMAND ${CMAKE_CURRENT_LIST_DIR}/through_link.sh ${RAST} ${W})
 set_tests_properties(cli_render_through_link PROPERTIES LABELS cli)
 
+# An output that is an input (the scene, an include, an OBJ file; for
+# rast-diff --diff, a compared PNG) or another output is refused, exit 2,
+# before anything is written.
+set(RAST_OSMESA_OR_NONE none)
+set(RAST_DIFF_OR_NONE none)
+if(TARGET rast-osmesa)
+  set(RAST_OSMESA_OR_NONE $<TARGET_FILE:rast-osmesa>)
+endif()
+if(TARGET rast-diff)
+  set(RAST_DIFF_OR_NONE $<TARGET_FILE:rast-diff>)
+endif()
+add_test(NAME cli_outputs_not_inputs
+         COMMAND ${CMAKE_CURRENT_LIST_DIR}/outputs_not_inputs.sh ${RAST} ${RAST_OSMESA_OR_NONE}
+                 ${RAST_DIFF_OR_NONE} ${W})
+set_tests_properties(cli_outputs_not_inputs PROPERTIES LABELS cli TIMEOUT 120)
+
 # A FIFO, a socket or a device as the scene, an include or an OBJ file is
 # refused at once; standard input still works from a pipe.
 add_test(NAME cli_inputs_not_regular

@@ -8,6 +8,8 @@
  */
 #include "options.h"
 
+#include "args/outputs.h"
+
 #include "rast/diff.h"
 #include "rast/image.h"
 
@@ -137,6 +139,22 @@ done:
     return code;
 }
 
+/* --diff may not overwrite either picture it compares. */
+static bool diff_path_distinct(const diff_options *o)
+{
+    rast_scene_input inputs[2];
+    size_t n = 0;
+    n += rast_input_of_path(o->expected, &inputs[n]);
+    n += rast_input_of_path(o->actual, &inputs[n]);
+    rast_output out = {"--diff", o->diff_path};
+    char why[1024];
+    if (!rast_outputs_distinct(&out, 1, inputs, n, why, sizeof why)) {
+        fprintf(stderr, "rast-diff: error: %s; nothing was written\n", why);
+        return false;
+    }
+    return true;
+}
+
 int main(int argc, char **argv)
 {
     rast_png_remove_temps_on_signals();
@@ -157,6 +175,9 @@ int main(int argc, char **argv)
     rast_error err;
     if (rast_diff_policy_check(&o.policy, &err) != RAST_OK) {
         fprintf(stderr, "rast-diff: %s\n", err.message);
+        return EXIT_ERROR;
+    }
+    if (!diff_path_distinct(&o)) {
         return EXIT_ERROR;
     }
     int same = same_bytes(o.expected, o.actual, msg, sizeof msg);

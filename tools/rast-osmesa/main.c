@@ -9,13 +9,16 @@
  * way `rast render` does: RGBA8 unless --rgb, the same --size rule. Compare
  * the two pictures with rast-diff (docs/validation.md).
  *
- * Exit codes, as rast's: 0 ok, 1 scene or render error, 2 usage. A failed
- * render writes nothing: the picture is written only when complete, and the
- * writer replaces the file atomically.
+ * Exit codes, as rast's: 0 ok, 1 scene or render error, 2 usage (an output
+ * that is one of the scene's files, or both outputs one file, is a usage
+ * error, found before drawing). A failed render writes nothing: the picture
+ * is written only when complete, and the writer replaces the file
+ * atomically.
  */
 #include "gl_scene.h"
 
 #include "args/args.h"
+#include "args/outputs.h"
 
 #include "rast/image.h"
 #include "rast/scene.h"
@@ -47,7 +50,9 @@ static const char usage_text[] =
     "                         every GL call that builds a transform, on stderr\n"
     "  -h, --help             show this help and exit\n"
     "\n"
-    "A failed render writes nothing and leaves an existing OUT.png untouched.\n";
+    "A failed render writes nothing and leaves an existing OUT.png untouched. An\n"
+    "output that is the scene, a file it includes or reads, or the other output is\n"
+    "refused (exit 2) before drawing.\n";
 
 typedef struct osm_args {
     const char *scene, *output, *depth_out;
@@ -245,6 +250,19 @@ static rast_status render(const osm_args *a, const rast_scene *sc, rast_error *e
     return st;
 }
 
+/* Refuse, before drawing, outputs that are one of the scene's files or one
+ * file twice. */
+static bool outputs_distinct(const osm_args *a, const rast_scene *sc)
+{
+    rast_output outputs[2] = {{"-o", a->output}, {"--depth-out", a->depth_out}};
+    char why[1024];
+    if (!rast_outputs_distinct(outputs, 2, sc->inputs, sc->input_count, why, sizeof why)) {
+        fprintf(stderr, "rast-osmesa: error: %s; nothing was written\n", why);
+        return false;
+    }
+    return true;
+}
+
 int main(int argc, char **argv)
 {
     rast_png_remove_temps_on_signals();
@@ -261,6 +279,10 @@ int main(int argc, char **argv)
     rast_scene scene;
     rast_status st = a.scene == NULL ? rast_scene_load_default(&scene, &err)
                                      : rast_scene_load_file(a.scene, &scene, &err);
+    if (st == RAST_OK && !outputs_distinct(&a, &scene)) {
+        rast_scene_free(&scene);
+        return EXIT_USAGE;
+    }
     if (st == RAST_OK) {
         if (a.width > 0) {
             rast_scene_resize(&scene, a.width, a.height);
