@@ -2,7 +2,8 @@
  * cli.h - the pieces of the rast command line (src/cli/).
  *
  * main.c dispatches to a command; render_cmd.c runs `rast render`;
- * render_args.c turns its arguments into a render_args value; progress.c
+ * render_args.c turns its arguments into a render_args value; output.c
+ * writes the pictures (files, or standard output for "-"); progress.c
  * shows progress on a terminal; report.c prints --stats.
  */
 #ifndef RAST_CLI_H
@@ -18,8 +19,8 @@ enum { EXIT_OK = 0, EXIT_RENDER = 1, EXIT_USAGE = 2 };
 
 typedef struct render_args {
     const char *scene;     /* NULL: the embedded default scene; "-": standard input */
-    const char *output;    /* -o */
-    const char *depth_out; /* --depth-out */
+    const char *output;    /* -o; "-": standard output */
+    const char *depth_out; /* --depth-out; "-": standard output */
     int width, height;     /* --size, 0 when not given */
     bool stats, trace, trace_all, quiet, rgb;
 } render_args;
@@ -35,6 +36,20 @@ typedef enum args_result { ARGS_RUN, ARGS_HELP, ARGS_BAD } args_result;
 args_result render_args_parse(int argc, char **argv, render_args *out);
 
 int cli_render(int argc, char **argv);
+
+/* ---- output.c ---- */
+/* Whether path is "-", standard output. */
+bool cli_is_stdout(const char *path);
+/* Whether -o or --depth-out is "-": then nothing but that PNG goes to
+ * standard output, and what rast prints (--trace too) goes to standard
+ * error. */
+bool cli_writes_stdout(const render_args *a);
+/* path for messages: "standard output" for "-". */
+const char *cli_output_name(const char *path);
+/* Write fb's colour to a->output and, when given, its depth to a->depth_out
+ * (rast_png_write_frame's rules), either of them to standard output. */
+rast_status cli_write_frame(const render_args *a, const rast_framebuffer *fb,
+                            rast_png_format format, double zr, rast_error *err);
 
 /* Progress on stderr: shown only when stderr is a terminal and the work has
  * taken more than a second. */

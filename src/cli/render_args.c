@@ -7,6 +7,7 @@
 
 #include <stdarg.h>
 #include <string.h>
+#include <unistd.h>
 
 static const char render_usage_text[] =
     "usage: rast render [SCENE] -o OUT.png [options]\n"
@@ -15,16 +16,20 @@ static const char render_usage_text[] =
     "embedded default scene) to the PNG file OUT.png.\n"
     "\n"
     "options:\n"
-    "  -o, --output OUT.png   where to write the image (required)\n"
+    "  -o, --output OUT.png   where to write the image (required); - for standard output\n"
     "  --size WxH             image size in pixels, overriding the scene's (1..16384)\n"
-    "  --depth-out D.png      also write the z-buffer as 16-bit grey, near bright\n"
+    "  --depth-out D.png      also write the z-buffer as 16-bit grey, near bright;\n"
+    "                         - for standard output\n"
     "  --rgb                  write RGB instead of RGBA\n"
     "  --stats                print counts and times per stage on stderr\n"
-    "  --trace                print every vertex's way through the pipeline (stdout)\n"
+    "  --trace                print every vertex's way through the pipeline (stdout,\n"
+    "                         or stderr when a PNG goes to standard output)\n"
     "  --trace-all            the same, however many vertices there are\n"
     "  -q, --quiet            print nothing but errors\n"
     "  -h, --help             show this help and exit\n"
     "\n"
+    "With -o - (or --depth-out -) standard output carries nothing but that PNG,\n"
+    "and is refused (exit 2) when it is a terminal; messages go to standard error.\n"
     "A failed render writes nothing and leaves an existing OUT.png untouched. An\n"
     "output that is the scene, a file it includes or reads, or the other output is\n"
     "refused (exit 2) before rendering.\n";
@@ -129,6 +134,11 @@ args_result render_args_parse(int argc, char **argv, render_args *out)
     }
     if (out->depth_out != NULL && strcmp(out->depth_out, out->output) == 0) {
         usage_error("--depth-out and -o both name '%s'", out->output);
+        return ARGS_BAD;
+    }
+    if (cli_writes_stdout(out) && isatty(STDOUT_FILENO)) {
+        usage_error("%s", "standard output is a terminal: redirect it to a file or a pipe to "
+                          "write a PNG there");
         return ARGS_BAD;
     }
     return ARGS_RUN;

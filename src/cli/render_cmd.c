@@ -46,7 +46,7 @@ static bool check_outputs(const render_args *a)
 {
     const char *paths[2] = {a->output, a->depth_out};
     for (int i = 0; i < 2; i++) {
-        if (paths[i] != NULL && !folder_writable(paths[i])) {
+        if (paths[i] != NULL && !cli_is_stdout(paths[i]) && !folder_writable(paths[i])) {
             fprintf(stderr, "rast: error: cannot write '%s': %s\n", paths[i], strerror(errno));
             return false;
         }
@@ -87,7 +87,7 @@ static rast_status render_scene(const render_args *a, rast_scene *scene, rast_er
     progress prog;
     progress_begin(&prog, !a->quiet && !a->trace);
     rast_render_options opt = {0};
-    opt.trace = a->trace ? stdout : NULL;
+    opt.trace = !a->trace ? NULL : cli_writes_stdout(a) ? stderr : stdout;
     opt.trace_all = a->trace_all;
     opt.progress = progress_update;
     opt.progress_context = &prog;
@@ -96,7 +96,7 @@ static rast_status render_scene(const render_args *a, rast_scene *scene, rast_er
     progress_end(&prog);
     if (st == RAST_OK) {
         rast_png_format format = a->rgb ? RAST_PNG_RGB8 : RAST_PNG_RGBA8;
-        st = rast_png_write_frame(a->output, a->depth_out, &fb, format, scene->viewport.zr, err);
+        st = cli_write_frame(a, &fb, format, scene->viewport.zr, err);
     }
     if (st == RAST_OK && a->stats) {
         report_stats(stderr, &stats);
@@ -141,7 +141,7 @@ int cli_render(int argc, char **argv)
         return EXIT_RENDER;
     }
     if (!a.quiet) {
-        fprintf(stderr, "rast: wrote %s (%dx%d)\n", a.output, width, height);
+        fprintf(stderr, "rast: wrote %s (%dx%d)\n", cli_output_name(a.output), width, height);
     }
     return EXIT_OK;
 }

@@ -108,6 +108,11 @@ add_test(NAME cli_render_through_link
          COMMAND ${CMAKE_CURRENT_LIST_DIR}/through_link.sh ${RAST} ${W})
 set_tests_properties(cli_render_through_link PROPERTIES LABELS cli)
 
+# -o - and --depth-out - write the same bytes as to a file, and nothing else
+# goes to standard output; a terminal there is refused.
+add_test(NAME cli_render_to_stdout COMMAND ${CMAKE_CURRENT_LIST_DIR}/to_stdout.sh ${RAST} ${S} ${W})
+set_tests_properties(cli_render_to_stdout PROPERTIES LABELS cli TIMEOUT 60)
+
 # An output that is an input (the scene, an include, an OBJ file; for
 # rast-diff --diff, a compared PNG) or another output is refused, exit 2,
 # before anything is written.
