@@ -18,10 +18,11 @@ typedef struct output_id {
     char where[PATH_MAX + NAME_MAX + 2];
 } output_id;
 
-static void output_id_of(const char *path, output_id *id)
+static void output_id_of(const rast_output *o, output_id *id)
 {
+    const char *path = o->path;
     struct stat sb;
-    bool found = (strcmp(path, "-") == 0) ? fstat(STDOUT_FILENO, &sb) == 0 : stat(path, &sb) == 0;
+    bool found = o->is_stdout ? fstat(STDOUT_FILENO, &sb) == 0 : stat(path, &sb) == 0;
     memset(id, 0, sizeof *id);
     if (found) {
         id->exists = true;
@@ -73,7 +74,7 @@ bool rast_outputs_distinct(const rast_output *outputs, size_t n_outputs,
             continue;
         }
         output_id id, other;
-        output_id_of(o->path, &id);
+        output_id_of(o, &id);
         const rast_scene_input *in = input_clash(&id, inputs, n_inputs);
         if (in != NULL) {
             snprintf(msg, msg_size, "%s '%s' would overwrite the input '%s'", o->option, o->path,
@@ -84,7 +85,7 @@ bool rast_outputs_distinct(const rast_output *outputs, size_t n_outputs,
             if (outputs[j].path == NULL) {
                 continue;
             }
-            output_id_of(outputs[j].path, &other);
+            output_id_of(&outputs[j], &other);
             if (same_output(&other, &id)) {
                 snprintf(msg, msg_size, "%s '%s' and %s '%s' name the same file", outputs[j].option,
                          outputs[j].path, o->option, o->path);

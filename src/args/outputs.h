@@ -5,8 +5,8 @@
  * Two names are one file when stat gives the same device and inode, so
  * "./o.png", a hard link and a symbolic link are all caught. An output that
  * does not exist yet is known by its folder's real path and its own name;
- * it can only clash with another output (an input exists). "-" is standard
- * output, known by what it is open on.
+ * it can only clash with another output (an input exists). Standard output
+ * is known by what it is open on.
  */
 #ifndef RAST_ARGS_OUTPUTS_H
 #define RAST_ARGS_OUTPUTS_H
@@ -17,10 +17,12 @@
 #include <stddef.h>
 
 /* An output a program is about to write: the option that named it (for the
- * message) and its path; a NULL path is skipped. */
+ * message) and its path; a NULL path is skipped. With is_stdout the output
+ * is standard output (the path, "-", names it in the message). */
 typedef struct rast_output {
     const char *option;
     const char *path;
+    bool is_stdout;
 } rast_output;
 
 /* Whether every output differs from every input and from every other

@@ -58,7 +58,8 @@ static bool check_outputs(const render_args *a)
  * one file twice. */
 static bool outputs_distinct(const render_args *a, const rast_scene *scene)
 {
-    rast_output outputs[2] = {{"-o", a->output}, {"--depth-out", a->depth_out}};
+    rast_output outputs[2] = {{"-o", a->output, cli_is_stdout(a->output)},
+                              {"--depth-out", a->depth_out, cli_is_stdout(a->depth_out)}};
     char why[1024];
     if (!rast_outputs_distinct(outputs, 2, scene->inputs, scene->input_count, why, sizeof why)) {
         fprintf(stderr, "rast: error: %s; nothing was written\n", why);

@@ -4,7 +4,8 @@
 #
 # The scene file, an included file and an OBJ file given as -o or
 # --depth-out (by their own names, through ./, a symbolic link, a hard link,
-# or as the file standard input was redirected from), and -o and
+# as the file standard input was redirected from, or as standard output
+# with -o - appended to the scene), and -o and
 # --depth-out naming one file (existing or new): each must be refused with
 # one error line, exit 2, before anything is written, and leave every file
 # as it was. The same for rast-osmesa, and for rast-diff's --diff against
@@ -67,6 +68,16 @@ for prog in "$rast render" "$osmesa"; do
             /dev/null $prog s.scene -o old.png --depth-out "$work/old.png"
     }
 done
+
+# rast's -o -: standard output appended to the scene is the scene.
+before=$(snapshot)
+"$rast" render s.scene -o - >>s.scene 2>"$work.err"
+rc=$?
+after=$(snapshot)
+[ "$rc" -eq 2 ] || complain "-o - >>s.scene: exit $rc, expected 2"
+grep -Eq "^rast: error: -o '-' $over 's\.scene'; nothing was written$" "$work.err" ||
+    complain "-o - >>s.scene: $(cat "$work.err")"
+[ "$before" = "$after" ] || complain "-o - >>s.scene: files changed"
 
 if [ -n "$diff" ]; then
     "$rast" render -q s.scene -o a.png && "$rast" render -q --size 16x16 -o b.png ||

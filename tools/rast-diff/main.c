@@ -146,7 +146,7 @@ static bool diff_path_distinct(const diff_options *o)
     size_t n = 0;
     n += rast_input_of_path(o->expected, &inputs[n]);
     n += rast_input_of_path(o->actual, &inputs[n]);
-    rast_output out = {"--diff", o->diff_path};
+    rast_output out = {"--diff", o->diff_path, false};
     char why[1024];
     if (!rast_outputs_distinct(&out, 1, inputs, n, why, sizeof why)) {
         fprintf(stderr, "rast-diff: error: %s; nothing was written\n", why);

@@ -254,7 +254,7 @@ static rast_status render(const osm_args *a, const rast_scene *sc, rast_error *e
  * file twice. */
 static bool outputs_distinct(const osm_args *a, const rast_scene *sc)
 {
-    rast_output outputs[2] = {{"-o", a->output}, {"--depth-out", a->depth_out}};
+    rast_output outputs[2] = {{"-o", a->output, false}, {"--depth-out", a->depth_out, false}};
     char why[1024];
     if (!rast_outputs_distinct(outputs, 2, sc->inputs, sc->input_count, why, sizeof why)) {
         fprintf(stderr, "rast-osmesa: error: %s; nothing was written\n", why);
