@@ -22,6 +22,7 @@ include(cmake/warnings.cmake)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 find_library(MATH_LIBRARY m REQUIRED)
+find_package(Threads REQUIRED) # the renderer's workers; pthread_sigmask for the PNG writer
 
 # The library: every module the command line, the tools and the tests share.
 # Each folder of src/ is one layer of the pipeline (see docs/architecture.md).
@@ -38,7 +39,7 @@ target_include_directories(rast
 target_compile_definitions(rast PUBLIC
   RAST_VERSION_STRING="${PROJECT_VERSION}"
   _POSIX_C_SOURCE=200809L)
-target_link_libraries(rast PUBLIC PkgConfig::PNG ${MATH_LIBRARY})
+target_link_libraries(rast PUBLIC PkgConfig::PNG ${MATH_LIBRARY} Threads::Threads)
 rast_set_warnings(rast)
 # The block kernels must give the same bytes on every path: no fused
 # multiply-adds, and AVX2 only in its own file, chosen at run time.
@@ -46,11 +47,10 @@ target_compile_options(rast PRIVATE -ffp-contract=off)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86")
   set_source_files_properties(src/pipeline/block_avx2.c PROPERTIES COMPILE_OPTIONS -mavx2)
 endif()
-find_package(Threads REQUIRED)
-target_link_libraries(rast PUBLIC Threads::Threads)
 
-# Command-line pieces the programs share (rast, rast-osmesa, rast-bench).
-add_library(rast_args STATIC src/args/args.c)
+# Command-line pieces the programs share (rast, rast-osmesa, rast-bench,
+# rast-diff).
+add_library(rast_args STATIC src/args/args.c src/args/outputs.c)
 target_include_directories(rast_args PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(rast_args PUBLIC rast::rast)
 rast_set_warnings(rast_args)

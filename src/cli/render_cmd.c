@@ -2,12 +2,15 @@
  * rast render: scene file in, PNG out.
  *
  * The order of work is what keeps a failed render harmless: every argument is
- * checked, the scene is parsed and rendered in memory, and only then are the
+ * checked, the scene is parsed, the outputs are checked against the files it
+ * was read from and against each other, the scene is rendered in memory, and only then are the
  * PNG files written, each to a temporary file; the temporary files are
  * renamed over their targets only when all of them are complete
  * (rast/image.h).
  */
 #include "cli.h"
+
+#include "args/outputs.h"
 
 #include "rast/image.h"
 #include "rast/pipeline.h"
@@ -43,10 +46,24 @@ static bool check_outputs(const render_args *a)
 {
     const char *paths[2] = {a->output, a->depth_out};
     for (int i = 0; i < 2; i++) {
-        if (paths[i] != NULL && !folder_writable(paths[i])) {
+        if (paths[i] != NULL && !cli_is_stdout(paths[i]) && !folder_writable(paths[i])) {
             fprintf(stderr, "rast: error: cannot write '%s': %s\n", paths[i], strerror(errno));
             return false;
         }
+    }
+    return true;
+}
+
+/* Refuse, before rendering, outputs that are one of the scene's files or
+ * one file twice. */
+static bool outputs_distinct(const render_args *a, const rast_scene *scene)
+{
+    rast_output outputs[2] = {{"-o", a->output, cli_is_stdout(a->output)},
+                              {"--depth-out", a->depth_out, cli_is_stdout(a->depth_out)}};
+    char why[1024];
+    if (!rast_outputs_distinct(outputs, 2, scene->inputs, scene->input_count, why, sizeof why)) {
+        fprintf(stderr, "rast: error: %s; nothing was written\n", why);
+        return false;
     }
     return true;
 }
@@ -71,7 +88,7 @@ static rast_status render_scene(const render_args *a, rast_scene *scene, rast_er
     progress prog;
     progress_begin(&prog, !a->quiet && !a->trace);
     rast_render_options opt = {0};
-    opt.trace = a->trace ? stdout : NULL;
+    opt.trace = !a->trace ? NULL : cli_writes_stdout(a) ? stderr : stdout;
     opt.trace_all = a->trace_all;
     opt.progress = progress_update;
     opt.progress_context = &prog;
@@ -81,8 +98,7 @@ static rast_status render_scene(const render_args *a, rast_scene *scene, rast_er
     progress_end(&prog);
     if (st == RAST_OK) {
         rast_png_format format = a->rgb ? RAST_PNG_RGB8 : RAST_PNG_RGBA8;
-        st = rast_png_write_frame(a->output, a->depth_out, &fb, format, scene->viewport.zr,
-                                  a->png_level, err);
+        st = cli_write_frame(a, &fb, format, scene->viewport.zr, err);
     }
     if (st == RAST_OK && a->stats) {
         report_stats(stderr, &stats);
@@ -109,6 +125,10 @@ int cli_render(int argc, char **argv)
     rast_scene scene;
     int width = 0, height = 0;
     rast_status st = load_scene(&a, &scene, &err);
+    if (st == RAST_OK && !outputs_distinct(&a, &scene)) {
+        rast_scene_free(&scene);
+        return EXIT_USAGE;
+    }
     if (st == RAST_OK) {
         if (a.width > 0) {
             rast_scene_resize(&scene, a.width, a.height);
@@ -123,7 +143,7 @@ int cli_render(int argc, char **argv)
         return EXIT_RENDER;
     }
     if (!a.quiet) {
-        fprintf(stderr, "rast: wrote %s (%dx%d)\n", a.output, width, height);
+        fprintf(stderr, "rast: wrote %s (%dx%d)\n", cli_output_name(a.output), width, height);
     }
     return EXIT_OK;
 }

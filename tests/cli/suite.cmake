@@ -101,6 +101,50 @@ rast_cli_test(render_scene_is_a_folder --code 1
               --stderr "bad/parts:1:1: error: cannot read scene file: Is a directory"
               --untouched ${W}/keep.png
               -- ${RAST} render ${CMAKE_CURRENT_LIST_DIR}/bad/parts -o ${W}/keep.png)
+# A render killed while it writes its PNG leaves the old file and nothing
+# else, with unnamed temporary files (SIGINT, SIGTERM, SIGHUP, SIGKILL) and
+# named ones (SIGINT, SIGTERM, SIGHUP).
+find_program(RAST_CLI_PYTHON3 python3)
+if(RAST_CLI_PYTHON3)
+  add_test(NAME cli_killed_while_writing
+           COMMAND ${RAST_CLI_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/killed_write.py ${RAST} ${W})
+  set_tests_properties(cli_killed_while_writing PROPERTIES LABELS cli TIMEOUT 900)
+else()
+  message(WARNING "python3 not found: cli_killed_while_writing is not run")
+endif()
+
+# -o through a symbolic link replaces the file it leads to and keeps the
+# link; a link that leads nowhere is refused and writes nothing.
+add_test(NAME cli_render_through_link
+         COMMAND ${CMAKE_CURRENT_LIST_DIR}/through_link.sh ${RAST} ${W})
+set_tests_properties(cli_render_through_link PROPERTIES LABELS cli)
+
+# -o - and --depth-out - write the same bytes as to a file, and nothing else
+# goes to standard output; a terminal there is refused.
+add_test(NAME cli_render_to_stdout COMMAND ${CMAKE_CURRENT_LIST_DIR}/to_stdout.sh ${RAST} ${S} ${W})
+set_tests_properties(cli_render_to_stdout PROPERTIES LABELS cli TIMEOUT 60)
+
+# An output that is an input (the scene, an include, an OBJ file; for
+# rast-diff --diff, a compared PNG) or another output is refused, exit 2,
+# before anything is written.
+set(RAST_OSMESA_OR_NONE none)
+set(RAST_DIFF_OR_NONE none)
+if(TARGET rast-osmesa)
+  set(RAST_OSMESA_OR_NONE $<TARGET_FILE:rast-osmesa>)
+endif()
+if(TARGET rast-diff)
+  set(RAST_DIFF_OR_NONE $<TARGET_FILE:rast-diff>)
+endif()
+add_test(NAME cli_outputs_not_inputs
+         COMMAND ${CMAKE_CURRENT_LIST_DIR}/outputs_not_inputs.sh ${RAST} ${RAST_OSMESA_OR_NONE}
+                 ${RAST_DIFF_OR_NONE} ${W})
+set_tests_properties(cli_outputs_not_inputs PROPERTIES LABELS cli TIMEOUT 120)
+
+# A FIFO, a socket or a device as the scene, an include or an OBJ file is
+# refused at once; standard input still works from a pipe.
+add_test(NAME cli_inputs_not_regular
+         COMMAND ${CMAKE_CURRENT_LIST_DIR}/not_regular.sh ${RAST} ${W})
+set_tests_properties(cli_inputs_not_regular PROPERTIES LABELS cli TIMEOUT 90)
 add_test(NAME cli_out_of_memory
          COMMAND ${CMAKE_CURRENT_LIST_DIR}/out_of_memory.sh ${RAST} ${CMAKE_CURRENT_LIST_DIR} ${W})
 set_tests_properties(cli_out_of_memory PROPERTIES LABELS cli SKIP_RETURN_CODE 77 TIMEOUT 60)

@@ -8,6 +8,8 @@
  */
 #include "options.h"
 
+#include "args/outputs.h"
+
 #include "rast/diff.h"
 #include "rast/image.h"
 
@@ -137,8 +139,25 @@ done:
     return code;
 }
 
+/* --diff may not overwrite either picture it compares. */
+static bool diff_path_distinct(const diff_options *o)
+{
+    rast_scene_input inputs[2];
+    size_t n = 0;
+    n += rast_input_of_path(o->expected, &inputs[n]);
+    n += rast_input_of_path(o->actual, &inputs[n]);
+    rast_output out = {"--diff", o->diff_path, false};
+    char why[1024];
+    if (!rast_outputs_distinct(&out, 1, inputs, n, why, sizeof why)) {
+        fprintf(stderr, "rast-diff: error: %s; nothing was written\n", why);
+        return false;
+    }
+    return true;
+}
+
 int main(int argc, char **argv)
 {
+    rast_png_remove_temps_on_signals();
     diff_options o;
     char msg[512];
     if (diff_options_parse(argc, argv, &o, msg, sizeof msg) != 0) {
@@ -156,6 +175,9 @@ int main(int argc, char **argv)
     rast_error err;
     if (rast_diff_policy_check(&o.policy, &err) != RAST_OK) {
         fprintf(stderr, "rast-diff: %s\n", err.message);
+        return EXIT_ERROR;
+    }
+    if (!diff_path_distinct(&o)) {
         return EXIT_ERROR;
     }
     int same = same_bytes(o.expected, o.actual, msg, sizeof msg);
