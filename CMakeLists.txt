@@ -15,13 +15,16 @@ endif()
 option(RAST_WERROR "Treat compiler warnings as errors" ON)
 option(RAST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RAST_BUILD_TESTS "Build the cmocka test suite" ON)
-option(RAST_BUILD_TOOLS "Build tools/ (rast-diff, rast-osmesa, rast-bench)" ON)
+# rast-diff is built whenever the tests are, even with RAST_BUILD_TOOLS=OFF.
+option(RAST_BUILD_TOOLS "Build tools/ (rast-osmesa, rast-bench, meshgen; rast-diff)" ON)
 
 include(cmake/warnings.cmake)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 find_library(MATH_LIBRARY m REQUIRED)
+# RAST_WITH_OSMESA=AUTO|ON|OFF -> RAST_HAVE_OSMESA (cmake/osmesa.cmake).
+include(cmake/osmesa.cmake)
 
 # The library: every module the command line, the tools and the tests share.
 # Each folder of src/ is one layer of the pipeline (see docs/architecture.md).
@@ -56,7 +59,7 @@ rast_set_warnings(rast_cli)
 
 add_subdirectory(examples)
 
-if(RAST_BUILD_TOOLS)
+if(RAST_BUILD_TOOLS OR RAST_BUILD_TESTS)
   add_subdirectory(tools)
 endif()
 

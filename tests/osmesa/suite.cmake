@@ -9,7 +9,7 @@ if(NOT TARGET rast-osmesa)
   return()
 endif()
 
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# PkgConfig::OSMESA: found by cmake/osmesa.cmake (rast-osmesa exists only then).
 
 set(OSM_DIR ${CMAKE_CURRENT_LIST_DIR})
 set(OSM_WORK ${CMAKE_BINARY_DIR}/tests/osmesa-work)

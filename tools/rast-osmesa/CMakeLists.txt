@@ -10,7 +10,8 @@
 #
 # libOSMesa carries the whole GL API itself, so no separate libGL is linked;
 # the headers come from <GL/gl.h> and <GL/osmesa.h>.
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# PkgConfig::OSMESA comes from cmake/osmesa.cmake; tools/CMakeLists.txt adds
+# this folder only when OSMesa was found.
 
 # gl_scene.c, the scene as GL calls, is a small library of its own: rast-osmesa
 # draws with it, and rast-bench (tools/rast-bench) times the same calls.
