@@ -38,6 +38,7 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 
 /* The largest width or height an image or framebuffer may have. */
 #define RAST_IMAGE_MAX_SIZE 16384
@@ -138,5 +139,49 @@ rast_status rast_png_write_frame(const char *colour_path, const char *depth_path
  * into 8-bit RGBA, bottom row first. Missing alpha reads as 255. On failure
  * *out is left empty (zeroed) and err names the file. */
 rast_status rast_png_read(const char *path, rast_image *out, rast_error *err);
+
+/* ---- images at a PNG's own precision ----
+ *
+ * A rast_image16 holds RGBA samples of `bits` bits each, 8 or 16 (values
+ * 0..255 or 0..65535), one uint16_t per sample whatever the depth, bottom
+ * row first like a rast_image. Reading keeps a 16-bit file's samples as they
+ * are; a file of 8 bits or fewer per sample reads as 8-bit, expanded by
+ * libpng: palette entries become RGB, 1-, 2- and 4-bit grey is scaled to
+ * 8 bits (1 -> 255), grey is copied into R, G and B, a tRNS chunk becomes
+ * alpha, and missing alpha reads as the largest value (255 or 65535). No
+ * gamma correction is applied.
+ *
+ *     rast_image16 img;
+ *     if (rast_png_read16("depth.png", &img, &err) == RAST_OK) {
+ *         // img.bits == 16, img.rgba[4 * i + 0] is the grey of pixel i
+ *         rast_image16_free(&img);
+ *     }
+ */
+typedef struct rast_image16 {
+    int width, height;
+    int bits;       /* 8 or 16 */
+    uint16_t *rgba; /* width * height * 4, bottom row first */
+} rast_image16;
+
+/* All samples zero; bits must be 8 or 16. Free with rast_image16_free,
+ * which also accepts a zeroed or freed image. */
+rast_status rast_image16_init(rast_image16 *img, int width, int height, int bits, rast_error *err);
+void rast_image16_free(rast_image16 *img);
+/* An 8-bit image's samples, unchanged, as a rast_image16 of 8 bits. */
+rast_status rast_image16_from_image(const rast_image *src, rast_image16 *out, rast_error *err);
+/* src at another depth (8 or 16): each sample v becomes
+ * round(v * (2^bits - 1) / (2^src.bits - 1)), so 8 -> 16 multiplies by 257
+ * and 16 -> 8 rounds to the nearest 8-bit value. */
+rast_status rast_image16_rescale(const rast_image16 *src, int bits, rast_image16 *out,
+                                 rast_error *err);
+/* src as an 8-bit rast_image (rescaled as above when it has 16 bits). */
+rast_status rast_image16_to_image(const rast_image16 *src, rast_image *out, rast_error *err);
+
+/* Read a PNG at its own precision (see above). On failure *out is left
+ * empty and err names the file. */
+rast_status rast_png_read16(const char *path, rast_image16 *out, rast_error *err);
+/* The same from a stream already open for reading, such as stdin; `name`
+ * names it in messages ("<stdin>"). The stream is not closed. */
+rast_status rast_png_read16_stream(FILE *fp, const char *name, rast_image16 *out, rast_error *err);
 
 #endif

@@ -63,6 +63,9 @@ static void draw_classes(rast_image *out, int ox, const rast_image *e, const uin
             case RAST_DIFF_SHIFTED:
                 put(out, ox + x, y, 255, 215, 0);
                 break;
+            case RAST_DIFF_ANTIALIASED:
+                put(out, ox + x, y, 96, 200, 96);
+                break;
             case RAST_DIFF_FAILING:
                 put(out, ox + x, y, 255, 0, 0);
                 break;

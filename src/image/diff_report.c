@@ -6,7 +6,9 @@
 #include "rast/diff.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
+#include <string.h>
 
 typedef struct reason_name {
     unsigned bit;
@@ -42,6 +44,22 @@ static void write_psnr(FILE *f, double psnr)
     }
 }
 
+static void write_counts(FILE *f, const rast_diff_result *r, const rast_diff_policy *p)
+{
+    const int64_t *n = r->counts;
+    fprintf(f,
+            " %dx%d: identical %lld, within_tolerance %lld, shift_accepted %lld (budget %lld,"
+            " window max %lld of %d), ",
+            r->width, r->height, (long long)n[RAST_DIFF_IDENTICAL], (long long)n[RAST_DIFF_WITHIN],
+            (long long)n[RAST_DIFF_SHIFTED], (long long)r->shift_budget,
+            (long long)r->worst_window_count, p->window_max);
+    if (p->antialiasing || n[RAST_DIFF_ANTIALIASED] > 0) {
+        fprintf(f, "antialiased %lld, ", (long long)n[RAST_DIFF_ANTIALIASED]);
+    }
+    fprintf(f, "failing %lld in %lld clusters, masked %lld", (long long)n[RAST_DIFF_FAILING],
+            (long long)r->cluster_total, (long long)n[RAST_DIFF_MASKED]);
+}
+
 void rast_diff_write_summary(FILE *f, const rast_diff_result *r, const rast_diff_policy *p)
 {
     fputs(r->pass ? "PASS" : "FAIL", f);
@@ -55,17 +73,15 @@ void rast_diff_write_summary(FILE *f, const rast_diff_result *r, const rast_diff
                 r->actual_height);
         return;
     }
-    const int64_t *n = r->counts;
-    fprintf(f,
-            " %dx%d: identical %lld, within_tolerance %lld, shift_accepted %lld (budget %lld,"
-            " window max %lld of %d), failing %lld in %lld clusters, masked %lld;"
-            " max delta %d, MAE %.4f, PSNR ",
-            r->width, r->height, (long long)n[RAST_DIFF_IDENTICAL], (long long)n[RAST_DIFF_WITHIN],
-            (long long)n[RAST_DIFF_SHIFTED], (long long)r->shift_budget,
-            (long long)r->worst_window_count, p->window_max, (long long)n[RAST_DIFF_FAILING],
-            (long long)r->cluster_total, (long long)n[RAST_DIFF_MASKED], r->max_delta, r->mae);
+    write_counts(f, r, p);
+    fprintf(f, "; %d-bit samples: max delta %d of %d, MAE %.4f, PSNR ", r->bits, r->max_delta,
+            r->max_value, r->mae);
     write_psnr(f, r->psnr);
     fputs(" dB", f);
+    if (r->expected_bits != r->actual_bits) {
+        fprintf(f, " (the %d-bit image rounded to %d bits)",
+                r->expected_bits > r->actual_bits ? r->expected_bits : r->actual_bits, r->bits);
+    }
     if (r->expected_empty != r->actual_empty) {
         fputs(r->expected_empty ? "; expected is empty" : "; actual is empty", f);
     }
@@ -93,9 +109,26 @@ static void json_string(FILE *f, const char *s)
     fputc('"', f);
 }
 
-static void json_rgba(FILE *f, const uint8_t *c)
+static void json_rgba(FILE *f, const uint16_t *c)
 {
     fprintf(f, "[%u, %u, %u, %u]", c[0], c[1], c[2], c[3]);
+}
+
+static const char *json_bool(bool b)
+{
+    return b ? "true" : "false";
+}
+
+/* A fraction of 10^9 parts as a decimal without trailing zeros (0.003). */
+static void json_fraction(FILE *f, int64_t ppb)
+{
+    char digits[16];
+    snprintf(digits, sizeof digits, "%09lld", (long long)(ppb % RAST_DIFF_PPB));
+    size_t n = strlen(digits);
+    while (n > 1 && digits[n - 1] == '0') {
+        digits[--n] = '\0';
+    }
+    fprintf(f, "%lld.%s", (long long)(ppb / RAST_DIFF_PPB), digits);
 }
 
 static void json_rect(FILE *f, const rast_diff_rect *m)
@@ -103,21 +136,32 @@ static void json_rect(FILE *f, const rast_diff_rect *m)
     fprintf(f, "{\"x\": %d, \"y\": %d, \"w\": %d, \"h\": %d}", m->x, m->y, m->w, m->h);
 }
 
-static void json_policy(FILE *f, const rast_diff_policy *p)
+/* The policy as applied: t and E in LSB of the compared depth. */
+static void json_policy(FILE *f, const rast_diff_policy *p, const rast_diff_result *r)
 {
-    fprintf(f, "  \"policy\": {\"tolerance\": %d, \"radius\": %d, \"edge_threshold\": %d, ",
-            p->tolerance, p->radius, rast_diff_policy_edge_threshold(p));
+    fprintf(f, "  \"policy\": {\"tolerance\": %d, \"tolerance_float\": ", r->tolerance);
+    if (p->tolerance_is_fraction) {
+        json_fraction(f, p->tolerance_ppb);
+    } else {
+        fputs("null", f);
+    }
+    fprintf(f, ", \"radius\": %d, \"edge_threshold\": %d, ", p->radius, r->edge_threshold);
     if (p->shift_budget_is_ratio) {
         fprintf(f, "\"shift_budget\": {\"percent\": %lld.%04lld}, ",
                 (long long)(p->shift_budget_ppm / 10000), (long long)(p->shift_budget_ppm % 10000));
     } else {
         fprintf(f, "\"shift_budget\": {\"pixels\": %lld}, ", (long long)p->shift_budget_count);
     }
-    fprintf(f, "\"shift_window\": %d, \"shift_window_max\": %d, \"masks\": [", p->window,
-            p->window_max);
+    fprintf(f,
+            "\"shift_window\": %d, \"shift_window_max\": %d, \"fail_empty\": %s, "
+            "\"antialiasing\": %s, \"allow_depth_mismatch\": %s, \"masks\": [",
+            p->window, p->window_max, json_bool(p->fail_empty), json_bool(p->antialiasing),
+            json_bool(p->allow_depth_mismatch));
     for (int i = 0; i < p->mask_count; i++) {
-        fputs(i ? ", " : "", f);
-        json_rect(f, &p->masks[i]);
+        const rast_diff_rect *m = &p->masks[i];
+        fprintf(f, "%s{\"x\": %d, \"y\": %d, \"w\": %d, \"h\": %d, \"coords\": \"%s\"}",
+                i ? ", " : "", m->x, m->y, m->w, m->h,
+                p->mask_coords[i] == RAST_DIFF_WINDOW_COORDS ? "window" : "image");
     }
     fputs("]},\n", f);
 }
@@ -127,14 +171,19 @@ static void json_files(FILE *f, const char *ep, const char *ap, const rast_diff_
     fputs("  \"expected\": {\"path\": ", f);
     json_string(f, ep);
     if (r != NULL) {
-        fprintf(f, ", \"width\": %d, \"height\": %d", r->width, r->height);
+        fprintf(f, ", \"width\": %d, \"height\": %d, \"bit_depth\": %d", r->width, r->height,
+                r->expected_bits);
     }
     fputs("},\n  \"actual\": {\"path\": ", f);
     json_string(f, ap);
     if (r != NULL) {
-        fprintf(f, ", \"width\": %d, \"height\": %d", r->actual_width, r->actual_height);
+        fprintf(f, ", \"width\": %d, \"height\": %d, \"bit_depth\": %d", r->actual_width,
+                r->actual_height, r->actual_bits);
     }
     fputs("},\n", f);
+    if (r != NULL) {
+        fprintf(f, "  \"bit_depth\": %d,\n  \"max_value\": %d,\n", r->bits, r->max_value);
+    }
 }
 
 static void json_counts(FILE *f, const rast_diff_result *r)
@@ -153,7 +202,7 @@ static void json_counts(FILE *f, const rast_diff_result *r)
         fprintf(f, "%.6f", r->psnr);
     }
     fprintf(f, ",\n  \"empty\": {\"expected\": %s, \"actual\": %s},\n",
-            r->expected_empty ? "true" : "false", r->actual_empty ? "true" : "false");
+            json_bool(r->expected_empty), json_bool(r->actual_empty));
     fputs("  \"worst_window\": ", f);
     json_rect(f, &r->worst_window);
     fprintf(f, ",\n  \"worst_window_shift_accepted\": %lld,\n", (long long)r->worst_window_count);
@@ -203,7 +252,7 @@ void rast_diff_write_json(FILE *f, const rast_diff_result *r, const rast_diff_po
 {
     json_head(f, r->pass, r->reasons, false);
     json_files(f, expected_path, actual_path, r);
-    json_policy(f, p);
+    json_policy(f, p, r);
     if (r->reasons & RAST_DIFF_FAIL_SIZE) {
         /* Nothing was compared. */
         fputs("  \"counts\": null\n}\n", f);

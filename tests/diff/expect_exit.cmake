@@ -2,17 +2,26 @@
 #   -DCMD=prog|arg|arg...   the command, words separated by '|'
 #   -DEXPECT=N              the exit code it must return
 #   -DMATCH=regex           (optional) stdout must match
+#   -DERROR_MATCH=regex     (optional) stderr must match
+#   -DSTDIN=file            (optional) the command reads this file on stdin
 #   -DJSON=1                (optional) stdout must be valid JSON
 #   -DPYTHON=path           (optional) python3, to validate JSON properly
 #   -DPNG=file -DPNG_SIZE=WxH  (optional) a PNG the command wrote, and its size
 string(REPLACE "|" ";" cmd "${CMD}")
-execute_process(COMMAND ${cmd} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+set(input "")
+if(DEFINED STDIN)
+  set(input INPUT_FILE "${STDIN}")
+endif()
+execute_process(COMMAND ${cmd} ${input} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message(STATUS "exit ${rc}\nstdout: ${out}\nstderr: ${err}")
 if(NOT rc STREQUAL "${EXPECT}")
   message(FATAL_ERROR "exit code ${rc}, expected ${EXPECT}")
 endif()
 if(DEFINED MATCH AND NOT out MATCHES "${MATCH}")
   message(FATAL_ERROR "stdout does not match '${MATCH}'")
+endif()
+if(DEFINED ERROR_MATCH AND NOT err MATCHES "${ERROR_MATCH}")
+  message(FATAL_ERROR "stderr does not match '${ERROR_MATCH}'")
 endif()
 if(JSON)
   string(STRIP "${out}" body)

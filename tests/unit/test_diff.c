@@ -269,14 +269,38 @@ static void alpha_only_change_fails(void **state)
     rast_image_free(&a);
 }
 
-/* An empty image against a drawn one fails, even when what was drawn is
- * so faint that every pixel is within tolerance. */
-static void empty_image_against_drawn_fails(void **state)
+/* The empty-image rule is an option (fail_empty), off by default: a flat
+ * grey reference against a copy with a few pixels 1 LSB off passes. With
+ * the rule, an empty image against a drawn one fails, even when what was
+ * drawn is so faint that every pixel is within tolerance. */
+static void empty_image_rule_is_an_option(void **state)
+{
+    (void)state;
+    rast_image grey = flat(32, 32, 128), lsb = copy(&grey);
+    rect(&lsb, 4, 4, 2, 2, 129, 129, 129, 255);
+    rast_diff_policy p = strict();
+    p.tolerance = 5;
+    rast_diff_result r = compare(&grey, &lsb, &p);
+    assert_true(r.pass);
+    assert_true(r.expected_empty); /* still reported */
+    assert_false(r.actual_empty);
+    rast_diff_result_free(&r);
+    p.fail_empty = true;
+    r = compare(&grey, &lsb, &p);
+    assert_false(r.pass);
+    assert_int_equal(r.reasons, RAST_DIFF_FAIL_EMPTY);
+    rast_diff_result_free(&r);
+    rast_image_free(&grey);
+    rast_image_free(&lsb);
+}
+
+static void empty_image_against_drawn_fails_with_the_rule(void **state)
 {
     (void)state;
     rast_image empty = flat(32, 32, 0), drawn = copy(&empty);
     rect(&drawn, 10, 10, 8, 8, 1, 1, 1, 255);
     rast_diff_policy p = strict();
+    p.fail_empty = true;
     rast_diff_result r = compare(&drawn, &empty, &p);
     assert_false(r.pass);
     assert_int_equal(r.reasons, RAST_DIFF_FAIL_EMPTY);
@@ -727,7 +751,8 @@ int main(void)
         cmocka_unit_test(edge_moved_along_whole_length_fails),
         cmocka_unit_test(flat_area_off_by_two_fails),
         cmocka_unit_test(alpha_only_change_fails),
-        cmocka_unit_test(empty_image_against_drawn_fails),
+        cmocka_unit_test(empty_image_rule_is_an_option),
+        cmocka_unit_test(empty_image_against_drawn_fails_with_the_rule),
         cmocka_unit_test(every_class_in_one_comparison),
         cmocka_unit_test(shift_needs_a_match_within_the_radius),
         cmocka_unit_test(edge_threshold_decides_what_is_an_edge),

@@ -1,10 +1,11 @@
 /*
  * rast-diff EXPECTED.png ACTUAL.png [--diff OUT.png] [--json] [policy options]
  *
- * The judge of the image regression tests: compares two PNGs under the
- * tolerance policy of rast/diff.h and says PASS or FAIL, in one line or as
- * JSON. Exit codes: 0 pass, 1 differ, 2 error, 3 size mismatch. The manual
- * is docs/rast-diff.md.
+ * The judge of the image regression tests: compares two PNGs, at their own
+ * depth, under the tolerance policy of rast/diff.h and says PASS or FAIL, in
+ * one line or as JSON. Either file may be '-', standard input. Exit codes:
+ * 0 pass, 1 differ, 2 error, 3 size mismatch. The manual is
+ * docs/rast-diff.md.
  */
 #include "options.h"
 
@@ -12,16 +13,38 @@
 #include "rast/image.h"
 
 #include <errno.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
 #include <sys/stat.h>
 
 enum { EXIT_PASS = 0, EXIT_DIFFER = 1, EXIT_ERROR = 2, EXIT_SIZE = 3 };
 
+/* "-" is standard input, called <stdin> in messages and reports. */
+static bool is_stdin(const char *path)
+{
+    return strcmp(path, "-") == 0;
+}
+
+static const char *shown(const char *path)
+{
+    return is_stdin(path) ? "<stdin>" : path;
+}
+
+static rast_status read_png(const char *path, rast_image16 *img, rast_error *err)
+{
+    return is_stdin(path) ? rast_png_read16_stream(stdin, shown(path), img, err)
+                          : rast_png_read16(path, img, err);
+}
+
 /* 1 when the two files hold the same bytes, 0 when not, -1 when one cannot
- * be read (msg says why). */
+ * be read (msg says why). Standard input is never read here: a pair with
+ * it is always decoded. */
 static int same_bytes(const char *p, const char *q, char *msg, size_t n)
 {
+    if (is_stdin(p) || is_stdin(q)) {
+        return 0;
+    }
     struct stat sp, sq;
     const char *bad = stat(p, &sp) != 0 ? p : stat(q, &sq) != 0 ? q : NULL;
     if (bad != NULL) {
@@ -51,17 +74,25 @@ static int same_bytes(const char *p, const char *q, char *msg, size_t n)
     return same; /* on a read problem: decode, and let the reader report it */
 }
 
-/* Draw and write the picture of the comparison. */
-static int write_picture(const char *path, const rast_image *e, const rast_image *a,
+/* Draw and write the picture of the comparison, from 8-bit copies. */
+static int write_picture(const char *path, const rast_image16 *e, const rast_image16 *a,
                          const rast_diff_result *res)
 {
     rast_error err;
-    rast_image pic;
-    rast_status st = rast_diff_image(e, a, res, &pic, &err);
+    rast_image e8 = {0}, a8 = {0}, pic = {0};
+    rast_status st = rast_image16_to_image(e, &e8, &err);
+    if (st == RAST_OK) {
+        st = rast_image16_to_image(a, &a8, &err);
+    }
+    if (st == RAST_OK) {
+        st = rast_diff_image(&e8, &a8, res, &pic, &err);
+    }
     if (st == RAST_OK) {
         st = rast_png_write_image(path, &pic, RAST_PNG_RGB8, &err);
-        rast_image_free(&pic);
     }
+    rast_image_free(&pic);
+    rast_image_free(&e8);
+    rast_image_free(&a8);
     if (st != RAST_OK) {
         fprintf(stderr, "rast-diff: %s\n", err.message);
         return -1;
@@ -74,19 +105,19 @@ static int report_identical_files(const diff_options *o)
 {
     if (o->diff_path != NULL) {
         rast_error err;
-        rast_image img;
+        rast_image16 img;
         rast_diff_result res;
-        if (rast_png_read(o->expected, &img, &err) != RAST_OK) {
+        if (rast_png_read16(o->expected, &img, &err) != RAST_OK) {
             fprintf(stderr, "rast-diff: %s\n", err.message);
             return EXIT_ERROR;
         }
-        int bad = rast_diff_compare(&img, &img, &o->policy, &res, &err) != RAST_OK;
+        int bad = rast_diff_compare16(&img, &img, &o->policy, &res, &err) != RAST_OK;
         if (bad) {
             fprintf(stderr, "rast-diff: %s\n", err.message);
         }
         bad = bad || write_picture(o->diff_path, &img, &img, &res) != 0;
         rast_diff_result_free(&res);
-        rast_image_free(&img);
+        rast_image16_free(&img);
         if (bad) {
             return EXIT_ERROR;
         }
@@ -107,23 +138,42 @@ static int exit_code_of(const rast_diff_result *res)
     return res->pass ? EXIT_PASS : (res->reasons & RAST_DIFF_FAIL_SIZE) ? EXIT_SIZE : EXIT_DIFFER;
 }
 
+/* Both files decoded: an 8-bit and a 16-bit PNG are compared only when
+ * asked to (the library would refuse them too, without the file names). */
+static int check_depths(const diff_options *o, const rast_image16 *e, const rast_image16 *a)
+{
+    if (e->bits == a->bits || o->policy.allow_depth_mismatch) {
+        return 0;
+    }
+    fprintf(stderr,
+            "rast-diff: error: %s has %d bits per sample and %s %d; images are compared at one "
+            "depth: --allow-depth-mismatch compares them at 8 bits\n",
+            shown(o->expected), e->bits, shown(o->actual), a->bits);
+    return -1;
+}
+
 /* Decode, compare, draw, report. */
 static int compare_files(const diff_options *o)
 {
     rast_error err;
-    rast_image e = {0}, a = {0};
+    rast_image16 e = {0}, a = {0};
     rast_diff_result res = {0};
     int code = EXIT_ERROR;
-    if (rast_png_read(o->expected, &e, &err) != RAST_OK ||
-        rast_png_read(o->actual, &a, &err) != RAST_OK ||
-        rast_diff_compare(&e, &a, &o->policy, &res, &err) != RAST_OK) {
+    if (read_png(o->expected, &e, &err) != RAST_OK || read_png(o->actual, &a, &err) != RAST_OK) {
+        fprintf(stderr, "rast-diff: %s\n", err.message);
+        goto done;
+    }
+    if (check_depths(o, &e, &a) != 0) {
+        goto done;
+    }
+    if (rast_diff_compare16(&e, &a, &o->policy, &res, &err) != RAST_OK) {
         fprintf(stderr, "rast-diff: %s\n", err.message);
         goto done;
     }
     if (!o->quiet && o->json) {
-        rast_diff_write_json(stdout, &res, &o->policy, o->expected, o->actual);
+        rast_diff_write_json(stdout, &res, &o->policy, shown(o->expected), shown(o->actual));
     } else if (!o->quiet) {
-        printf("%s vs %s: ", o->expected, o->actual);
+        printf("%s vs %s: ", shown(o->expected), shown(o->actual));
         rast_diff_write_summary(stdout, &res, &o->policy);
     }
     code = exit_code_of(&res);
@@ -132,8 +182,8 @@ static int compare_files(const diff_options *o)
     }
 done:
     rast_diff_result_free(&res);
-    rast_image_free(&e);
-    rast_image_free(&a);
+    rast_image16_free(&e);
+    rast_image16_free(&a);
     return code;
 }
 

@@ -9,19 +9,33 @@
 
 const char diff_usage[] =
     "usage: rast-diff EXPECTED.png ACTUAL.png [options]\n"
-    "  --tolerance T         per-channel tolerance in LSB, alpha included (default 1)\n"
-    "  --radius R            shift search radius in pixels (default 1)\n"
-    "  --edge-threshold E    a pixel is on an edge when a neighbour differs by more\n"
-    "                        than E (default: the tolerance)\n"
-    "  --shift-budget N|P%   most shift-accepted pixels, a count or a percentage of\n"
-    "                        the compared pixels (default 0.1%)\n"
-    "  --shift-window S      side of the sliding window (default 8)\n"
-    "  --shift-window-max K  most shift-accepted pixels in any window (default 4)\n"
-    "  --mask X,Y,W,H        ignore a rectangle, origin at the PNG's top-left\n"
-    "                        (repeatable)\n"
-    "  --diff OUT.png        write expected | differences | actual\n"
-    "  --json                print a JSON report instead of the summary line\n"
-    "  --quiet               print nothing; the exit code tells\n"
+    "Either file may be '-', standard input (not both). Images are compared at\n"
+    "their own depth: T and E are in LSB of it (0..255 for 8-bit, 0..65535 for\n"
+    "16-bit PNGs). Coordinates: IMAGE coordinates have the origin at the PNG's\n"
+    "top-left pixel, y down; WINDOW coordinates at the bottom-left, y up, as\n"
+    "rast's --trace prints pixels.\n"
+    "  --tolerance T          per-channel tolerance in LSB, alpha included (default 1)\n"
+    "  --tolerance-float F    the tolerance as a fraction 0..1 of full scale, for any\n"
+    "                         depth: T = floor(F * 255) or floor(F * 65535)\n"
+    "  --radius R             shift search radius in pixels (default 1)\n"
+    "  --edge-threshold E     a pixel is on an edge when a neighbour differs by more\n"
+    "                         than E LSB (default: the tolerance)\n"
+    "  --shift-budget N|P%    most shift-accepted pixels, a count or a percentage of\n"
+    "                         the compared pixels (default 0.1%)\n"
+    "  --shift-window S       side of the sliding square that limits shift-accepted\n"
+    "                         pixels, in pixels; no coordinates (default 8)\n"
+    "  --shift-window-max K   most shift-accepted pixels in any such square (default 4)\n"
+    "  --antialiasing         accept pixels that are anti-aliased in either image\n"
+    "  --fail-empty           fail when exactly one image is all one colour\n"
+    "  --allow-depth-mismatch compare an 8-bit with a 16-bit PNG, at 8 bits\n"
+    "  --mask X,Y,W,H         ignore a rectangle in IMAGE coordinates: X,Y is its\n"
+    "                         top-left pixel (repeatable)\n"
+    "  --mask-window X,Y,W,H  ignore a rectangle in WINDOW coordinates: X,Y is its\n"
+    "                         bottom-left pixel (repeatable)\n"
+    "  --diff OUT.png         write expected | differences | actual (as the PNGs show)\n"
+    "  --json                 print a JSON report instead of the summary line; both\n"
+    "                         give positions in IMAGE coordinates\n"
+    "  --quiet                print nothing; the exit code tells\n"
     "  --help, --version\n"
     "exit: 0 pass, 1 differ, 2 error, 3 size mismatch\n";
 
@@ -71,6 +85,38 @@ static int parse_percent(const char *s, int64_t *ppm)
     return *ppm <= 1000000 ? 0 : -1;
 }
 
+/* "F", a decimal fraction 0..1 with up to 9 decimals, into parts per 10^9. */
+static int parse_fraction(const char *s, rast_diff_policy *p)
+{
+    const char *c = s;
+    int64_t whole = 0, frac = 0;
+    int digits = 0, places = 0;
+    for (; *c >= '0' && *c <= '9' && digits < 2; c++, digits++) {
+        whole = whole * 10 + (*c - '0');
+    }
+    if (*c == '.') {
+        for (c++; *c >= '0' && *c <= '9'; c++, places++, digits++) {
+            if (places == 9) {
+                return -1; /* finer than 10^-9 */
+            }
+            frac = frac * 10 + (*c - '0');
+        }
+    }
+    if (digits == 0 || *c != '\0') {
+        return -1;
+    }
+    for (; places < 9; places++) {
+        frac *= 10;
+    }
+    int64_t ppb = whole * RAST_DIFF_PPB + frac;
+    if (ppb > RAST_DIFF_PPB) {
+        return -1;
+    }
+    p->tolerance_is_fraction = true;
+    p->tolerance_ppb = ppb;
+    return 0;
+}
+
 static int parse_budget(const char *s, rast_diff_policy *p)
 {
     if (s != NULL && strchr(s, '%') != NULL) {
@@ -86,7 +132,7 @@ static int parse_budget(const char *s, rast_diff_policy *p)
     return 0;
 }
 
-static int parse_mask(const char *s, rast_diff_policy *p)
+static int parse_mask(const char *s, rast_diff_coords coords, rast_diff_policy *p)
 {
     if (s == NULL || p->mask_count == RAST_DIFF_MAX_MASKS) {
         return -1;
@@ -112,8 +158,8 @@ static int parse_mask(const char *s, rast_diff_policy *p)
         }
         field = comma + 1;
     }
-    p->masks[p->mask_count++] = (rast_diff_rect){(int)v[0], (int)v[1], (int)v[2], (int)v[3]};
-    return 0;
+    rast_diff_rect r = {(int)v[0], (int)v[1], (int)v[2], (int)v[3]};
+    return rast_diff_policy_add_mask(p, r, coords, NULL) == RAST_OK ? 0 : -1;
 }
 
 /* An option taking an integer value in lo..hi. */
@@ -132,13 +178,17 @@ static int set_int(const char *value, long lo, long hi, int *field)
 static int apply(const char *name, const char *value, rast_diff_policy *p)
 {
     if (strcmp(name, "--tolerance") == 0) {
-        return set_int(value, 0, 255, &p->tolerance);
+        p->tolerance_is_fraction = false; /* the later of the two tolerance options wins */
+        return set_int(value, 0, 65535, &p->tolerance);
+    }
+    if (strcmp(name, "--tolerance-float") == 0) {
+        return parse_fraction(value, p);
     }
     if (strcmp(name, "--radius") == 0) {
         return set_int(value, 0, 16, &p->radius);
     }
     if (strcmp(name, "--edge-threshold") == 0) {
-        return set_int(value, 0, 255, &p->edge_threshold);
+        return set_int(value, 0, 65535, &p->edge_threshold);
     }
     if (strcmp(name, "--shift-budget") == 0) {
         return parse_budget(value, p);
@@ -150,7 +200,10 @@ static int apply(const char *name, const char *value, rast_diff_policy *p)
         return set_int(value, 0, INT_MAX, &p->window_max);
     }
     if (strcmp(name, "--mask") == 0) {
-        return parse_mask(value, p);
+        return parse_mask(value, RAST_DIFF_IMAGE_COORDS, p);
+    }
+    if (strcmp(name, "--mask-window") == 0) {
+        return parse_mask(value, RAST_DIFF_WINDOW_COORDS, p);
     }
     return -1;
 }
@@ -162,7 +215,10 @@ static int apply_flag(const char *name, diff_options *o)
                  : strcmp(name, "--quiet") == 0 || strcmp(name, "-q") == 0 ? &o->quiet
                  : strcmp(name, "--help") == 0 || strcmp(name, "-h") == 0  ? &o->help
                  : strcmp(name, "--version") == 0                          ? &o->version
-                                                                           : NULL;
+                 : strcmp(name, "--antialiasing") == 0                     ? &o->policy.antialiasing
+                 : strcmp(name, "--fail-empty") == 0                       ? &o->policy.fail_empty
+                 : strcmp(name, "--allow-depth-mismatch") == 0 ? &o->policy.allow_depth_mismatch
+                                                               : NULL;
     if (flag != NULL) {
         *flag = true;
     }
@@ -172,9 +228,9 @@ static int apply_flag(const char *name, diff_options *o)
 /* The options that take a value. */
 static bool takes_value(const char *name)
 {
-    static const char *const names[] = {"--tolerance",    "--radius",       "--edge-threshold",
-                                        "--shift-budget", "--shift-window", "--shift-window-max",
-                                        "--mask",         "--diff"};
+    static const char *const names[] = {
+        "--tolerance",    "--tolerance-float",  "--radius", "--edge-threshold", "--shift-budget",
+        "--shift-window", "--shift-window-max", "--mask",   "--mask-window",    "--diff"};
     for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
         if (strcmp(name, names[i]) == 0) {
             return true;
@@ -246,6 +302,10 @@ int diff_options_parse(int argc, char **argv, diff_options *o, char *msg, size_t
     }
     if (!o->help && !o->version && (o->actual == NULL)) {
         snprintf(msg, n, "two PNG files are needed");
+        return -1;
+    }
+    if (o->actual != NULL && strcmp(o->expected, "-") == 0 && strcmp(o->actual, "-") == 0) {
+        snprintf(msg, n, "only one of the two files can be '-' (standard input)");
         return -1;
     }
     return 0;
