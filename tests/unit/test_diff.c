@@ -327,6 +327,288 @@ static void empty_image_against_drawn_fails_with_the_rule(void **state)
     rast_image_free(&drawn);
 }
 
+/* ---- 16-bit images ---------------------------------------------------------------- */
+
+static uint16_t *at16(rast_image16 *img, int x, int y)
+{
+    return img->rgba + 4 * ((size_t)(img->height - 1 - y) * (size_t)img->width + (size_t)x);
+}
+
+static void set16(rast_image16 *img, int x, int y, int v)
+{
+    uint16_t *p = at16(img, x, y);
+    p[0] = p[1] = p[2] = (uint16_t)v;
+    p[3] = (uint16_t)((1 << img->bits) - 1);
+}
+
+/* Grey v everywhere, a square of 50000 (or 195 at 8 bits) in the corner. */
+static rast_image16 flat16(int w, int h, int bits, int v)
+{
+    rast_image16 img;
+    assert_ok(rast_image16_init(&img, w, h, bits, NULL));
+    for (int y = 0; y < h; y++) {
+        for (int x = 0; x < w; x++) {
+            set16(&img, x, y, (x < 3 && y < 3) ? (bits == 16 ? 50000 : 195) : v);
+        }
+    }
+    return img;
+}
+
+static rast_diff_result compare16(const rast_image16 *e, const rast_image16 *a,
+                                  const rast_diff_policy *p)
+{
+    rast_diff_result r;
+    rast_error err;
+    if (rast_diff_compare16(e, a, p, &r, &err) != RAST_OK) {
+        fail_msg("compare16: %s", err.message);
+    }
+    return r;
+}
+
+/* Two depth pictures 200/65535 apart: 200 LSB at 16 bits, not "1". */
+static void sixteen_bit_images_compare_at_16_bits(void **state)
+{
+    (void)state;
+    rast_image16 e = flat16(16, 16, 16, 30000), a = flat16(16, 16, 16, 30000);
+    set16(&a, 10, 10, 30200);
+    rast_diff_policy p = strict();
+    rast_diff_result r = compare16(&e, &a, &p);
+    assert_false(r.pass);
+    assert_int_equal(r.bits, 16);
+    assert_int_equal(r.max_value, 65535);
+    assert_int_equal(r.max_delta, 200);
+    assert_int_equal(r.counts[RAST_DIFF_FAILING], 1);
+    assert_int_equal(r.worst[0].expected[0], 30000);
+    assert_int_equal(r.worst[0].actual[0], 30200);
+    assert_near(r.mae, 600.0 / (4.0 * 256.0), 1e-12); /* three channels of 200 */
+    assert_near(r.psnr, 10.0 * log10(65535.0 * 65535.0 / (3.0 * 40000.0 / 1024.0)), 1e-9);
+    rast_diff_result_free(&r);
+    p.tolerance = 200; /* in LSB of 16 bits */
+    r = compare16(&e, &a, &p);
+    assert_true(r.pass);
+    assert_int_equal(r.counts[RAST_DIFF_WITHIN], 1);
+    rast_diff_result_free(&r);
+    p.tolerance = 199;
+    r = compare16(&e, &a, &p);
+    assert_false(r.pass);
+    rast_diff_result_free(&r);
+    rast_image16_free(&e);
+    rast_image16_free(&a);
+}
+
+/* A fraction of full scale: t = floor(ppb * max / 10^9) at either depth. */
+static void tolerance_fraction_of_full_scale(void **state)
+{
+    (void)state;
+    rast_image16 e = flat16(8, 8, 16, 30000), a = flat16(8, 8, 16, 30000);
+    set16(&a, 5, 5, 30262);
+    rast_diff_policy p = strict();
+    p.tolerance_is_fraction = true;
+    p.tolerance_ppb = 4000000; /* 0.004 * 65535 = 262.14 */
+    rast_diff_result r = compare16(&e, &a, &p);
+    assert_true(r.pass);
+    assert_int_equal(r.tolerance, 262);
+    assert_int_equal(r.edge_threshold, 262);
+    rast_diff_result_free(&r);
+    set16(&a, 5, 5, 30263);
+    r = compare16(&e, &a, &p);
+    assert_false(r.pass);
+    rast_diff_result_free(&r);
+    rast_image16_free(&e);
+    rast_image16_free(&a);
+    /* The same fraction at 8 bits: 0.004 * 255 = 1.02 -> 1. */
+    rast_image e8 = flat(8, 8, 100), a8 = copy(&e8);
+    set(&a8, 5, 5, 101, 100, 100, 255);
+    r = compare(&e8, &a8, &p);
+    assert_true(r.pass);
+    assert_int_equal(r.tolerance, 1);
+    rast_diff_result_free(&r);
+    p.tolerance_ppb = RAST_DIFF_PPB; /* the whole scale */
+    set(&a8, 5, 5, 0, 255, 0, 0);
+    r = compare(&e8, &a8, &p);
+    assert_true(r.pass);
+    assert_int_equal(r.tolerance, 255);
+    rast_diff_result_free(&r);
+    rast_image_free(&e8);
+    rast_image_free(&a8);
+}
+
+/* 8-bit against 16-bit is an error unless allowed; then the 16-bit image is
+ * rounded to 8 bits and the comparison is at 8 bits. */
+static void depth_mismatch_is_an_error_unless_allowed(void **state)
+{
+    (void)state;
+    rast_image16 deep = flat16(8, 8, 16, 30000), shallow = flat16(8, 8, 8, 117);
+    rast_diff_policy p = strict();
+    rast_diff_result r;
+    rast_error err;
+    assert_int_equal(rast_diff_compare16(&deep, &shallow, &p, &r, &err), RAST_EINVAL);
+    assert_non_null(strstr(err.message, "16 bits per sample"));
+    rast_diff_result_free(&r);
+    p.allow_depth_mismatch = true;
+    r = compare16(&deep, &shallow, &p);
+    assert_true(r.pass); /* 30000 -> 117, 50000 -> 195 */
+    assert_int_equal(r.bits, 8);
+    assert_int_equal(r.expected_bits, 16);
+    assert_int_equal(r.actual_bits, 8);
+    assert_int_equal(r.counts[RAST_DIFF_IDENTICAL], 64);
+    rast_diff_result_free(&r);
+    set16(&shallow, 4, 4, 119); /* 2 LSB of 8 bits off */
+    r = compare16(&shallow, &deep, &p);
+    assert_false(r.pass);
+    assert_int_equal(r.max_delta, 2);
+    rast_diff_result_free(&r);
+    rast_image16_free(&deep);
+    rast_image16_free(&shallow);
+}
+
+/* A tolerance or threshold beyond the depth's largest sample is an error. */
+static void tolerance_beyond_the_depth_is_an_error(void **state)
+{
+    (void)state;
+    rast_image16 e = flat16(4, 4, 16, 0);
+    rast_image e8 = flat(4, 4, 0);
+    rast_diff_policy p = strict();
+    rast_diff_result r;
+    rast_error err;
+    p.tolerance = 300;
+    assert_int_equal(rast_diff_compare(&e8, &e8, &p, &r, &err), RAST_EINVAL);
+    assert_non_null(strstr(err.message, "tolerance 300 is beyond 255"));
+    rast_diff_result_free(&r);
+    r = compare16(&e, &e, &p); /* fine at 16 bits */
+    assert_true(r.pass);
+    rast_diff_result_free(&r);
+    p = strict();
+    p.edge_threshold = 256;
+    assert_int_equal(rast_diff_compare(&e8, &e8, &p, &r, &err), RAST_EINVAL);
+    assert_non_null(strstr(err.message, "edge threshold 256"));
+    rast_diff_result_free(&r);
+    p = strict();
+    p.tolerance = 65536;
+    assert_int_equal(rast_diff_policy_check(&p, &err), RAST_EINVAL);
+    p = strict();
+    p.tolerance_is_fraction = true;
+    p.tolerance_ppb = RAST_DIFF_PPB + 1;
+    assert_int_equal(rast_diff_policy_check(&p, &err), RAST_EINVAL);
+    rast_image16_free(&e);
+    rast_image_free(&e8);
+}
+
+/* ---- anti-aliasing ---------------------------------------------------------------- */
+
+/* Black left of x = 11, white right of it, a one-pixel ramp of grey `ramp`
+ * at x = 11: an anti-aliased vertical edge. */
+static rast_image ramp_edge(int ramp)
+{
+    rast_image img = split(24, 16, 12);
+    rect(&img, 11, 0, 1, 16, ramp, ramp, ramp, 255);
+    return img;
+}
+
+/* The ramp drawn in another grey: failing as it stands (no match within
+ * t anywhere near), accepted as anti-aliased when asked, and then counted
+ * against neither the budget nor the window. */
+static void antialiased_ramp_is_accepted_when_asked(void **state)
+{
+    (void)state;
+    rast_image e = ramp_edge(128), a = ramp_edge(100);
+    rast_diff_policy p = strict();
+    rast_diff_result r = compare(&e, &a, &p);
+    assert_false(r.pass);
+    assert_int_equal(r.counts[RAST_DIFF_FAILING], 16);
+    rast_diff_result_free(&r);
+    p.antialiasing = true;
+    r = compare(&e, &a, &p);
+    assert_true(r.pass);
+    assert_int_equal(r.counts[RAST_DIFF_ANTIALIASED], 16);
+    assert_int_equal(class_at(&r, 11, 7), RAST_DIFF_ANTIALIASED);
+    assert_int_equal(r.worst_window_count, 0);
+    rast_diff_result_free(&r);
+    rast_image_free(&e);
+    rast_image_free(&a);
+}
+
+/* Anti-aliased in either image: a hard edge in expected, a ramp pixel in
+ * actual (which only the actual image shows as a ramp). */
+static void antialiased_in_either_image(void **state)
+{
+    (void)state;
+    rast_image e = split(24, 16, 12), a = copy(&e);
+    set(&a, 11, 7, 128, 128, 128, 255); /* one ramp pixel on the hard edge */
+    rast_diff_policy p = strict();
+    p.antialiasing = true;
+    rast_diff_result r = compare(&e, &a, &p);
+    assert_int_equal(class_at(&r, 11, 7), RAST_DIFF_ANTIALIASED);
+    rast_diff_result_free(&r);
+    r = compare(&a, &e, &p); /* the other way round */
+    assert_int_equal(class_at(&r, 11, 7), RAST_DIFF_ANTIALIASED);
+    rast_diff_result_free(&r);
+    rast_image_free(&e);
+    rast_image_free(&a);
+}
+
+/* What the detector must not excuse: a stray pixel in a flat area (8 equal
+ * neighbours in expected; in actual no neighbour brighter than it), a
+ * hard edge moved by one pixel (5 equal neighbours either side), and a
+ * ramp whose dark side is not flat (its darkest neighbour has no more than
+ * 2 equal neighbours). */
+static void antialiasing_rejects_what_is_not_a_ramp(void **state)
+{
+    (void)state;
+    rast_diff_policy p = strict();
+    p.antialiasing = true;
+    rast_image e = scene(16, 16), a = copy(&e);
+    set(&a, 5, 5, 200, 200, 200, 255);
+    rast_diff_result r = compare(&e, &a, &p);
+    assert_int_equal(class_at(&r, 5, 5), RAST_DIFF_FAILING);
+    rast_diff_result_free(&r);
+    rast_image_free(&e);
+    rast_image_free(&a);
+
+    e = split(64, 64, 32);
+    a = split(64, 64, 33);
+    r = compare(&e, &a, &p);
+    assert_int_equal(r.counts[RAST_DIFF_ANTIALIASED], 0);
+    assert_int_equal(r.reasons, RAST_DIFF_FAIL_BUDGET | RAST_DIFF_FAIL_WINDOW);
+    rast_diff_result_free(&r);
+    rast_image_free(&e);
+    rast_image_free(&a);
+
+    e = ramp_edge(128);
+    a = ramp_edge(100);
+    for (int y = 0; y < 16; y++) { /* the dark side becomes a checkerboard */
+        for (int x = 0; x < 11; x++) {
+            int v = ((x + y) & 1) ? 0 : 40;
+            set(&e, x, y, v, v, v, 255);
+            set(&a, x, y, v, v, v, 255);
+        }
+    }
+    r = compare(&e, &a, &p);
+    assert_int_equal(class_at(&r, 11, 7), RAST_DIFF_FAILING);
+    rast_diff_result_free(&r);
+    rast_image_free(&e);
+    rast_image_free(&a);
+}
+
+/* A ramp pixel has at most 2 equal neighbours: where the ramp is two pixels
+ * wide in both images, (11, 7) has 3 and is not anti-aliased, while the
+ * ramp further down still is. */
+static void antialiased_pixel_has_at_most_two_equal_neighbours(void **state)
+{
+    (void)state;
+    rast_image e = ramp_edge(128), a = ramp_edge(100);
+    set(&e, 10, 7, 128, 128, 128, 255);
+    set(&a, 10, 7, 100, 100, 100, 255);
+    rast_diff_policy p = strict();
+    p.antialiasing = true;
+    rast_diff_result r = compare(&e, &a, &p);
+    assert_int_equal(class_at(&r, 11, 7), RAST_DIFF_FAILING);
+    assert_int_equal(class_at(&r, 11, 12), RAST_DIFF_ANTIALIASED);
+    rast_diff_result_free(&r);
+    rast_image_free(&e);
+    rast_image_free(&a);
+}
+
 /* ---- the classes, one by one ------------------------------------------------------ */
 
 static void every_class_in_one_comparison(void **state)
@@ -507,6 +789,46 @@ static void masks_use_the_png_top_left_origin(void **state)
     assert_int_equal(r.counts[RAST_DIFF_MASKED], 200);
     assert_int_equal(r.reasons, RAST_DIFF_FAIL_NOTHING);
     rast_diff_result_free(&r);
+    rast_image_free(&e);
+    rast_image_free(&a);
+}
+
+/* Masks in window coordinates: origin at the bottom-left pixel, y up. The
+ * pixel at image (3, 1) of a 10-high image is window (3, 8). */
+static void masks_in_window_coordinates(void **state)
+{
+    (void)state;
+    rast_image e = flat(20, 10, 50), a = copy(&e);
+    set(&a, 3, 1, 250, 50, 50, 255);
+    rast_diff_policy p = strict();
+    assert_ok(
+        rast_diff_policy_add_mask(&p, (rast_diff_rect){2, 7, 3, 3}, RAST_DIFF_WINDOW_COORDS, NULL));
+    rast_diff_result r = compare(&e, &a, &p);
+    assert_true(r.pass);
+    assert_int_equal(r.counts[RAST_DIFF_MASKED], 9);
+    assert_int_equal(class_at(&r, 2, 0), RAST_DIFF_MASKED); /* window rows 7..9 = image 2..0 */
+    assert_int_equal(class_at(&r, 2, 2), RAST_DIFF_MASKED);
+    assert_int_equal(class_at(&r, 2, 3), RAST_DIFF_IDENTICAL);
+    rast_diff_result_free(&r);
+    p.masks[0] = (rast_diff_rect){2, 0, 3, 3}; /* window rows 0..2: the bottom of the image */
+    r = compare(&e, &a, &p);
+    assert_false(r.pass);
+    assert_int_equal(class_at(&r, 2, 9), RAST_DIFF_MASKED);
+    rast_diff_result_free(&r);
+    /* Clipped like image masks: one reaching above the top. */
+    p.masks[0] = (rast_diff_rect){0, 8, 5, 100};
+    r = compare(&e, &a, &p);
+    assert_true(r.pass);
+    assert_int_equal(r.counts[RAST_DIFF_MASKED], 10);
+    rast_diff_result_free(&r);
+    /* No more than RAST_DIFF_MAX_MASKS. */
+    for (int i = p.mask_count; i < RAST_DIFF_MAX_MASKS; i++) {
+        assert_ok(rast_diff_policy_add_mask(&p, (rast_diff_rect){0, 0, 1, 1},
+                                            RAST_DIFF_IMAGE_COORDS, NULL));
+    }
+    assert_int_equal(
+        rast_diff_policy_add_mask(&p, (rast_diff_rect){0, 0, 1, 1}, RAST_DIFF_IMAGE_COORDS, NULL),
+        RAST_ELIMIT);
     rast_image_free(&e);
     rast_image_free(&a);
 }
@@ -716,7 +1038,8 @@ static void reports_say_the_verdict(void **state)
     char *line = report(&r, &p, false);
     assert_non_null(strstr(line, "FAIL (failing_pixels) 32x32"));
     assert_non_null(strstr(line, "failing 1 in 1 clusters"));
-    assert_non_null(strstr(line, "max delta 40"));
+    assert_non_null(strstr(line, "; 8-bit samples: max delta 40 of 255, MAE "));
+    assert_null(strstr(line, "antialiased")); /* only when the mode is on */
     free(line);
     char *json = report(&r, &p, true);
     assert_non_null(strstr(json, "\"verdict\": \"FAIL\""));
@@ -726,6 +1049,12 @@ static void reports_say_the_verdict(void **state)
     assert_non_null(
         strstr(json, "\"expected\": [100, 100, 100, 255], \"actual\": [140, 100, 100, 255]"));
     assert_non_null(strstr(json, "\"percent\": 0.1000"));
+    assert_non_null(strstr(json, "\"bit_depth\": 8,\n  \"max_value\": 255,\n"));
+    assert_non_null(strstr(json, "\"width\": 32, \"height\": 32, \"bit_depth\": 8}"));
+    assert_non_null(strstr(json, "\"tolerance\": 1, \"tolerance_float\": null,"));
+    assert_non_null(strstr(json, "\"fail_empty\": false, \"antialiasing\": false, "
+                                 "\"allow_depth_mismatch\": false, \"masks\": []"));
+    assert_non_null(strstr(json, "\"antialiased\": 0, \"failing\": 1, "));
     free(json);
     rast_diff_result_free(&r);
     r = compare(&e, &e, &p);
@@ -741,6 +1070,38 @@ static void reports_say_the_verdict(void **state)
     rast_image_free(&a);
 }
 
+/* A 16-bit comparison reports in 16-bit units and says so. */
+static void reports_give_the_bit_depth(void **state)
+{
+    (void)state;
+    rast_image16 e = flat16(8, 8, 16, 30000), a = flat16(8, 8, 16, 30000);
+    set16(&a, 6, 6, 30200);
+    rast_diff_policy p = strict();
+    p.tolerance_is_fraction = true;
+    p.tolerance_ppb = 2500000; /* 0.0025 * 65535 = 163.8 */
+    p.antialiasing = true;
+    assert_ok(
+        rast_diff_policy_add_mask(&p, (rast_diff_rect){0, 0, 1, 1}, RAST_DIFF_WINDOW_COORDS, NULL));
+    rast_diff_result r = compare16(&e, &a, &p);
+    char *line = report(&r, &p, false);
+    assert_non_null(strstr(line, "antialiased 0, failing 1"));
+    assert_non_null(strstr(line, "; 16-bit samples: max delta 200 of 65535, MAE "));
+    free(line);
+    char *json = report(&r, &p, true);
+    assert_non_null(strstr(json, "\"bit_depth\": 16,\n  \"max_value\": 65535,\n"));
+    assert_non_null(strstr(json, "\"tolerance\": 163, \"tolerance_float\": 0.0025, "));
+    assert_non_null(strstr(json, "\"edge_threshold\": 163, "));
+    assert_non_null(strstr(json, "\"max_delta\": 200,"));
+    assert_non_null(strstr(json, "\"expected\": [30000, 30000, 30000, 65535], "
+                                 "\"actual\": [30200, 30200, 30200, 65535]"));
+    assert_non_null(strstr(json, "\"coords\": \"window\""));
+    assert_non_null(strstr(json, "\"antialiasing\": true"));
+    free(json);
+    rast_diff_result_free(&r);
+    rast_image16_free(&e);
+    rast_image16_free(&a);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -753,12 +1114,21 @@ int main(void)
         cmocka_unit_test(alpha_only_change_fails),
         cmocka_unit_test(empty_image_rule_is_an_option),
         cmocka_unit_test(empty_image_against_drawn_fails_with_the_rule),
+        cmocka_unit_test(sixteen_bit_images_compare_at_16_bits),
+        cmocka_unit_test(tolerance_fraction_of_full_scale),
+        cmocka_unit_test(depth_mismatch_is_an_error_unless_allowed),
+        cmocka_unit_test(tolerance_beyond_the_depth_is_an_error),
+        cmocka_unit_test(antialiased_ramp_is_accepted_when_asked),
+        cmocka_unit_test(antialiased_in_either_image),
+        cmocka_unit_test(antialiasing_rejects_what_is_not_a_ramp),
+        cmocka_unit_test(antialiased_pixel_has_at_most_two_equal_neighbours),
         cmocka_unit_test(every_class_in_one_comparison),
         cmocka_unit_test(shift_needs_a_match_within_the_radius),
         cmocka_unit_test(edge_threshold_decides_what_is_an_edge),
         cmocka_unit_test(shift_budget_is_exact),
         cmocka_unit_test(window_limit_slides),
         cmocka_unit_test(masks_use_the_png_top_left_origin),
+        cmocka_unit_test(masks_in_window_coordinates),
         cmocka_unit_test(masked_pixels_are_not_neighbours),
         cmocka_unit_test(psnr_and_mae_from_integer_sums),
         cmocka_unit_test(clusters_are_8_connected_largest_first),
@@ -767,6 +1137,7 @@ int main(void)
         cmocka_unit_test(bad_policy_and_images_are_errors),
         cmocka_unit_test(picture_is_expected_difference_actual),
         cmocka_unit_test(reports_say_the_verdict),
+        cmocka_unit_test(reports_give_the_bit_depth),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
