@@ -23,7 +23,8 @@ set(RAST_COMPARE_POLICY
   --edge-threshold 1
   --shift-budget 0
   --shift-window 8
-  --shift-window-max 0)
+  --shift-window-max 0
+  --fail-empty)
 
 # Per-scene exceptions: rast_compare_override(NAME REASON "why" OPTIONS ...)
 # appends OPTIONS (the later value of an option wins) for compare_NAME, and

@@ -12,7 +12,8 @@
 #   config_osmesa_bad_value     a value other than AUTO, ON, OFF is an error
 #   config_tools_off            RAST_BUILD_TOOLS=OFF keeps rast-diff's tests
 #   config_osmesa_off_build     (also labelled `slow`: a whole second build,
-#                               about two minutes on two cores) builds the
+#                               about a minute on two idle cores, two to three
+#                               beside the rest of the suite) builds the
 #                               OSMesa-free configuration and runs its tests
 set(CONFIG_SH ${CMAKE_CURRENT_LIST_DIR}/configure.sh)
 set(CONFIG_DIR ${CMAKE_BINARY_DIR}/tests/config-builds)
@@ -48,4 +49,6 @@ config_test(tools_off
   -- ${PROJECT_SOURCE_DIR} ${CONFIG_DIR}/tools-off ${CONFIG_ARGS} -DRAST_BUILD_TOOLS=OFF)
 config_test(osmesa_off_build --build --tests-lack "${OSMESA_TESTS}"
   -- ${PROJECT_SOURCE_DIR} ${CONFIG_DIR}/osmesa-off-build ${CONFIG_ARGS} -DRAST_WITH_OSMESA=OFF)
-set_tests_properties(config_osmesa_off_build PROPERTIES LABELS "config;slow" TIMEOUT 900)
+# The highest cost so that ctest -j starts it first, beside the others.
+set_tests_properties(config_osmesa_off_build PROPERTIES LABELS "config;slow" TIMEOUT 900
+                     COST 10000)
