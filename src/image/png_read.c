@@ -104,8 +104,9 @@ static void widen_rows(png_read_state *s)
         uint16_t *row = s->samples + n * (size_t)y;
         const unsigned char *bytes = (const unsigned char *)row;
         for (size_t j = 0; j < n; j++) {
-            row[j] =
-                s->bits == 16 ? (uint16_t)(bytes[2 * j] << 8 | bytes[2 * j + 1]) : bytes[n + j];
+            unsigned v =
+                s->bits == 16 ? (unsigned)bytes[2 * j] << 8 | bytes[2 * j + 1] : bytes[n + j];
+            row[j] = (uint16_t)v;
         }
     }
 }
