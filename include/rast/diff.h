@@ -222,8 +222,9 @@ void rast_diff_result_free(rast_diff_result *result);
  * "shift_accepted", "antialiased", "failing", "masked". */
 const char *rast_diff_class_name(rast_diff_class cls);
 
-/* The picture of a comparison, 3W x H: expected | differences | actual,
- * drawn from 8-bit copies of the images (rast_image16_to_image).
+/* The picture of a comparison, 3W x H: expected | differences | actual.
+ * It takes 8-bit images: give 16-bit ones as rast_image16_to_image copies
+ * (the classes stay those of the comparison at 16 bits).
  * The middle panel is a faded grey copy of expected with within-tolerance
  * pixels tinted faint blue, shift-accepted yellow, anti-aliased green,
  * failing red and masked dark grey. The outer panels show the images over a grey checkerboard so

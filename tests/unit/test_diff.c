@@ -523,6 +523,10 @@ static void antialiased_ramp_is_accepted_when_asked(void **state)
     assert_int_equal(r.counts[RAST_DIFF_ANTIALIASED], 16);
     assert_int_equal(class_at(&r, 11, 7), RAST_DIFF_ANTIALIASED);
     assert_int_equal(r.worst_window_count, 0);
+    rast_image pic; /* green in the middle panel */
+    assert_ok(rast_diff_image(&e, &a, &r, &pic, NULL));
+    assert_memory_equal(at(&pic, 24 + 11, 7), ((const uint8_t[4]){96, 200, 96, 255}), 4);
+    rast_image_free(&pic);
     rast_diff_result_free(&r);
     rast_image_free(&e);
     rast_image_free(&a);
