@@ -9,8 +9,10 @@
 #                         with pixel_check; each requires its scene's render
 #                         (fixture render_<scene>), so `ctest -j` is safe
 #   trace_*               `rast render --trace` prints the notes' numbers
-#   bench_parse_<scene>   every scenes/bench/*.scene loads (not rendered:
-#                         the benchmarks are far too slow for the sanitizers)
+#   bench_parse_<scene>   every scenes/bench/*.scene loads, and every
+#                         scenes/bench/scaling/*.scene (bench_parse_scaling_*)
+#                         (not rendered: the benchmarks are far too slow for
+#                         the sanitizers)
 #
 # pixel_check takes PNG coordinates: (0, 0) is the TOP-left pixel, y down. A
 # scene's window coordinates have y up from the bottom row, so window pixel
@@ -247,9 +249,15 @@ rast_trace_test(default_embedded
   LINES ${DEFAULT_MATRICES})
 
 # ---- the benchmark scenes still load ----
+# scenes/bench/*.scene (rast-bench's default run) and the scaling series of
+# scenes/bench/scaling/ (bench_parse_scaling_<name>).
 file(GLOB RAST_BENCH_SCENES CONFIGURE_DEPENDS ${RENDER_SCENES}/bench/*.scene)
-foreach(scene IN LISTS RAST_BENCH_SCENES)
+file(GLOB RAST_BENCH_SCALING CONFIGURE_DEPENDS ${RENDER_SCENES}/bench/scaling/*.scene)
+foreach(scene IN LISTS RAST_BENCH_SCENES RAST_BENCH_SCALING)
   get_filename_component(name ${scene} NAME_WE)
+  if(scene IN_LIST RAST_BENCH_SCALING)
+    set(name scaling_${name})
+  endif()
   add_test(NAME bench_parse_${name} COMMAND scene_parse_check ${scene})
   set_tests_properties(bench_parse_${name} PROPERTIES LABELS render)
 endforeach()

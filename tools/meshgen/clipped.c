@@ -34,11 +34,12 @@
 #define TILT 2.0
 #define C_LO 1.02
 #define C_HI 3.04
-/* Kept: a visible part of AREA_LO to AREA_HI pixels, every corner at least
- * MARGIN pixel from a snapping tie, every given corner at least PLANE_GAP
- * (in clip units, times w) from every clip plane. */
-#define AREA_LO    100.0
-#define AREA_HI    2500.0
+/* Kept: a visible part of AREA_LO to AREA_HI of the image (104 to 2592
+ * pixels of 1920 x 1080), every corner at least MARGIN pixel from a snapping
+ * tie, every given corner at least PLANE_GAP (in clip units, times w) from
+ * every clip plane. */
+#define AREA_LO    (1.0 / 20000.0)
+#define AREA_HI    (1.0 / 800.0)
 #define MARGIN     (1.0 / 2048.0)
 #define PLANE_GAP  1e-3
 #define TRIES      100000
@@ -191,7 +192,7 @@ static int make_triangle(mg_rng *r, const mg_clipped_args *a, double c, clip_tri
     for (int tries = 0; tries < TRIES; tries++) {
         draw_triangle(r, c, t);
         if (crosses_as_asked(t)) {
-            double area = visible_area(t, a);
+            double area = visible_area(t, a) / ((double)a->width * (double)a->height);
             if (area >= AREA_LO && area <= AREA_HI) {
                 return 1;
             }

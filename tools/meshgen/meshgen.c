@@ -36,7 +36,7 @@
  * COUNT triangles in eye coordinates for the camera { near 1 far 100 } with
  * eye = world and the standard frustum (scenes/bench/clipped.scene), each
  * crossing the near plane, and about half of them the left or right plane
- * too (some the top or bottom). Each keeps 100 to 2500 pixels of a WIDTH x
+ * too (some the top or bottom). Each keeps 1/20000 to 1/800 of a WIDTH x
  * HEIGHT image after clipping; the corners of the clipped polygons stay
  * away from snapping ties, and the triangles lie in parallel planes, so no
  * two meet (clipped.c says why both matter).
