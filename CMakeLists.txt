@@ -14,6 +14,7 @@ endif()
 
 option(RAST_WERROR "Treat compiler warnings as errors" ON)
 option(RAST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RAST_SANITIZE_THREAD "Build with ThreadSanitizer (not with RAST_SANITIZE)" OFF)
 option(RAST_BUILD_TESTS "Build the cmocka test suite" ON)
 option(RAST_BUILD_TOOLS "Build tools/ (rast-diff, rast-osmesa, rast-bench)" ON)
 
