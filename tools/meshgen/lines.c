@@ -26,7 +26,7 @@ static void lines_header(const mg_lines_args *a)
 {
     printf("# %ld line segments of about %g pixels for a %ld x %ld image, written by\n", a->count,
            a->length, a->width, a->height);
-    printf("#     meshgen lines %llu %ld %g %ld %ld\n", (unsigned long long)a->seed, a->count,
+    printf("#     meshgen lines %llu %ld %.15g %ld %ld\n", (unsigned long long)a->seed, a->count,
            a->length, a->width, a->height);
     printf("# (tools/meshgen; MIT licence like the rest of rast). x and y are window\n");
     printf("# pixels, every end on a whole pixel; z is the segment's depth level, 0 to\n");

@@ -19,8 +19,8 @@
 #define SOUP_TRIES 1000
 
 /* The farthest a corner can lie from the centre, in pixels, for any shape
- * (the image must have room for it). Unscaled, each
- * of the three fans (centre, corner, next corner) has at least the area
+ * (the image must have room for it). Unscaled, each of the three fans
+ * (centre, corner, next corner) has at least the area
  * RAD_LO^2 sin(2 pi / 3 + 2 JITTER) / 2, so the scale is at most
  * sqrt(area / (three of those)). */
 static double soup_reach(double area)
@@ -41,8 +41,8 @@ static long twice_area(pixel a, pixel b, pixel c)
 
 /* A triangle of about `area` pixels with its corners on whole pixels, inside
  * the image by at least one pixel: a jittered equilateral triangle, scaled,
- * turned, moved to a centre at which it fits, and rounded. False when rounding took it more than 10
- * % off the area. */
+ * turned, moved to a centre at which it fits, and rounded. False when
+ * rounding took it more than 10 % off the area. */
 static int soup_triangle(mg_rng *r, const mg_soup_args *a, pixel out[3])
 {
     double px[3], py[3], turn = mg_rng_range(r, 0.0, 2.0 * PI);
@@ -72,7 +72,7 @@ static void soup_header(const mg_soup_args *a)
 {
     printf("# %ld triangles of about %g pixels for a %ld x %ld image, written by\n", a->count,
            a->area, a->width, a->height);
-    printf("#     meshgen soup %llu %ld %g %ld %ld\n", (unsigned long long)a->seed, a->count,
+    printf("#     meshgen soup %llu %ld %.15g %ld %ld\n", (unsigned long long)a->seed, a->count,
            a->area, a->width, a->height);
     printf("# (tools/meshgen; MIT licence like the rest of rast). x and y are window\n");
     printf("# pixels, every corner on a whole pixel; z is the triangle's depth level,\n");
