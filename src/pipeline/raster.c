@@ -151,6 +151,58 @@ static void shade_corner(const rast_shade_setup *sh, int x, int y, rast_block_jo
     }
 }
 
+/* Where each edge crosses a row: x = k0 + k1 y on the line c + a x + b y =
+ * 0, in double, for the band bound below (edges with a = 0 have none). */
+typedef struct edge_line {
+    double k0, k1;
+    int side; /* +1: inside to the right (a > 0), -1: to the left, 0: a = 0 */
+} edge_line;
+
+static void edge_lines(const rast_prim *p, edge_line *l)
+{
+    for (int i = 0; i < p->s.edge_count; i++) {
+        const rast_edge *e = &p->s.edge[i];
+        l[i].side = e->a > 0 ? 1 : e->a < 0 ? -1 : 0;
+        l[i].k0 = e->a != 0 ? -(double)e->c / (double)e->a : 0.0;
+        l[i].k1 = e->a != 0 ? -(double)e->b / (double)e->a : 0.0;
+    }
+}
+
+/* The columns [*x0, *x1) of the band of rows [y0, y1) that p's edges can
+ * leave inside: an edge with a > 0 is positive only right of its line, one
+ * with a < 0 only left of it. The bound is worked in double with a pixel to
+ * spare on each side; it only saves visiting blocks, whose own exact test
+ * still decides (a thin line's box would otherwise cost a block test for
+ * every block of its box). */
+static void band_columns(const rast_prim *p, const edge_line *l, int y0, int y1, int *x0, int *x1)
+{
+    double box0 = (double)*x0, box1 = (double)*x1;
+    double lo = box0, hi = box1;
+    for (int i = 0; i < p->s.edge_count; i++) {
+        if (l[i].side == 0) {
+            continue;
+        }
+        double at0 = l[i].k0 + l[i].k1 * y0, at1 = l[i].k0 + l[i].k1 * (y1 - 1);
+        if (l[i].side > 0) {
+            double x = (at0 < at1 ? at0 : at1) - 1.0;
+            lo = x > lo ? x : lo;
+        } else {
+            double x = (at0 > at1 ? at0 : at1) + 2.0;
+            hi = x < hi ? x : hi;
+        }
+    }
+    /* Clamped to the box before any conversion: a nearly horizontal edge
+     * crosses the band far outside it. */
+    lo = lo > box1 ? box1 : lo;
+    hi = hi < lo ? lo : hi;
+    *x0 = (int)lo;
+    *x1 = (int)hi;
+}
+
+/* Boxes at most this many blocks wide visit every block of a row: bounding
+ * the band costs more than it saves. */
+#define BAND_MIN_BLOCKS 4
+
 void rast_prim_raster(const rast_prim *p, rast_rect rect, rast_block_kernel k, rast_block_target *t)
 {
     int x0 = p->x0 > rect.x0 ? p->x0 : rect.x0;
@@ -169,6 +221,11 @@ void rast_prim_raster(const rast_prim *p, rast_rect rect, rast_block_kernel k, r
     for (int i = 0; i < p->s.edge_count; i++) {
         edge_walk_init(&p->s.edge[i], bx0, by0, &rows[i]);
     }
+    bool banded = x1 - bx0 > BAND_MIN_BLOCKS * RAST_BLOCK_SIZE;
+    edge_line lines[4];
+    if (banded) {
+        edge_lines(p, lines);
+    }
     rast_block_job job;
     job.prim = p;
     shade_steps(&p->s.shade, &job);
@@ -176,9 +233,17 @@ void rast_prim_raster(const rast_prim *p, rast_rect rect, rast_block_kernel k, r
         job.y = by;
         job.row0 = y0 > by ? y0 - by : 0;
         job.row1 = y1 - by < RAST_BLOCK_SIZE ? y1 - by : RAST_BLOCK_SIZE;
+        int sx0 = x0, sx1 = x1;
+        if (banded) {
+            band_columns(p, lines, by + job.row0, by + job.row1, &sx0, &sx1);
+        }
+        int first = sx0 & ~mask;
         edge_walk ew[4];
         memcpy(ew, rows, sizeof ew);
-        for (int bx = bx0; bx < x1; bx += RAST_BLOCK_SIZE) {
+        for (int i = 0; i < p->s.edge_count; i++) {
+            ew[i].e += ew[i].step_x * ((first - bx0) / RAST_BLOCK_SIZE);
+        }
+        for (int bx = first; bx < sx1; bx += RAST_BLOCK_SIZE) {
             bool hit = classify_edges(p, ew, &job);
             for (int i = 0; i < p->s.edge_count; i++) {
                 ew[i].e += ew[i].step_x;

@@ -365,16 +365,15 @@ static rast_status raster_triangles(render_ctx *c, const rast_object *obj, rast_
         }
         const uint32_t *idx = w->prim + p;
         const rast_window_vertex *v[3] = {&w->win[idx[0]], &w->win[idx[1]], &w->win[idx[2]]};
-        int64_t x[3], y[3];
-        rast_setup_result r = RAST_SETUP_OK;
-        for (int k = 0; k < 3; k++) {
-            x[k] = w->snap[2 * idx[k]];
-            y[k] = w->snap[2 * idx[k] + 1];
-            r = x[k] == NO_SNAP ? RAST_SETUP_OUT_OF_RANGE : r;
-        }
+        const int64_t *snapped[3] = {&w->snap[2 * idx[0]], &w->snap[2 * idx[1]],
+                                     &w->snap[2 * idx[2]]};
+        rast_setup_result r =
+            (snapped[0][0] == NO_SNAP || snapped[1][0] == NO_SNAP || snapped[2][0] == NO_SNAP)
+                ? RAST_SETUP_OUT_OF_RANGE
+                : RAST_SETUP_OK;
         rast_prim *slot = rast_tiler_next(c->tiler); /* set up in place */
         if (r == RAST_SETUP_OK) {
-            r = rast_setup_triangle_snapped(v, x, y, obj->cull, obj->shading, &slot->s);
+            r = rast_setup_triangle_snapped(v, snapped, obj->cull, obj->shading, &slot->s);
         }
         if (r == RAST_SETUP_OK) {
             st = emit(c, slot, obj->depth_test, err);

@@ -175,21 +175,22 @@ bool rast_snap_vertex(const rast_window_vertex *v, int64_t *x, int64_t *y)
 rast_setup_result rast_setup_triangle(const rast_window_vertex *const v[3], rast_cull cull,
                                       rast_shading shading, rast_setup_prim *out)
 {
-    int64_t x[3], y[3];
+    int64_t snapped[3][2];
     for (int i = 0; i < 3; i++) {
-        if (!rast_snap_vertex(v[i], &x[i], &y[i])) {
+        if (!rast_snap_vertex(v[i], &snapped[i][0], &snapped[i][1])) {
             return RAST_SETUP_OUT_OF_RANGE;
         }
     }
-    return rast_setup_triangle_snapped(v, x, y, cull, shading, out);
+    const int64_t *const at[3] = {snapped[0], snapped[1], snapped[2]};
+    return rast_setup_triangle_snapped(v, at, cull, shading, out);
 }
 
 rast_setup_result rast_setup_triangle_snapped(const rast_window_vertex *const v[3],
-                                              const int64_t sx[3], const int64_t sy[3],
-                                              rast_cull cull, rast_shading shading,
-                                              rast_setup_prim *out)
+                                              const int64_t *const snapped[3], rast_cull cull,
+                                              rast_shading shading, rast_setup_prim *out)
 {
-    int64_t x[3] = {sx[0], sx[1], sx[2]}, y[3] = {sy[0], sy[1], sy[2]};
+    int64_t x[3] = {snapped[0][0], snapped[1][0], snapped[2][0]};
+    int64_t y[3] = {snapped[0][1], snapped[1][1], snapped[2][1]};
     int64_t area = rast_snapped_area(x, y);
     if (area == 0) {
         return RAST_SETUP_EMPTY;

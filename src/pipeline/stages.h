@@ -186,13 +186,12 @@ rast_setup_result rast_setup_triangle(const rast_window_vertex *const v[3], rast
 /* The snapped position of v (rast_snap of x and y); false when a coordinate
  * is beyond RAST_MAX_WINDOW_COORD or not finite. */
 bool rast_snap_vertex(const rast_window_vertex *v, int64_t *x, int64_t *y);
-/* rast_setup_triangle for vertices already snapped to (sx[i], sy[i]) by
- * rast_snap_vertex: the renderer snaps each vertex once, not once for
- * every triangle that shares it. */
+/* rast_setup_triangle for vertices already snapped by rast_snap_vertex to
+ * (snapped[i][0], snapped[i][1]): the renderer snaps each vertex once, not
+ * once for every triangle that shares it. */
 rast_setup_result rast_setup_triangle_snapped(const rast_window_vertex *const v[3],
-                                              const int64_t sx[3], const int64_t sy[3],
-                                              rast_cull cull, rast_shading shading,
-                                              rast_setup_prim *out);
+                                              const int64_t *const snapped[3], rast_cull cull,
+                                              rast_shading shading, rast_setup_prim *out);
 
 /* ---- line.c / point.c ------------------------------------------------ */
 
