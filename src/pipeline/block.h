@@ -86,14 +86,28 @@ typedef struct rast_block_job {
     const rast_prim *prim;
 } rast_block_job;
 
-typedef void (*rast_block_kernel)(const rast_block_job *job, rast_block_target *t);
+/* 1/w and colour/w at the job's corner, from their double planes, into
+ * job->w and job->c. A kernel calls it only once some pixel of the block has
+ * passed the depth test: many blocks never need the colour. */
+static inline void rast_block_colour_corner(rast_block_job *job)
+{
+    const rast_shade_setup *sh = &job->prim->s.shade;
+    double x = (double)job->x, y = (double)job->y;
+    job->w = (float)(sh->oow.a0 + sh->oow.dadx * x + sh->oow.dady * y);
+    for (int i = 0; i < 4; i++) {
+        job->c[i] = (float)(sh->cw[i].a0 + sh->cw[i].dadx * x + sh->cw[i].dady * y);
+    }
+}
+
+/* A kernel may write job's colour fields (rast_block_colour_corner). */
+typedef void (*rast_block_kernel)(rast_block_job *job, rast_block_target *t);
 
 /* The plain C kernel, built everywhere, and the reference for the others. */
-void rast_block_c(const rast_block_job *job, rast_block_target *t);
+void rast_block_c(rast_block_job *job, rast_block_target *t);
 #if defined(__x86_64__) || defined(__i386__)
 #define RAST_HAVE_X86_KERNELS 1
-void rast_block_sse2(const rast_block_job *job, rast_block_target *t);
-void rast_block_avx2(const rast_block_job *job, rast_block_target *t);
+void rast_block_sse2(rast_block_job *job, rast_block_target *t);
+void rast_block_avx2(rast_block_job *job, rast_block_target *t);
 #endif
 
 /* The SIMD paths. */

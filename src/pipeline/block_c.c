@@ -94,8 +94,11 @@ static void shade(const rast_block_job *j, const row_values *v, int k, rast_bloc
     t->written++;
 }
 
-void rast_block_c(const rast_block_job *j, rast_block_target *t)
+void rast_block_c(rast_block_job *j, rast_block_target *t)
 {
+    if (j->prim->s.shade.constant_mask != 0xfu) {
+        rast_block_colour_corner(j);
+    }
     for (int r = j->row0; r < j->row1; r++) {
         row_values v = row_start(j, r);
         int py = j->y + r;

@@ -33,11 +33,14 @@
 
 #define GROUPS (RAST_BLOCK_SIZE / W)
 
-/* What does not change from row to row of one block. */
+/* What does not change from row to row of one block. The colour's part is
+ * filled only when a pixel first passes the depth test (colour_ready). */
 typedef struct simd_block {
-    VF dz[GROUPS], dw[GROUPS], dc[4][GROUPS];
+    VF dz[GROUPS];
     VI de[4][GROUPS];
     VI col[GROUPS]; /* all ones on the lanes inside the box */
+    bool colour_ready;
+    VF dw[GROUPS], dc[4][GROUPS];
     /* 1/w does not vary (a primitive parallel to the image plane): then
      * w + dwdy row + dwdx column is exactly w in every lane, and ow holds
      * its one division for the whole block. */
@@ -45,25 +48,37 @@ typedef struct simd_block {
     VF ow;
 } simd_block;
 
+static const float lanes[RAST_BLOCK_SIZE] = {0, 1, 2, 3, 4, 5, 6, 7};
+
 static void block_init(const rast_block_job *j, simd_block *s)
 {
-    s->flat_w = j->dwdx == 0.0f && j->dwdy == 0.0f;
-    s->ow = vf_div(vf_set1(1.0f), vf_set1(j->w));
-    static const float lanes[RAST_BLOCK_SIZE] = {0, 1, 2, 3, 4, 5, 6, 7};
     static const int32_t bits[RAST_BLOCK_SIZE] = {1, 2, 4, 8, 16, 32, 64, 128};
+    s->colour_ready = false;
+    s->flat_w = false;
+    s->ow = vf_set1(0.0f);
     for (int g = 0; g < GROUPS; g++) {
-        VF l = vf_load(lanes + g * W);
-        s->dz[g] = vf_mul(vf_set1(j->dzdx), l);
-        s->dw[g] = vf_mul(vf_set1(j->dwdx), l);
-        for (int i = 0; i < 4; i++) {
-            s->dc[i][g] = vf_mul(vf_set1(j->dcdx[i]), l);
-        }
+        s->dz[g] = vf_mul(vf_set1(j->dzdx), vf_load(lanes + g * W));
         for (int e = 0; e < j->edge_count; e++) {
             s->de[e][g] = vi_mul_lanes(j->ea[e], g * W); /* exact in 32 bits (block.h) */
         }
         VI inside = vi_and(vi_set1((int32_t)j->col_mask), vi_load(bits + g * W));
         s->col[g] = vi_cmpgt(inside, vi_set1(0));
     }
+}
+
+static void colour_init(rast_block_job *j, simd_block *s)
+{
+    rast_block_colour_corner(j);
+    s->flat_w = j->dwdx == 0.0f && j->dwdy == 0.0f;
+    s->ow = vf_div(vf_set1(1.0f), vf_set1(j->w));
+    for (int g = 0; g < GROUPS; g++) {
+        VF l = vf_load(lanes + g * W);
+        s->dw[g] = vf_mul(vf_set1(j->dwdx), l);
+        for (int i = 0; i < 4; i++) {
+            s->dc[i][g] = vf_mul(vf_set1(j->dcdx[i]), l);
+        }
+    }
+    s->colour_ready = true;
 }
 
 /* The covered lanes of group g of row r. */
@@ -94,10 +109,13 @@ static VI colours(const rast_block_job *j, const simd_block *s, const float rc[4
 {
     const rast_shade_setup *p = &j->prim->s.shade;
     VI out = vi_set1(0);
-    VF ow = s->ow;
-    if (p->constant_mask != 0xfu && !s->flat_w) {
-        ow = vf_div(vf_set1(1.0f), vf_add(vf_set1(rw), s->dw[g])); /* the perspective divide */
+    if (p->constant_mask == 0xfu) {
+        int32_t rgba;
+        memcpy(&rgba, p->constant, 4);
+        return vi_set1(rgba);
     }
+    /* The perspective divide, or its one value for the block. */
+    VF ow = s->flat_w ? s->ow : vf_div(vf_set1(1.0f), vf_add(vf_set1(rw), s->dw[g]));
     for (int i = 0; i < 4; i++) {
         VI ch = (p->constant_mask & (1u << i))
                     ? vi_set1(p->constant[i])
@@ -112,8 +130,7 @@ static VI blend(VI mask, VI new_value, VI old_value)
     return vi_or(vi_and(mask, new_value), vi_andnot(mask, old_value));
 }
 
-static void group(const rast_block_job *j, const simd_block *s, int r, int g, VI cov,
-                  rast_block_target *t)
+static void group(rast_block_job *j, simd_block *s, int r, int g, VI cov, rast_block_target *t)
 {
     const rast_prim *p = j->prim;
     float fr = (float)r;
@@ -130,6 +147,9 @@ static void group(const rast_block_job *j, const simd_block *s, int r, int g, VI
     if (bits == 0) {
         return;
     }
+    if (p->s.shade.constant_mask != 0xfu && !s->colour_ready) {
+        colour_init(j, s);
+    }
     float rc[4];
     for (int i = 0; i < 4; i++) {
         rc[i] = j->c[i] + j->dcdy[i] * fr;
@@ -140,7 +160,7 @@ static void group(const rast_block_job *j, const simd_block *s, int r, int g, VI
     t->written += (uint64_t)__builtin_popcount((unsigned)bits);
 }
 
-void KERNEL(const rast_block_job *j, rast_block_target *t)
+void KERNEL(rast_block_job *j, rast_block_target *t)
 {
     if (j->x + RAST_BLOCK_SIZE > t->width) {
         rast_block_c(j, t);

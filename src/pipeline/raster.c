@@ -127,7 +127,6 @@ static bool classify_edges(const rast_prim *p, const edge_walk *ew, rast_block_j
  * GL's window depth z / (2^24 - 1), as llvmpipe interpolates it. */
 static void shade_steps(const rast_shade_setup *sh, rast_block_job *job)
 {
-    job->w = 1.0f; /* stays so when the colour is constant and 1/w unused */
     job->dzdx = (float)(sh->z.dadx * GL_DEPTH_SCALE);
     job->dzdy = (float)(sh->z.dady * GL_DEPTH_SCALE);
     job->dwdx = (float)sh->oow.dadx;
@@ -138,17 +137,11 @@ static void shade_steps(const rast_shade_setup *sh, rast_block_job *job)
     }
 }
 
-/* The attributes at the block's corner, from their double planes. */
-static void shade_corner(const rast_shade_setup *sh, int x, int y, rast_block_job *job)
+/* Depth at the block's corner, from its double plane (the colour waits for
+ * the kernel: rast_block_colour_corner). */
+static void depth_corner(const rast_shade_setup *sh, int x, int y, rast_block_job *job)
 {
     job->z = (float)(plane_at(&sh->z, x, y) * GL_DEPTH_SCALE);
-    if (sh->constant_mask == 0xfu) {
-        return; /* neither 1/w nor colour is needed */
-    }
-    job->w = (float)plane_at(&sh->oow, x, y);
-    for (int i = 0; i < 4; i++) {
-        job->c[i] = (float)plane_at(&sh->cw[i], x, y);
-    }
 }
 
 /* Where each edge crosses a row: x = k0 + k1 y on the line c + a x + b y =
@@ -255,7 +248,7 @@ void rast_prim_raster(const rast_prim *p, rast_rect rect, rast_block_kernel k, r
             int c1 = x1 - bx < RAST_BLOCK_SIZE ? x1 - bx : RAST_BLOCK_SIZE;
             job.x = bx;
             job.col_mask = ((1u << c1) - 1u) & ~((1u << c0) - 1u);
-            shade_corner(&p->s.shade, bx, by, &job);
+            depth_corner(&p->s.shade, bx, by, &job);
             k(&job, t);
         }
         for (int i = 0; i < p->s.edge_count; i++) {
