@@ -45,8 +45,10 @@ struct rast_tiler {
     worker_slot *workers;
     pthread_mutex_t lock;
     pthread_cond_t wake, done;
-    unsigned long generation; /* chunks handed over so far */
-    int busy;                 /* workers still drawing the current one */
+    /* Hand-overs so far: written under the lock, also read without it by
+     * workers that wait a moment before they sleep (wait_for_work). */
+    atomic_ulong generation;
+    atomic_int busy; /* workers still drawing the current one (changed under the lock) */
     bool quit;
     /* The work handed over: a chunk to draw, or tasks when fn is set. */
     rast_task_fn fn;
@@ -108,21 +110,37 @@ static void draw_tile(rast_tiler *t, chunk *c, uint32_t tile, worker_slot *w)
     w->written += bt.written;
 }
 
+/* Before sleeping on the condition variable, a worker watches for the next
+ * hand-over for a few microseconds: the caller usually has the next chunk
+ * ready by then, and waking a sleeping thread costs far more than that on
+ * a virtual machine. */
+#define SPIN_CHECKS 4000
+
+static void wait_for_work(rast_tiler *t, unsigned long seen)
+{
+    for (int i = 0; i < SPIN_CHECKS && atomic_load(&t->generation) == seen; i++) {
+#if defined(__x86_64__) || defined(__i386__)
+        __builtin_ia32_pause();
+#endif
+    }
+}
+
 static void *worker_main(void *arg)
 {
     worker_slot *w = arg;
     rast_tiler *t = w->tiler;
     unsigned long seen = 0;
     for (;;) {
+        wait_for_work(t, seen);
         pthread_mutex_lock(&t->lock);
-        while (!t->quit && t->generation == seen) {
+        while (!t->quit && atomic_load(&t->generation) == seen) {
             pthread_cond_wait(&t->wake, &t->lock);
         }
         if (t->quit) {
             pthread_mutex_unlock(&t->lock);
             return NULL;
         }
-        seen = t->generation;
+        seen = atomic_load(&t->generation);
         chunk *c = t->current;
         bool all = t->all_tiles;
         uint32_t n = t->task_count;
@@ -141,7 +159,7 @@ static void *worker_main(void *arg)
             }
         }
         pthread_mutex_lock(&t->lock);
-        if (--t->busy == 0) {
+        if (atomic_fetch_sub(&t->busy, 1) == 1) {
             pthread_cond_signal(&t->done);
         }
         pthread_mutex_unlock(&t->lock);
@@ -151,22 +169,33 @@ static void *worker_main(void *arg)
 /* Wait for the chunk being drawn; call with the lock held. */
 static void wait_idle_locked(rast_tiler *t)
 {
-    while (t->busy > 0) {
+    while (atomic_load(&t->busy) > 0) {
         pthread_cond_wait(&t->done, &t->lock);
     }
 }
 
-static void submit(rast_tiler *t, chunk *c, bool all_tiles)
+/* The caller's wait, with the same short watch before it sleeps. */
+static void lock_when_idle(rast_tiler *t)
 {
+    for (int i = 0; i < SPIN_CHECKS && atomic_load(&t->busy) > 0; i++) {
+#if defined(__x86_64__) || defined(__i386__)
+        __builtin_ia32_pause();
+#endif
+    }
     pthread_mutex_lock(&t->lock);
     wait_idle_locked(t);
+}
+
+static void submit(rast_tiler *t, chunk *c, bool all_tiles)
+{
+    lock_when_idle(t);
     t->fn = NULL;
     t->current = c;
     t->all_tiles = all_tiles;
     t->task_count = all_tiles ? (uint32_t)(t->tiles_x * t->tiles_y) : c->touched_count;
     atomic_store(&t->next_task, 0u);
-    t->busy = t->threads;
-    t->generation++;
+    atomic_store(&t->busy, t->threads);
+    atomic_fetch_add(&t->generation, 1ul);
     pthread_cond_broadcast(&t->wake);
     pthread_mutex_unlock(&t->lock);
 }
@@ -223,6 +252,8 @@ rast_status rast_tiler_create(int threads, rast_tiler **out, rast_error *err)
     pthread_cond_init(&t->wake, NULL);
     pthread_cond_init(&t->done, NULL);
     atomic_init(&t->next_task, 0u);
+    atomic_init(&t->generation, 0ul);
+    atomic_init(&t->busy, 0);
     t->workers = calloc((size_t)threads, sizeof *t->workers);
     for (int i = 0; i < 2 && t->workers != NULL; i++) {
         t->chunks[i].prims = malloc(RAST_TILER_CHUNK * sizeof *t->chunks[i].prims);
@@ -395,14 +426,13 @@ rast_status rast_tiler_commit(rast_tiler *t, rast_error *err)
 
 void rast_tiler_parallel(rast_tiler *t, rast_task_fn fn, void *ctx, size_t tasks)
 {
-    pthread_mutex_lock(&t->lock);
-    wait_idle_locked(t);
+    lock_when_idle(t);
     t->fn = fn;
     t->fn_ctx = ctx;
     t->task_count = (uint32_t)tasks;
     atomic_store(&t->next_task, 0u);
-    t->busy = t->threads;
-    t->generation++;
+    atomic_store(&t->busy, t->threads);
+    atomic_fetch_add(&t->generation, 1ul);
     pthread_cond_broadcast(&t->wake);
     pthread_mutex_unlock(&t->lock);
     for (;;) {
@@ -412,16 +442,14 @@ void rast_tiler_parallel(rast_tiler *t, rast_task_fn fn, void *ctx, size_t tasks
         }
         fn(ctx, i);
     }
-    pthread_mutex_lock(&t->lock);
-    wait_idle_locked(t);
+    lock_when_idle(t);
     pthread_mutex_unlock(&t->lock);
 }
 
 void rast_tiler_finish(rast_tiler *t, uint64_t *tested, uint64_t *written)
 {
     submit(t, &t->chunks[t->filling], true);
-    pthread_mutex_lock(&t->lock);
-    wait_idle_locked(t);
+    lock_when_idle(t);
     pthread_mutex_unlock(&t->lock);
     *tested = 0;
     *written = 0;

@@ -29,7 +29,7 @@
 #include "rast/status.h"
 
 #define RAST_TILE_SIZE   64
-#define RAST_TILER_CHUNK 4096
+#define RAST_TILER_CHUNK 16384
 
 typedef struct rast_tiler rast_tiler;
 
