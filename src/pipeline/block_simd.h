@@ -58,6 +58,10 @@ static void block_init(const rast_block_job *j, simd_block *s)
     s->ow = vf_set1(0.0f);
     for (int g = 0; g < GROUPS; g++) {
         s->dz[g] = vf_mul(vf_set1(j->dzdx), vf_load(lanes + g * W));
+        s->dw[g] = vf_set1(0.0f); /* colour_init fills these when needed */
+        for (int i = 0; i < 4; i++) {
+            s->dc[i][g] = vf_set1(0.0f);
+        }
         for (int e = 0; e < j->edge_count; e++) {
             s->de[e][g] = vi_mul_lanes(j->ea[e], g * W); /* exact in 32 bits (block.h) */
         }

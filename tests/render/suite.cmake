@@ -62,7 +62,7 @@ endforeach()
 # same_bytes_<scene>: every scene of the corpus, and outside the sanitizer
 # build (far too slow there) every benchmark scene too.
 set(SAME_SCENES ${RAST_CORPUS})
-if(NOT RAST_SANITIZE)
+if(NOT RAST_SANITIZE AND NOT RAST_SANITIZE_THREAD)
   file(GLOB RAST_BENCH_CORPUS CONFIGURE_DEPENDS ${RENDER_SCENES}/bench/*.scene)
   list(APPEND SAME_SCENES ${RAST_BENCH_CORPUS})
 endif()
