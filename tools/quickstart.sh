@@ -3,8 +3,10 @@
 #
 #   tools/quickstart.sh run    build in Release and render the default scene to
 #                              build/release/default.png
-#   tools/quickstart.sh test   build, then run the whole suite through ctest,
-#                              in the Release and in the sanitizer build
+#   tools/quickstart.sh test   build, then run the suite through ctest: all of
+#                              it in the sanitizer build, the threaded
+#                              rendering tests under ThreadSanitizer, all of
+#                              it in Release
 #
 # On a fresh Debian 12 machine, run as root, it installs the packages it needs
 # with apt-get; run as another user, it prints the one apt-get command needed
@@ -16,7 +18,7 @@ cd "$here"
 mode=${1:-run}
 jobs=$(nproc 2>/dev/null || echo 2)
 
-packages=(gcc make cmake pkg-config libpng-dev libosmesa6-dev libcmocka-dev)
+packages=(gcc make cmake pkg-config python3 libpng-dev libosmesa6-dev libcmocka-dev)
 
 missing_packages() {
     local missing=()
@@ -60,6 +62,9 @@ run)
 test)
     build sanitize
     ctest --preset sanitize -j "$jobs" --no-label-summary
+    # ThreadSanitizer on everything that renders with worker threads.
+    build tsan
+    ctest --preset tsan -j "$jobs" --no-label-summary -L "threads|render|unit"
     build release
     ctest --preset release -j "$jobs" --no-label-summary
     ;;
