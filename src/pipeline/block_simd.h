@@ -44,7 +44,6 @@ typedef struct simd_block {
     /* 1/w does not vary (a primitive parallel to the image plane): then
      * w + dwdy row + dwdx column is exactly w in every lane, and ow holds
      * its one division for the whole block. */
-    bool flat_w;
     VF ow;
 } simd_block;
 
@@ -54,7 +53,6 @@ static void block_init(const rast_block_job *j, simd_block *s)
 {
     static const int32_t bits[RAST_BLOCK_SIZE] = {1, 2, 4, 8, 16, 32, 64, 128};
     s->colour_ready = false;
-    s->flat_w = false;
     s->ow = vf_set1(0.0f);
     for (int g = 0; g < GROUPS; g++) {
         s->dz[g] = vf_mul(vf_set1(j->dzdx), vf_load(lanes + g * W));
@@ -73,7 +71,6 @@ static void block_init(const rast_block_job *j, simd_block *s)
 static void colour_init(rast_block_job *j, simd_block *s)
 {
     rast_block_colour_corner(j);
-    s->flat_w = j->dwdx == 0.0f && j->dwdy == 0.0f;
     s->ow = vf_div(vf_set1(1.0f), vf_set1(j->w));
     for (int g = 0; g < GROUPS; g++) {
         VF l = vf_load(lanes + g * W);
@@ -109,38 +106,46 @@ static VI unorm8(VF c)
 }
 
 /* The RGBA8 colours of group g, as one int per pixel (r in the low byte). */
-static VI colours(const rast_block_job *j, const simd_block *s, const float rc[4], float rw, int g)
+#define INLINE static inline __attribute__((always_inline))
+
+/* The state a block's work depends on most, passed as arguments so that
+ * the kernel below can call the same body with constants for the common
+ * cases and let the compiler drop the branches: whether the depth test is
+ * on, which colour channels are constant (cm, a mask as in
+ * rast_shade_setup), and whether 1/w is constant (flat: then colour_init's
+ * ow serves every lane). */
+INLINE VI colours(const rast_block_job *j, const simd_block *s, const float rc[4], float rw, int g,
+                  unsigned cm, bool flat)
 {
     const rast_shade_setup *p = &j->prim->s.shade;
     VI out = vi_set1(0);
-    if (p->constant_mask == 0xfu) {
+    if (cm == 0xfu) {
         int32_t rgba;
         memcpy(&rgba, p->constant, 4);
         return vi_set1(rgba);
     }
     /* The perspective divide, or its one value for the block. */
-    VF ow = s->flat_w ? s->ow : vf_div(vf_set1(1.0f), vf_add(vf_set1(rw), s->dw[g]));
+    VF ow = flat ? s->ow : vf_div(vf_set1(1.0f), vf_add(vf_set1(rw), s->dw[g]));
     for (int i = 0; i < 4; i++) {
-        VI ch = (p->constant_mask & (1u << i))
-                    ? vi_set1(p->constant[i])
-                    : unorm8(vf_mul(vf_add(vf_set1(rc[i]), s->dc[i][g]), ow));
+        VI ch = (cm & (1u << i)) ? vi_set1(p->constant[i])
+                                 : unorm8(vf_mul(vf_add(vf_set1(rc[i]), s->dc[i][g]), ow));
         out = vi_or(out, i == 0 ? ch : vi_slli(ch, 8 * i));
     }
     return out;
 }
 
-static VI blend(VI mask, VI new_value, VI old_value)
+INLINE VI blend(VI mask, VI new_value, VI old_value)
 {
     return vi_or(vi_and(mask, new_value), vi_andnot(mask, old_value));
 }
 
-static void group(rast_block_job *j, simd_block *s, int r, int g, VI cov, rast_block_target *t)
+INLINE void group(rast_block_job *j, simd_block *s, int r, int g, VI cov, rast_block_target *t,
+                  bool depth_test, unsigned cm, bool flat)
 {
-    const rast_prim *p = j->prim;
     float fr = (float)r;
     size_t idx = (size_t)(j->y + r) * (size_t)t->width + (size_t)(j->x + g * W);
     VI pass = cov;
-    if ((p->flags & RAST_PRIM_DEPTH_TEST) != 0) {
+    if (depth_test) {
         VF z = vf_add(vf_set1(j->z + j->dzdy * fr), s->dz[g]);
         VI q = depth_of(z, vf_set1(t->zmax));
         VI stored = vi_load(t->depth + idx);
@@ -151,25 +156,22 @@ static void group(rast_block_job *j, simd_block *s, int r, int g, VI cov, rast_b
     if (bits == 0) {
         return;
     }
-    if (p->s.shade.constant_mask != 0xfu && !s->colour_ready) {
+    if (cm != 0xfu && !s->colour_ready) {
         colour_init(j, s);
     }
     float rc[4];
     for (int i = 0; i < 4; i++) {
         rc[i] = j->c[i] + j->dcdy[i] * fr;
     }
-    VI col = colours(j, s, rc, j->w + j->dwdy * fr, g);
+    VI col = colours(j, s, rc, j->w + j->dwdy * fr, g, cm, flat);
     uint8_t *dst = t->rgba + 4 * idx;
     vi_store(dst, blend(pass, col, vi_load(dst)));
     t->written += (uint64_t)__builtin_popcount((unsigned)bits);
 }
 
-void KERNEL(rast_block_job *j, rast_block_target *t)
+INLINE void block_body(rast_block_job *j, rast_block_target *t, bool depth_test, unsigned cm,
+                       bool flat)
 {
-    if (j->x + RAST_BLOCK_SIZE > t->width) {
-        rast_block_c(j, t);
-        return;
-    }
     simd_block s;
     block_init(j, &s);
     for (int r = j->row0; r < j->row1; r++) {
@@ -178,8 +180,28 @@ void KERNEL(rast_block_job *j, rast_block_target *t)
             int bits = vi_bits(cov);
             if (bits != 0) {
                 t->tested += (uint64_t)__builtin_popcount((unsigned)bits);
-                group(j, &s, r, g, cov, t);
+                group(j, &s, r, g, cov, t, depth_test, cm, flat);
             }
         }
+    }
+}
+
+void KERNEL(rast_block_job *j, rast_block_target *t)
+{
+    if (j->x + RAST_BLOCK_SIZE > t->width) {
+        rast_block_c(j, t);
+        return;
+    }
+    bool depth_test = (j->prim->flags & RAST_PRIM_DEPTH_TEST) != 0;
+    unsigned cm = j->prim->s.shade.constant_mask;
+    bool flat = j->dwdx == 0.0f && j->dwdy == 0.0f; /* 1/w constant: ow serves every lane */
+    /* The same body, specialised for the usual states: depth-tested, with
+     * constant alpha (vertex colours) or all channels constant. */
+    if (depth_test && cm == 0x8u) {
+        block_body(j, t, true, 0x8u, flat);
+    } else if (depth_test && cm == 0xfu) {
+        block_body(j, t, true, 0xfu, false);
+    } else {
+        block_body(j, t, depth_test, cm, flat);
     }
 }
