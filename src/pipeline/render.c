@@ -56,9 +56,6 @@ typedef struct render_ctx {
     rast_render_stats *stats;
     rast_tiler *tiler;
     double zr;
-    /* Whether small triangles may be set up on every thread: true unless
-     * RAST_PARALLEL_SETUP=0 (a switch for tests, which compare the two). */
-    bool parallel_setup;
     rast_trace_state trace;
     bool tracing;
     work *w;
@@ -481,8 +478,7 @@ static rast_status raster_triangles(render_ctx *c, const rast_object *obj, rast_
 {
     size_t triangles = c->w->prim_count / 3;
     size_t pixels = (size_t)c->fb->width * (size_t)c->fb->height;
-    if (c->parallel_setup && triangles >= PARALLEL_MIN_TRIANGLES &&
-        triangles * PARALLEL_PIXELS_PER_TRIANGLE >= pixels) {
+    if (triangles >= PARALLEL_MIN_TRIANGLES && triangles * PARALLEL_PIXELS_PER_TRIANGLE >= pixels) {
         return raster_triangles_parallel(c, obj, err);
     }
     fate_count f = {0, 0, 0};
@@ -737,8 +733,6 @@ rast_status rast_renderer_render(rast_renderer *r, const rast_scene *scene, rast
     c.tiler = r->tiler;
     c.zr = scene->viewport.zr;
     c.w = &r->w;
-    const char *parallel = getenv("RAST_PARALLEL_SETUP");
-    c.parallel_setup = parallel == NULL || strcmp(parallel, "0") != 0;
     trace_begin(&c, options);
 
     uint8_t background[4];

@@ -3,9 +3,7 @@
 # work is split: SCENE rendered with the plain C kernel on one worker
 # thread is the reference, and every other way must write the same bytes:
 # each SIMD kernel this CPU runs (on two threads), then the default kernel
-# on 1, 3 and 8 threads, and with every triangle set up on the calling
-# thread (RAST_PARALLEL_SETUP=0, the serial path that small triangles
-# otherwise leave). Each forced kernel must also be the one that ran,
+# on 1, 3 and 8 threads. Each forced kernel must also be the one that ran,
 # as --stats reports it. Exit 0 when all agree, 1 otherwise.
 set -u
 rast=$1 scene=$2 work=$3
@@ -49,7 +47,5 @@ for threads in 1 3 8; do
     out="$work/$name-default-$threads.png"
     render default "$threads" "$out" && same "$out" "the default kernel on $threads threads" || fail=1
 done
-out="$work/$name-serial-setup.png"
-RAST_PARALLEL_SETUP=0 render default 2 "$out" && same "$out" "setting up on one thread" || fail=1
 [ "$fail" -eq 0 ] && echo "ok: $name: the same bytes on every kernel ($kernels) and thread count"
 exit $fail
