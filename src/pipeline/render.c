@@ -332,6 +332,17 @@ static rast_status clip_pass(render_ctx *c, const rast_object *obj, const rast_m
  * when any piece was, else culled when any piece was, else empty. */
 typedef enum triangle_fate { FATE_EMPTY, FATE_CULLED, FATE_DRAWN } triangle_fate;
 
+static void count_triangle(rast_render_stats *stats, triangle_fate fate)
+{
+    if (fate == FATE_DRAWN) {
+        stats->triangles_drawn++;
+    } else if (fate == FATE_CULLED) {
+        stats->triangles_culled++;
+    } else {
+        stats->triangles_empty++;
+    }
+}
+
 /* Queue the primitive just set up in the tiler's next slot (nothing when
  * its box misses the framebuffer). */
 static rast_status emit(render_ctx *c, rast_prim *p, bool depth_test, rast_error *err)
@@ -342,148 +353,38 @@ static rast_status emit(render_ctx *c, rast_prim *p, bool depth_test, rast_error
     return rast_tiler_commit(c->tiler, err);
 }
 
-/* Set up prim-list triangle p (at w->prim + p) into slot; RAST_SETUP_OK
- * when it is ready for rast_prim_finish. */
-static rast_setup_result setup_at(const work *w, const rast_object *obj, size_t p, rast_prim *slot)
-{
-    const uint32_t *idx = w->prim + p;
-    const rast_window_vertex *v[3] = {&w->win[idx[0]], &w->win[idx[1]], &w->win[idx[2]]};
-    const int64_t *snapped[3] = {&w->snap[2 * idx[0]], &w->snap[2 * idx[1]], &w->snap[2 * idx[2]]};
-    if (snapped[0][0] == NO_SNAP || snapped[1][0] == NO_SNAP || snapped[2][0] == NO_SNAP) {
-        return RAST_SETUP_OUT_OF_RANGE;
-    }
-    return rast_setup_triangle_snapped(v, snapped, obj->cull, obj->shading, &slot->s);
-}
-
-/* The fates of the mesh triangles whose pieces one pass went through. */
-typedef struct fate_count {
-    uint64_t drawn, culled, empty;
-} fate_count;
-
-static void fate_add(fate_count *f, triangle_fate fate)
-{
-    f->drawn += fate == FATE_DRAWN;
-    f->culled += fate == FATE_CULLED;
-    f->empty += fate == FATE_EMPTY;
-}
-
-/* Set up the triangles of the prim list [p0, p1) (which starts and ends at
- * whole mesh triangles) into `chunk`, or into the tiler's own chunks when
- * chunk is NULL; their fates into f. */
-static rast_status setup_triangles(const render_ctx *c, const rast_object *obj, size_t p0,
-                                   size_t p1, rast_tiler_chunk *chunk, fate_count *f,
-                                   rast_error *err)
+static rast_status raster_triangles(render_ctx *c, const rast_object *obj, rast_error *err)
 {
     const work *w = c->w;
     triangle_fate fate = FATE_EMPTY;
     rast_status st = RAST_OK;
-    for (size_t p = p0; st == RAST_OK && p < p1; p += 3) {
-        if (p > p0 && w->source[p / 3] != w->source[p / 3 - 1]) {
-            fate_add(f, fate); /* the previous triangle's last piece */
+    for (size_t p = 0; st == RAST_OK && p + 3 <= w->prim_count; p += 3) {
+        if (p > 0 && w->source[p / 3] != w->source[p / 3 - 1]) {
+            count_triangle(c->stats, fate); /* the previous triangle's last piece */
             fate = FATE_EMPTY;
         }
-        /* Set up in place, in the chunk the primitive will be drawn from. */
-        rast_prim *slot = chunk != NULL ? rast_tiler_chunk_next(chunk) : rast_tiler_next(c->tiler);
-        rast_setup_result r = setup_at(w, obj, p, slot);
+        const uint32_t *idx = w->prim + p;
+        const rast_window_vertex *v[3] = {&w->win[idx[0]], &w->win[idx[1]], &w->win[idx[2]]};
+        const int64_t *snapped[3] = {&w->snap[2 * idx[0]], &w->snap[2 * idx[1]],
+                                     &w->snap[2 * idx[2]]};
+        rast_setup_result r =
+            (snapped[0][0] == NO_SNAP || snapped[1][0] == NO_SNAP || snapped[2][0] == NO_SNAP)
+                ? RAST_SETUP_OUT_OF_RANGE
+                : RAST_SETUP_OK;
+        rast_prim *slot = rast_tiler_next(c->tiler); /* set up in place */
         if (r == RAST_SETUP_OK) {
-            if (rast_prim_finish(slot, obj->depth_test, c->fb->width, c->fb->height)) {
-                st = chunk != NULL ? rast_tiler_chunk_commit(c->tiler, chunk, err)
-                                   : rast_tiler_commit(c->tiler, err);
-            }
+            r = rast_setup_triangle_snapped(v, snapped, obj->cull, obj->shading, &slot->s);
+        }
+        if (r == RAST_SETUP_OK) {
+            st = emit(c, slot, obj->depth_test, err);
             fate = FATE_DRAWN;
         } else if (r == RAST_SETUP_CULLED && fate == FATE_EMPTY) {
             fate = FATE_CULLED;
         }
     }
-    if (p1 > p0) {
-        fate_add(f, fate);
+    if (w->prim_count > 0) {
+        count_triangle(c->stats, fate);
     }
-    return st;
-}
-
-/* Setting up in parallel pays when triangles are small: then setting them
- * up costs more than drawing them, and the workers would wait for the
- * calling thread. With few or large triangles the serial path is better,
- * because there the calling thread sets up while the workers draw. An
- * object is set up in parallel when it has at least this many triangles,
- * and at least one for every PARALLEL_PIXELS_PER_TRIANGLE pixels. */
-#define PARALLEL_MIN_TRIANGLES       8192
-#define PARALLEL_PIXELS_PER_TRIANGLE 4
-
-typedef struct ranges_job {
-    const render_ctx *c;
-    const rast_object *obj;
-    const size_t *start; /* range k is [start[k], start[k + 1]) */
-    fate_count *fates;
-} ranges_job;
-
-static rast_status range_setup(void *ctx, size_t k, rast_tiler_chunk *chunk, rast_error *err)
-{
-    const ranges_job *job = ctx;
-    return setup_triangles(job->c, job->obj, job->start[k], job->start[k + 1], chunk,
-                           &job->fates[k], err);
-}
-
-/* The end of the range that starts at p0: at most a chunk of primitives,
- * backed up to the first piece of a mesh triangle. */
-static size_t range_end(const work *w, size_t p0)
-{
-    size_t end = p0 + 3 * (size_t)RAST_TILER_CHUNK;
-    if (end >= w->prim_count) {
-        return w->prim_count;
-    }
-    size_t e = end;
-    while (e > p0 + 3 && w->source[e / 3] == w->source[e / 3 - 1]) {
-        e -= 3;
-    }
-    return e;
-}
-
-static void fates_to_stats(rast_render_stats *stats, const fate_count *f)
-{
-    stats->triangles_drawn += f->drawn;
-    stats->triangles_culled += f->culled;
-    stats->triangles_empty += f->empty;
-}
-
-/* Ranges of the prim list, each at most a chunk and ending where a mesh
- * triangle's pieces end, set up by all threads, a batch of ranges at a
- * time. */
-static rast_status raster_triangles_parallel(render_ctx *c, const rast_object *obj, rast_error *err)
-{
-    const work *w = c->w;
-    size_t most = rast_tiler_max_ranges(c->tiler);
-    size_t start[RAST_MAX_THREADS + 2];
-    fate_count fates[RAST_MAX_THREADS + 1];
-    rast_status st = RAST_OK;
-    for (size_t p = 0; st == RAST_OK && p < w->prim_count;) {
-        size_t n = 0;
-        start[0] = p;
-        while (n < most && start[n] < w->prim_count) {
-            start[n + 1] = range_end(w, start[n]);
-            memset(&fates[n], 0, sizeof fates[n]);
-            n++;
-        }
-        ranges_job job = {c, obj, start, fates};
-        st = rast_tiler_setup_ranges(c->tiler, n, range_setup, &job, err);
-        for (size_t k = 0; st == RAST_OK && k < n; k++) {
-            fates_to_stats(c->stats, &fates[k]);
-        }
-        p = start[n];
-    }
-    return st;
-}
-
-static rast_status raster_triangles(render_ctx *c, const rast_object *obj, rast_error *err)
-{
-    size_t triangles = c->w->prim_count / 3;
-    size_t pixels = (size_t)c->fb->width * (size_t)c->fb->height;
-    if (triangles >= PARALLEL_MIN_TRIANGLES && triangles * PARALLEL_PIXELS_PER_TRIANGLE >= pixels) {
-        return raster_triangles_parallel(c, obj, err);
-    }
-    fate_count f = {0, 0, 0};
-    rast_status st = setup_triangles(c, obj, 0, c->w->prim_count, NULL, &f, err);
-    fates_to_stats(c->stats, &f);
     return st;
 }
 

@@ -60,12 +60,6 @@ struct rast_tiler {
     /* The frame. */
     chunk chunks[2];
     int filling;
-    /* Chunks for ranges set up in parallel (rast_tiler_setup_ranges), one
-     * per range, RAST_TILER_RANGES(threads) of them at most. */
-    chunk *ranges;
-    size_t range_count;
-    rast_status *range_status;
-    rast_error *range_error;
     size_t tile_cap;
     uint8_t *cleared; /* per tile: drawn (and so cleared) this frame */
     rast_framebuffer *fb;
@@ -241,12 +235,6 @@ void rast_tiler_destroy(rast_tiler *t)
     for (int i = 0; i < 2; i++) {
         chunk_free(&t->chunks[i], t->tile_cap);
     }
-    for (size_t i = 0; t->ranges != NULL && i < t->range_count; i++) {
-        chunk_free(&t->ranges[i], t->tile_cap);
-    }
-    free(t->ranges);
-    free(t->range_status);
-    free(t->range_error);
     free(t->cleared);
     free(t->workers);
     free(t);
@@ -300,38 +288,29 @@ rast_status rast_tiler_create(int threads, rast_tiler **out, rast_error *err)
     return RAST_OK;
 }
 
-/* Room for `tiles` bins in chunk c, which has room for `had`. */
-static bool chunk_grow_bins(chunk *c, size_t had, size_t tiles)
-{
-    bin *bins = realloc(c->bins, tiles * sizeof *bins);
-    if (bins != NULL) {
-        memset(bins + had, 0, (tiles - had) * sizeof *bins);
-        c->bins = bins;
-    }
-    uint32_t *touched = realloc(c->touched, tiles * sizeof *touched);
-    if (touched != NULL) {
-        c->touched = touched;
-    }
-    return bins != NULL && touched != NULL;
-}
-
-/* Room for `tiles` bins in every chunk, and their flags. */
+/* Room for `tiles` bins in both chunks and their flags. */
 static rast_status grow_tiles(rast_tiler *t, size_t tiles, rast_error *err)
 {
     if (tiles <= t->tile_cap) {
         return RAST_OK;
     }
-    bool ok = true;
     for (int i = 0; i < 2; i++) {
-        ok = chunk_grow_bins(&t->chunks[i], t->tile_cap, tiles) && ok;
+        chunk *c = &t->chunks[i];
+        bin *bins = realloc(c->bins, tiles * sizeof *bins);
+        if (bins != NULL) {
+            memset(bins + t->tile_cap, 0, (tiles - t->tile_cap) * sizeof *bins);
+            c->bins = bins;
+        }
+        uint32_t *touched = realloc(c->touched, tiles * sizeof *touched);
+        if (touched != NULL) {
+            c->touched = touched;
+        }
+        if (bins == NULL || touched == NULL) {
+            return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the tiles");
+        }
     }
-    for (size_t i = 0; i < t->range_count; i++) {
-        ok = chunk_grow_bins(&t->ranges[i], t->tile_cap, tiles) && ok;
-    }
-    uint8_t *cleared = ok ? realloc(t->cleared, tiles) : NULL;
+    uint8_t *cleared = realloc(t->cleared, tiles);
     if (cleared == NULL) {
-        /* The chunks that grew keep their larger arrays; tile_cap stays the
-         * size every chunk has. */
         return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the tiles");
     }
     t->cleared = cleared;
@@ -422,9 +401,9 @@ rast_prim *rast_tiler_next(rast_tiler *t)
     return &c->prims[c->count];
 }
 
-/* Bin the primitive written at c's next slot. */
-static rast_status chunk_commit(const rast_tiler *t, chunk *c, rast_error *err)
+rast_status rast_tiler_commit(rast_tiler *t, rast_error *err)
 {
+    chunk *c = &t->chunks[t->filling];
     uint32_t id = c->count++;
     const rast_prim *p = &c->prims[id];
     int tx0 = p->x0 / RAST_TILE_SIZE, tx1 = (p->x1 - 1) / RAST_TILE_SIZE;
@@ -441,103 +420,6 @@ static rast_status chunk_commit(const rast_tiler *t, chunk *c, rast_error *err)
                 return st;
             }
         }
-    }
-    return RAST_OK;
-}
-
-rast_status rast_tiler_commit(rast_tiler *t, rast_error *err)
-{
-    return chunk_commit(t, &t->chunks[t->filling], err);
-}
-
-rast_prim *rast_tiler_chunk_next(rast_tiler_chunk *c)
-{
-    return &c->prims[c->count];
-}
-
-rast_status rast_tiler_chunk_commit(const rast_tiler *t, rast_tiler_chunk *c, rast_error *err)
-{
-    return chunk_commit(t, c, err);
-}
-
-size_t rast_tiler_max_ranges(const rast_tiler *t)
-{
-    return (size_t)t->threads + 1;
-}
-
-/* Chunks, statuses and messages for n ranges. */
-static rast_status reserve_ranges(rast_tiler *t, size_t n, rast_error *err)
-{
-    if (n <= t->range_count) {
-        return RAST_OK;
-    }
-    chunk *ranges = realloc(t->ranges, n * sizeof *ranges);
-    if (ranges == NULL) {
-        return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the renderer");
-    }
-    t->ranges = ranges;
-    rast_status *status = realloc(t->range_status, n * sizeof *status);
-    rast_error *errors = status != NULL ? realloc(t->range_error, n * sizeof *errors) : NULL;
-    if (status != NULL) {
-        t->range_status = status;
-    }
-    if (errors == NULL) {
-        return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the renderer");
-    }
-    t->range_error = errors;
-    for (size_t i = t->range_count; i < n; i++) {
-        chunk *c = &t->ranges[i];
-        memset(c, 0, sizeof *c);
-        c->prims = malloc(RAST_TILER_CHUNK * sizeof *c->prims);
-        if (c->prims == NULL || !chunk_grow_bins(c, 0, t->tile_cap)) {
-            chunk_free(c, 0);
-            return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the renderer");
-        }
-        t->range_count = i + 1;
-    }
-    return RAST_OK;
-}
-
-typedef struct range_job {
-    rast_tiler *t;
-    rast_setup_fn fn;
-    void *ctx;
-} range_job;
-
-static void range_task(void *ctx, size_t k)
-{
-    range_job *job = ctx;
-    rast_tiler *t = job->t;
-    t->range_error[k].message[0] = '\0';
-    t->range_status[k] = job->fn(job->ctx, k, &t->ranges[k], &t->range_error[k]);
-}
-
-rast_status rast_tiler_setup_ranges(rast_tiler *t, size_t n, rast_setup_fn fn, void *ctx,
-                                    rast_error *err)
-{
-    rast_status st = reserve_ranges(t, n, err);
-    if (st != RAST_OK) {
-        return st;
-    }
-    if (t->chunks[t->filling].count > 0) {
-        flush(t); /* what came before is drawn first */
-    }
-    for (size_t k = 0; k < n; k++) {
-        t->ranges[k].count = 0;
-        t->ranges[k].touched_count = 0;
-    }
-    range_job job = {t, fn, ctx};
-    rast_tiler_parallel(t, range_task, &job, n);
-    for (size_t k = 0; k < n; k++) {
-        if (t->range_status[k] != RAST_OK) {
-            if (err != NULL) {
-                *err = t->range_error[k];
-            }
-            return t->range_status[k];
-        }
-    }
-    for (size_t k = 0; k < n; k++) {
-        submit(t, &t->ranges[k], false); /* in range order: the scene's order */
     }
     return RAST_OK;
 }

@@ -48,24 +48,6 @@ rast_status rast_tiler_begin(rast_tiler *t, rast_framebuffer *fb, double zr,
 rast_prim *rast_tiler_next(rast_tiler *t);
 /* Queue the primitive written at rast_tiler_next into the bins it touches. */
 rast_status rast_tiler_commit(rast_tiler *t, rast_error *err);
-/* Setting up in parallel. An object with many primitives is cut into
- * ranges in the scene's order; fn(ctx, k, chunk, err) sets up range k into a
- * chunk of its own (at most RAST_TILER_CHUNK primitives, with
- * rast_tiler_chunk_next and rast_tiler_chunk_commit), on the workers and
- * the calling thread at once. Then the chunks are drawn one after the
- * other in range order, after whatever was queued before, so every pixel
- * still sees the primitives in the scene's order. At most
- * rast_tiler_max_ranges ranges a call; the first failing range's error is
- * returned, and then nothing of the call is drawn. */
-typedef struct chunk rast_tiler_chunk;
-typedef rast_status (*rast_setup_fn)(void *ctx, size_t range, rast_tiler_chunk *chunk,
-                                     rast_error *err);
-size_t rast_tiler_max_ranges(const rast_tiler *t);
-rast_status rast_tiler_setup_ranges(rast_tiler *t, size_t ranges, rast_setup_fn fn, void *ctx,
-                                    rast_error *err);
-rast_prim *rast_tiler_chunk_next(rast_tiler_chunk *c);
-rast_status rast_tiler_chunk_commit(const rast_tiler *t, rast_tiler_chunk *c, rast_error *err);
-
 /* Run fn(ctx, k) for k = 0 .. tasks - 1 on the workers and the calling
  * thread, after the workers have finished the chunk they are drawing;
  * return when every task is done. The tasks must touch disjoint data. */
