@@ -32,6 +32,59 @@ static rast_object *add_square(rast_scene *s, double d, double half, rast_color 
     return scene_build_add(s, RAST_TRIANGLES, 4, pos, col, 6, idx);
 }
 
+/* Many primitives pass through several chunks of the tiler, drawn by
+ * several threads, and must still land in the scene's order: 40 000
+ * squares over the whole 16 x 16 image, each of its own colour, with the
+ * depth test off, so every pixel shows the last one drawn, whatever the
+ * threads. */
+static void the_last_of_many_triangles_wins(void **state)
+{
+    (void)state;
+    enum { SQUARES = 40000 };
+    rast_vec3 *pos = malloc(4 * SQUARES * sizeof *pos);
+    rast_color *col = malloc(4 * SQUARES * sizeof *col);
+    uint32_t *idx = malloc(6 * SQUARES * sizeof *idx);
+    assert_non_null(pos);
+    assert_non_null(col);
+    assert_non_null(idx);
+    for (uint32_t k = 0; k < SQUARES; k++) {
+        const rast_vec3 corner[4] = {{-2, -2, -2}, {2, -2, -2}, {2, 2, -2}, {-2, 2, -2}};
+        rast_color c = {(double)(k % 256) / 255, (double)(k / 256 % 256) / 255, 0.5, 1};
+        for (uint32_t i = 0; i < 4; i++) {
+            pos[4 * k + i] = corner[i];
+            col[4 * k + i] = c;
+        }
+        const uint32_t tri[6] = {0, 1, 2, 0, 2, 3};
+        for (uint32_t i = 0; i < 6; i++) {
+            idx[6 * k + i] = 4 * k + tri[i];
+        }
+    }
+    rast_scene s;
+    scene_build_init(&s, 16, 16);
+    rast_object *o = scene_build_add(&s, RAST_TRIANGLES, 4 * SQUARES, pos, col, 6 * SQUARES, idx);
+    o->depth_test = false;
+    rast_framebuffer fb;
+    rast_error err;
+    assert_ok(rast_framebuffer_init(&fb, 16, 16, &err));
+    for (int threads = 1; threads <= 3; threads++) {
+        rast_render_options opt = {.threads = threads};
+        rast_render_stats st;
+        assert_ok(rast_render(&s, &fb, &opt, &st, &err));
+        assert_int_equal(st.triangles_drawn, 2 * SQUARES);
+        const uint32_t last = SQUARES - 1;
+        for (int y = 0; y < 16; y++) {
+            for (int x = 0; x < 16; x++) {
+                expect_rgb(&fb, x, y, (int)(last % 256), (int)(last / 256 % 256), 128);
+            }
+        }
+    }
+    rast_framebuffer_free(&fb);
+    scene_build_free(&s);
+    free(pos);
+    free(col);
+    free(idx);
+}
+
 static void square_in_front_of_the_camera(void **state)
 {
     (void)state;
@@ -331,6 +384,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(square_in_front_of_the_camera),
+        cmocka_unit_test(the_last_of_many_triangles_wins),
         cmocka_unit_test(nearer_square_wins_in_any_order),
         cmocka_unit_test(back_faces_culled),
         cmocka_unit_test(clipped_and_behind_the_eye),
