@@ -114,7 +114,7 @@ static void draw_tile(rast_tiler *t, chunk *c, uint32_t tile, worker_slot *w)
  * hand-over for a few microseconds: the caller usually has the next chunk
  * ready by then, and waking a sleeping thread costs far more than that on
  * a virtual machine. */
-#define SPIN_CHECKS 4000
+#define SPIN_CHECKS 500
 
 static void wait_for_work(rast_tiler *t, unsigned long seen)
 {
