@@ -158,6 +158,19 @@ static void work_free(work *w)
     memset(w, 0, sizeof *w);
 }
 
+/* Room for `indices` primitive indices and `pieces` sources. */
+static rast_status reserve_prims(work *w, size_t indices, size_t pieces, rast_error *err)
+{
+    void *p = NULL;
+    rast_status st = grow(w->prim, &w->prim_cap, indices, sizeof *w->prim, &p, err);
+    w->prim = p;
+    if (st == RAST_OK) {
+        st = grow(w->source, &w->source_cap, pieces, sizeof *w->source, &p, err);
+        w->source = p;
+    }
+    return st;
+}
+
 /* Append one primitive of n indices, a piece of mesh primitive `source`. */
 static rast_status push_prim(work *w, const uint32_t *idx, size_t n, size_t source, rast_error *err)
 {
@@ -494,6 +507,11 @@ static rast_status render_object(render_ctx *c, size_t index, rast_error *err)
     double t1 = now_ms();
     w->win_count = m->vertex_count;
     w->prim_count = 0;
+    /* Room for every primitive as it is: only clipping adds more. */
+    st = reserve_prims(w, m->index_count, m->index_count / prim_size(m->primitive), err);
+    if (st != RAST_OK) {
+        return st;
+    }
     st = clip_pass(c, obj, &mats.t, err);
     if (st != RAST_OK) {
         return st;

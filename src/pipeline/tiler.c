@@ -12,6 +12,8 @@
  */
 #include "pipeline/tiler.h"
 
+#include "image/pages.h"
+
 #include <pthread.h>
 #include <stdatomic.h>
 #include <stdlib.h>
@@ -256,7 +258,9 @@ rast_status rast_tiler_create(int threads, rast_tiler **out, rast_error *err)
     atomic_init(&t->busy, 0);
     t->workers = calloc((size_t)threads, sizeof *t->workers);
     for (int i = 0; i < 2 && t->workers != NULL; i++) {
-        t->chunks[i].prims = malloc(RAST_TILER_CHUNK * sizeof *t->chunks[i].prims);
+        /* Megabytes touched for the first time in the first frame: on huge
+         * pages where the system has them (image/pages.h). */
+        t->chunks[i].prims = rast_pages_zeroed_(RAST_TILER_CHUNK, sizeof *t->chunks[i].prims);
         if (t->chunks[i].prims == NULL) {
             rast_tiler_destroy(t);
             return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the renderer");
