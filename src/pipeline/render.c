@@ -356,6 +356,11 @@ static void count_triangle(rast_render_stats *stats, triangle_fate fate)
     }
 }
 
+static rast_status out_of_memory(rast_error *err)
+{
+    return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the renderer");
+}
+
 /* Queue the primitive just set up in the tiler's next slot (nothing when
  * its box misses the framebuffer). */
 static rast_status emit(render_ctx *c, rast_prim *p, bool depth_test, rast_error *err)
@@ -385,6 +390,9 @@ static rast_status raster_triangles(render_ctx *c, const rast_object *obj, rast_
                 ? RAST_SETUP_OUT_OF_RANGE
                 : RAST_SETUP_OK;
         rast_prim *slot = rast_tiler_next(c->tiler); /* set up in place */
+        if (slot == NULL) {
+            return out_of_memory(err);
+        }
         if (r == RAST_SETUP_OK) {
             r = rast_setup_triangle_snapped(v, snapped, obj->cull, obj->shading, &slot->s);
         }
@@ -414,6 +422,9 @@ static rast_status raster_pass(render_ctx *c, const rast_object *obj, rast_error
     for (size_t p = 0; st == RAST_OK && p + per <= w->prim_count; p += per) {
         const uint32_t *idx = w->prim + p;
         rast_prim *slot = rast_tiler_next(c->tiler); /* set up in place */
+        if (slot == NULL) {
+            return out_of_memory(err);
+        }
         rast_setup_result r = (m->primitive == RAST_LINES)
                                   ? rast_setup_line(&w->win[idx[0]], &w->win[idx[1]], obj->shading,
                                                     c->fb->height, &slot->s)

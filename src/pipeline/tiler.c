@@ -257,15 +257,6 @@ rast_status rast_tiler_create(int threads, rast_tiler **out, rast_error *err)
     atomic_init(&t->generation, 0ul);
     atomic_init(&t->busy, 0);
     t->workers = calloc((size_t)threads, sizeof *t->workers);
-    for (int i = 0; i < 2 && t->workers != NULL; i++) {
-        /* Megabytes touched for the first time in the first frame: on huge
-         * pages where the system has them (image/pages.h). */
-        t->chunks[i].prims = rast_pages_zeroed_(RAST_TILER_CHUNK, sizeof *t->chunks[i].prims);
-        if (t->chunks[i].prims == NULL) {
-            rast_tiler_destroy(t);
-            return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the renderer");
-        }
-    }
     if (t->workers == NULL) {
         rast_tiler_destroy(t);
         return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the renderer");
@@ -402,6 +393,16 @@ rast_prim *rast_tiler_next(rast_tiler *t)
         flush(t);
     }
     chunk *c = &t->chunks[t->filling];
+    if (c->prims == NULL) {
+        /* Made when first needed, so that running out of memory is an error
+         * of the object being drawn. Megabytes touched for the first time in
+         * the first frame: on huge pages where the system has them
+         * (image/pages.h). */
+        c->prims = rast_pages_zeroed_(RAST_TILER_CHUNK, sizeof *c->prims);
+        if (c->prims == NULL) {
+            return NULL;
+        }
+    }
     return &c->prims[c->count];
 }
 

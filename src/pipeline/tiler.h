@@ -44,7 +44,8 @@ rast_status rast_tiler_begin(rast_tiler *t, rast_framebuffer *fb, double zr,
                              rast_error *err);
 /* Where the next primitive goes (after handing a full chunk to the
  * workers); it is queued only by rast_tiler_commit, so a primitive that
- * turns out to draw nothing is simply not committed. */
+ * turns out to draw nothing is simply not committed. NULL when there is no
+ * memory for the chunk. */
 rast_prim *rast_tiler_next(rast_tiler *t);
 /* Queue the primitive written at rast_tiler_next into the bins it touches. */
 rast_status rast_tiler_commit(rast_tiler *t, rast_error *err);
