@@ -2,9 +2,9 @@
  * pipeline/block.h - the rasteriser's inner loop: one primitive over one
  * 8 x 8 block of pixels.
  *
- * A set-up primitive (stages.h) is first made compact and ready for the hot
- * path (rast_prim_make): its box cut to the framebuffer, its edge functions
- * divided by 256, and its planes kept in double. The rasteriser (raster.c)
+ * A set-up primitive (stages.h: its edge functions already divided by 256,
+ * its planes in double) is made ready for the hot path by rast_prim_finish:
+ * its box cut to the framebuffer and its flags set. The rasteriser (raster.c)
  * walks the 8 x 8 blocks of a rectangle, always aligned to multiples of 8 in
  * window coordinates, and for each block hands a kernel a rast_block_job:
  *

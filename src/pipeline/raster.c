@@ -3,11 +3,14 @@
  *
  * A primitive's box, cut to a rectangle (the whole framebuffer, or a tile
  * when the work is split), is walked in 8 x 8 blocks on a fixed grid of
- * multiples of 8. For each block every edge function is evaluated once at
- * its corner, in 64-bit integers; its largest and smallest values over the
- * block follow from the signs of the steps, so a block outside one edge is
- * skipped, an edge the block lies wholly inside is dropped, and only the
- * edges that cross the block go to the kernel, as 32-bit values (block.h).
+ * multiples of 8. Every edge function is known at each block's corner, in
+ * 64-bit integers, stepped exactly from block to block; its largest and
+ * smallest values over the block follow from the signs of the steps, so a
+ * block outside one edge is skipped, an edge the block lies wholly inside
+ * is dropped, and only the edges that cross the block go to the kernel, as
+ * 32-bit values (block.h). A wide box first bounds each band of blocks by
+ * where its edges cross the band, so that a thin line does not test every
+ * block of its box.
  * llvmpipe does the same hierarchically, 64 -> 16 -> 4, in
  * lp_rast_tri_tmp.h; which pixels are inside depends only on the integer
  * edge values, never on the block size or the rectangle.
