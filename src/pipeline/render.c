@@ -55,7 +55,6 @@ typedef struct render_ctx {
     rast_framebuffer *fb;
     rast_render_stats *stats;
     rast_tiler *tiler;
-    double zr;
     rast_trace_state trace;
     bool tracing;
     work *w;
@@ -174,14 +173,8 @@ static rast_status reserve_prims(work *w, size_t indices, size_t pieces, rast_er
 /* Append one primitive of n indices, a piece of mesh primitive `source`. */
 static rast_status push_prim(work *w, const uint32_t *idx, size_t n, size_t source, rast_error *err)
 {
-    void *p = NULL;
     size_t count = w->prim_count / n;
-    rast_status st = grow(w->prim, &w->prim_cap, w->prim_count + n, sizeof *w->prim, &p, err);
-    w->prim = p;
-    if (st == RAST_OK) {
-        st = grow(w->source, &w->source_cap, count + 1, sizeof *w->source, &p, err);
-        w->source = p;
-    }
+    rast_status st = reserve_prims(w, w->prim_count + n, count + 1, err);
     if (st == RAST_OK) {
         memcpy(w->prim + w->prim_count, idx, n * sizeof *idx);
         w->prim_count += n;
@@ -661,14 +654,13 @@ rast_status rast_renderer_render(rast_renderer *r, const rast_scene *scene, rast
     c.fb = fb;
     c.stats = stats;
     c.tiler = r->tiler;
-    c.zr = scene->viewport.zr;
     c.w = &r->w;
     trace_begin(&c, options);
 
     uint8_t background[4];
     rast_color_to_rgba8(scene->background, background);
-    st = rast_tiler_begin(r->tiler, fb, c.zr, background, RAST_DEPTH_CLEAR, rast_simd_kernel(simd),
-                          err);
+    st = rast_tiler_begin(r->tiler, fb, scene->viewport.zr, background, RAST_DEPTH_CLEAR,
+                          rast_simd_kernel(simd), err);
     if (st != RAST_OK) {
         return st;
     }

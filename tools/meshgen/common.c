@@ -68,15 +68,21 @@ double mg_tie_distance(double window)
     return fabs(u - tie) / 512.0;
 }
 
+int mg_vfail(int status, const char *fmt, va_list ap)
+{
+    fputs("meshgen: error: ", stderr);
+    vfprintf(stderr, fmt, ap);
+    fputc('\n', stderr);
+    return status;
+}
+
 int mg_fail(const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    fputs("meshgen: error: ", stderr);
-    vfprintf(stderr, fmt, ap);
-    fputc('\n', stderr);
+    int status = mg_vfail(1, fmt, ap);
     va_end(ap);
-    return 1;
+    return status;
 }
 
 int mg_finish_output(void)

@@ -64,11 +64,9 @@ static int bad_usage(const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    fputs("meshgen: error: ", stderr);
-    vfprintf(stderr, fmt, ap);
-    fputc('\n', stderr);
+    int status = mg_vfail(2, fmt, ap);
     va_end(ap);
-    return 2;
+    return status;
 }
 
 /* A whole number from lo to hi, digits only (a leading '-' for negatives). */

@@ -7,6 +7,7 @@
 #ifndef MESHGEN_H
 #define MESHGEN_H
 
+#include <stdarg.h>
 #include <stdint.h>
 
 /* splitmix64: the sequence depends on the seed alone, on every platform. */
@@ -39,6 +40,8 @@ double mg_tie_distance(double window);
 
 /* Prints "meshgen: error: MESSAGE" on stderr; returns 1, the exit code. */
 int mg_fail(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+/* The same with the exit code `status` to return, from a va_list. */
+int mg_vfail(int status, const char *fmt, va_list ap) __attribute__((format(printf, 2, 0)));
 /* Flushes standard output: 0, or mg_fail's 1 when it could not be written. */
 int mg_finish_output(void);
 
