@@ -199,6 +199,32 @@ static void band_columns(const rast_prim *p, const edge_line *l, int y0, int y1,
  * the band costs more than it saves. */
 #define BAND_MIN_BLOCKS 4
 
+/* A box inside one block (most primitives of a dense mesh): the block is
+ * the whole walk, with none of the stepping below. */
+static void raster_one_block(const rast_prim *p, int x0, int y0, int x1, int y1,
+                             rast_block_kernel k, rast_block_target *t)
+{
+    const int mask = RAST_BLOCK_SIZE - 1;
+    int bx = x0 & ~mask, by = y0 & ~mask;
+    edge_walk ew[4];
+    for (int i = 0; i < p->s.edge_count; i++) {
+        edge_walk_init(&p->s.edge[i], bx, by, &ew[i]);
+    }
+    rast_block_job job;
+    job.prim = p;
+    if (!classify_edges(p, ew, &job)) {
+        return;
+    }
+    shade_steps(&p->s.shade, &job);
+    job.x = bx;
+    job.y = by;
+    job.row0 = y0 - by;
+    job.row1 = y1 - by;
+    job.col_mask = ((1u << (x1 - bx)) - 1u) & ~((1u << (x0 - bx)) - 1u);
+    depth_corner(&p->s.shade, bx, by, &job);
+    k(&job, t);
+}
+
 void rast_prim_raster(const rast_prim *p, rast_rect rect, rast_block_kernel k, rast_block_target *t)
 {
     int x0 = p->x0 > rect.x0 ? p->x0 : rect.x0;
@@ -213,6 +239,10 @@ void rast_prim_raster(const rast_prim *p, rast_rect rect, rast_block_kernel k, r
     }
     const int mask = RAST_BLOCK_SIZE - 1;
     int bx0 = x0 & ~mask, by0 = y0 & ~mask;
+    if (bx0 == ((x1 - 1) & ~mask) && by0 == ((y1 - 1) & ~mask)) {
+        raster_one_block(p, x0, y0, x1, y1, k, t);
+        return;
+    }
     edge_walk rows[4];
     for (int i = 0; i < p->s.edge_count; i++) {
         edge_walk_init(&p->s.edge[i], bx0, by0, &rows[i]);

@@ -37,7 +37,7 @@ typedef struct work {
     int64_t *snap;
     size_t win_cap, win_count, snap_cap;
     uint32_t *prim;
-    size_t prim_cap, prim_count;
+    size_t prim_cap, prim_count, piece_count; /* indices, and primitives */
     /* For each primitive in prim, the mesh primitive it came from: the
      * pieces of one clipped triangle are counted as that one triangle. */
     uint32_t *source;
@@ -173,11 +173,18 @@ static rast_status reserve_prims(work *w, size_t indices, size_t pieces, rast_er
 /* Append one primitive of n indices, a piece of mesh primitive `source`. */
 static rast_status push_prim(work *w, const uint32_t *idx, size_t n, size_t source, rast_error *err)
 {
-    size_t count = w->prim_count / n;
-    rast_status st = reserve_prims(w, w->prim_count + n, count + 1, err);
+    size_t count = w->piece_count;
+    rast_status st = RAST_OK;
+    /* Only clipping can outgrow what render_object reserved. */
+    if (w->prim_count + n > w->prim_cap || count >= w->source_cap) {
+        st = reserve_prims(w, w->prim_count + n, count + 1, err);
+    }
     if (st == RAST_OK) {
-        memcpy(w->prim + w->prim_count, idx, n * sizeof *idx);
+        for (size_t k = 0; k < n; k++) { /* n <= 3: no call to memcpy */
+            w->prim[w->prim_count + k] = idx[k];
+        }
         w->prim_count += n;
+        w->piece_count++;
         w->source[count] = (uint32_t)source;
     }
     return st;
@@ -511,6 +518,7 @@ static rast_status render_object(render_ctx *c, size_t index, rast_error *err)
     double t1 = now_ms();
     w->win_count = m->vertex_count;
     w->prim_count = 0;
+    w->piece_count = 0;
     /* Room for every primitive as it is: only clipping adds more. */
     st = reserve_prims(w, m->index_count, m->index_count / prim_size(m->primitive), err);
     if (st != RAST_OK) {

@@ -411,13 +411,19 @@ rast_status rast_tiler_commit(rast_tiler *t, rast_error *err)
     chunk *c = &t->chunks[t->filling];
     uint32_t id = c->count++;
     const rast_prim *p = &c->prims[id];
-    int tx0 = p->x0 / RAST_TILE_SIZE, tx1 = (p->x1 - 1) / RAST_TILE_SIZE;
-    int ty0 = p->y0 / RAST_TILE_SIZE, ty1 = (p->y1 - 1) / RAST_TILE_SIZE;
-    bool one = tx0 == tx1 && ty0 == ty1;
+    /* The box lies inside the framebuffer (rast_prim_finish): unsigned
+     * division by a power of two is a shift. */
+    int tx0 = (int)((uint32_t)p->x0 / RAST_TILE_SIZE);
+    int tx1 = (int)((uint32_t)(p->x1 - 1) / RAST_TILE_SIZE);
+    int ty0 = (int)((uint32_t)p->y0 / RAST_TILE_SIZE);
+    int ty1 = (int)((uint32_t)(p->y1 - 1) / RAST_TILE_SIZE);
+    if (tx0 == tx1 && ty0 == ty1) {
+        return bin_push(c, (uint32_t)(ty0 * t->tiles_x + tx0), id, err); /* most primitives */
+    }
     for (int ty = ty0; ty <= ty1; ty++) {
         for (int tx = tx0; tx <= tx1; tx++) {
             uint32_t tile = (uint32_t)(ty * t->tiles_x + tx);
-            if (!one && !touches(p, tile_rect(t, tile))) {
+            if (!touches(p, tile_rect(t, tile))) {
                 continue;
             }
             rast_status st = bin_push(c, tile, id, err);
