@@ -47,17 +47,125 @@ static double fracf_pos(double v)
     return v - floor(v);
 }
 
-/* An end as llvmpipe sees it: position (y down) and its offset from the
- * centre of its pixel. */
+/* An end as llvmpipe sees it, along the line's major axis m and its minor
+ * axis n (x and y of the y-down window for an x-major line, y and x for a
+ * y-major one): its coordinates, and their offsets from the centre of its
+ * pixel. */
 typedef struct line_end {
-    double x, y;
-    double xdiff, ydiff;
+    double m, n;
+    double mdiff, ndiff;
 } line_end;
 
-static line_end make_end(double x, double y)
+static line_end make_end(double m, double n)
 {
-    line_end e = {x, y, x - floor(x) - 0.5, y - floor(y) - 0.5};
+    line_end e = {m, n, m - floor(m) - 0.5, n - floor(n) - 0.5};
     return e;
+}
+
+/* llvmpipe writes the two majors as two mirror images (try_setup_line),
+ * and they differ in exactly two ways, which these parameters carry:
+ *   sense         +1 for x-major, -1 for y-major: every sign test on the
+ *                 major axis is taken of sense * value (the y-major tests
+ *                 read as the x-major ones with that axis reversed);
+ *   end_at_zero   whether the last pixel's minor-axis crossing may lie at
+ *                 exactly 0 (y-major writes ">= 0" there, x-major "> 0"). */
+typedef struct major_rules {
+    double sense;
+    bool end_at_zero;
+} major_rules;
+
+static const major_rules X_MAJOR = {1.0, false};
+static const major_rules Y_MAJOR = {-1.0, true};
+
+/* A line's quad in (m, n): corners m[i], n[i] in 1/256 pixel, and the
+ * attribute gradient's direction along each axis. */
+typedef struct axis_quad {
+    int64_t m[4], n[4];
+    double info_m, info_n;
+} axis_quad;
+
+/* Whether the first end's pixel is drawn (diamond exit). */
+static bool draws_start(const line_end *v1, double dm, double dn, double dndm, double s)
+{
+    if (fabs(v1->mdiff) + fabs(v1->ndiff) < 0.5) {
+        return true; /* starts inside its pixel's diamond */
+    }
+    if (nonneg(s * v1->mdiff) == nonneg(-s * dm)) {
+        return false;
+    }
+    if (nonneg(-s * v1->ndiff) != nonneg(s * dn)) {
+        return true;
+    }
+    double cross = fracf_pos(v1->n) + v1->mdiff * dndm;
+    return cross < 1.0 && cross > 0.0;
+}
+
+/* Whether the last end's pixel is drawn; ndiff is the end's (adjusted)
+ * minor offset. */
+static bool draws_end(const line_end *v2, double ndiff, double dm, double dn, double dndm,
+                      const major_rules *r)
+{
+    double s = r->sense;
+    if (fabs(v2->mdiff) + fabs(ndiff) < 0.5) {
+        return false; /* ends inside a diamond: that pixel is not left */
+    }
+    if (nonneg(s * v2->mdiff) != nonneg(-s * dm)) {
+        return false;
+    }
+    if (nonneg(-s * ndiff) == nonneg(s * dn)) {
+        return true;
+    }
+    double cross = fracf_pos(v2->n) + v2->mdiff * dndm;
+    return cross < 1.0 && (r->end_at_zero ? cross >= 0.0 : cross > 0.0);
+}
+
+/* The quad of a line from v1 to v2 (dm = v1.m - v2.m, |dm| >= |dn|): one
+ * pixel across the minor axis, its ends on the major axis moved so that
+ * the diamond rule decides the first and last pixels. */
+static void major_quad(line_end v1, line_end v2, double dm, double dn, const major_rules *r,
+                       axis_quad *q)
+{
+    double s = r->sense, dndm = dn / dm;
+    double n2diff = (v2.ndiff == -0.5 && dn < 0) ? 0.5 : v2.ndiff;
+    bool draw_start = draws_start(&v1, dm, dn, dndm, s);
+    bool draw_end = draws_end(&v2, n2diff, dm, dn, dndm, r);
+    bool will_draw_start = nonneg(-s * v1.mdiff) != nonneg(s * dm);
+    bool will_draw_end = (nonneg(s * v2.mdiff) == nonneg(-s * dm)) || v2.mdiff == 0;
+
+    q->info_m *= 1 + dndm * dndm;
+    q->info_n = 0;
+
+    double mo = 0, mo_end = 0;
+    line_end s1 = v1, s2 = v2;
+    if (s * dm < 0) {
+        /* v2 comes first along the major axis: walk from v2, and shift
+         * the ends. */
+        s1 = v2;
+        s2 = v1;
+        if (will_draw_start != draw_start) {
+            mo_end = -v1.mdiff - 0.5 * s;
+        }
+        if (will_draw_end != draw_end) {
+            mo = -v2.mdiff - 0.5 * s;
+        }
+    } else {
+        if (will_draw_start != draw_start) {
+            mo = -v1.mdiff + 0.5 * s;
+        }
+        if (will_draw_end != draw_end) {
+            mo_end = -v2.mdiff + 0.5 * s;
+        }
+    }
+    const int64_t half = RAST_SUBPIXEL_ONE / 2; /* width 1 */
+    q->m[0] = snap_away(s1.m + mo - 0.5);
+    q->m[1] = snap_away(s2.m + mo_end - 0.5);
+    q->m[2] = q->m[1];
+    q->m[3] = q->m[0];
+    int64_t n1 = snap_away(s1.n + mo * dndm - 0.5), n2 = snap_away(s2.n + mo_end * dndm - 0.5);
+    q->n[0] = n1 - half;
+    q->n[1] = n2 - half;
+    q->n[2] = n2 + half;
+    q->n[3] = n1 + half;
 }
 
 typedef struct line_quad {
@@ -65,158 +173,39 @@ typedef struct line_quad {
     double info_dx, info_dy; /* the attribute gradient's direction */
 } line_quad;
 
-/* An x-major line (|dx| >= |dy|): the diamond tests on x, a quad with
- * vertical ends 1 pixel tall. */
-static void x_major(line_end v1, line_end v2, double dx, double dy, line_quad *q)
+/* The quad in window coordinates (y down), from the major axis's quad. */
+static line_quad line_quad_of(double x1, double y1, double x2, double y2)
 {
-    double dydx = dy / dx;
-    double x1diff = v1.xdiff, y1diff = v1.ydiff, x2diff = v2.xdiff, y2diff = v2.ydiff;
-    if (y2diff == -0.5 && dy < 0) {
-        y2diff = 0.5;
-    }
-    bool draw_start, draw_end;
-    if (fabs(x1diff) + fabs(y1diff) < 0.5) {
-        draw_start = true; /* starts inside its pixel's diamond */
-    } else if (nonneg(x1diff) == nonneg(-dx)) {
-        draw_start = false;
-    } else if (nonneg(-y1diff) != nonneg(dy)) {
-        draw_start = true;
+    double dx = x1 - x2, dy = y1 - y2;
+    bool x_major = fabs(dx) >= fabs(dy);
+    axis_quad a;
+    line_quad q;
+    if (x_major) {
+        a.info_m = dx;
+        major_quad(make_end(x1, y1), make_end(x2, y2), dx, dy, &X_MAJOR, &a);
     } else {
-        double yintersect = fracf_pos(v1.y) + x1diff * dydx;
-        draw_start = (yintersect < 1.0 && yintersect > 0.0);
+        a.info_m = dy;
+        major_quad(make_end(y1, x1), make_end(y2, x2), dy, dx, &Y_MAJOR, &a);
     }
-    if (fabs(x2diff) + fabs(y2diff) < 0.5) {
-        draw_end = false; /* ends inside a diamond: that pixel is not left */
-    } else if (nonneg(x2diff) != nonneg(-dx)) {
-        draw_end = false;
-    } else if (nonneg(-y2diff) == nonneg(dy)) {
-        draw_end = true;
-    } else {
-        double yintersect = fracf_pos(v2.y) + x2diff * dydx;
-        draw_end = (yintersect < 1.0 && yintersect > 0.0);
+    for (int i = 0; i < 4; i++) {
+        q.x[i] = x_major ? a.m[i] : a.n[i];
+        q.y[i] = x_major ? a.n[i] : a.m[i];
     }
-    bool will_draw_start = nonneg(-x1diff) != nonneg(dx);
-    bool will_draw_end = (nonneg(x2diff) == nonneg(-dx)) || x2diff == 0;
-
-    q->info_dx *= 1 + dydx * dydx;
-    q->info_dy = 0;
-
-    double xo = 0, yo = 0, xo_end = 0, yo_end = 0;
-    line_end s1 = v1, s2 = v2;
-    if (dx < 0) {
-        /* v2 is to the right of v1: walk from v2, and shift the ends. */
-        s1 = v2;
-        s2 = v1;
-        if (will_draw_start != draw_start) {
-            xo_end = -x1diff - 0.5;
-            yo_end = xo_end * dydx;
-        }
-        if (will_draw_end != draw_end) {
-            xo = -x2diff - 0.5;
-            yo = xo * dydx;
-        }
-    } else {
-        if (will_draw_start != draw_start) {
-            xo = -x1diff + 0.5;
-            yo = xo * dydx;
-        }
-        if (will_draw_end != draw_end) {
-            xo_end = -x2diff + 0.5;
-            yo_end = xo_end * dydx;
-        }
-    }
-    const int64_t half = RAST_SUBPIXEL_ONE / 2; /* width 1 */
-    q->x[0] = snap_away(s1.x + xo - 0.5);
-    q->x[1] = snap_away(s2.x + xo_end - 0.5);
-    q->x[2] = q->x[1];
-    q->x[3] = q->x[0];
-    int64_t y1 = snap_away(s1.y + yo - 0.5), y2 = snap_away(s2.y + yo_end - 0.5);
-    q->y[0] = y1 - half;
-    q->y[1] = y2 - half;
-    q->y[2] = y2 + half;
-    q->y[3] = y1 + half;
-}
-
-/* A y-major line: the same with the axes' roles exchanged. */
-static void y_major(line_end v1, line_end v2, double dx, double dy, line_quad *q)
-{
-    double dxdy = dx / dy;
-    double x1diff = v1.xdiff, y1diff = v1.ydiff, x2diff = v2.xdiff, y2diff = v2.ydiff;
-    if (x2diff == -0.5 && dx < 0) {
-        x2diff = 0.5;
-    }
-    bool draw_start, draw_end;
-    if (fabs(x1diff) + fabs(y1diff) < 0.5) {
-        draw_start = true;
-    } else if (nonneg(-y1diff) == nonneg(dy)) {
-        draw_start = false;
-    } else if (nonneg(x1diff) != nonneg(-dx)) {
-        draw_start = true;
-    } else {
-        double xintersect = fracf_pos(v1.x) + y1diff * dxdy;
-        draw_start = (xintersect < 1.0 && xintersect > 0.0);
-    }
-    if (fabs(x2diff) + fabs(y2diff) < 0.5) {
-        draw_end = false;
-    } else if (nonneg(-y2diff) != nonneg(dy)) {
-        draw_end = false;
-    } else if (nonneg(x2diff) == nonneg(-dx)) {
-        draw_end = true;
-    } else {
-        double xintersect = fracf_pos(v2.x) + y2diff * dxdy;
-        draw_end = (xintersect < 1.0 && xintersect >= 0.0); /* sic: >= here */
-    }
-    bool will_draw_start = nonneg(y1diff) == nonneg(dy);
-    bool will_draw_end = (nonneg(-y2diff) == nonneg(dy)) || y2diff == 0;
-
-    q->info_dx = 0;
-    q->info_dy *= 1 + dxdy * dxdy;
-
-    double xo = 0, yo = 0, xo_end = 0, yo_end = 0;
-    line_end s1 = v1, s2 = v2;
-    if (dy > 0) {
-        /* v2 is above v1 (y down): walk from v2, and shift the ends. */
-        s1 = v2;
-        s2 = v1;
-        if (will_draw_start != draw_start) {
-            yo_end = -y1diff + 0.5;
-            xo_end = yo_end * dxdy;
-        }
-        if (will_draw_end != draw_end) {
-            yo = -y2diff + 0.5;
-            xo = yo * dxdy;
-        }
-    } else {
-        if (will_draw_start != draw_start) {
-            yo = -y1diff - 0.5;
-            xo = yo * dxdy;
-        }
-        if (will_draw_end != draw_end) {
-            yo_end = -y2diff - 0.5;
-            xo_end = yo_end * dxdy;
-        }
-    }
-    const int64_t half = RAST_SUBPIXEL_ONE / 2;
-    int64_t x1 = snap_away(s1.x + xo - 0.5), x2 = snap_away(s2.x + xo_end - 0.5);
-    q->x[0] = x1 - half;
-    q->x[1] = x2 - half;
-    q->x[2] = x2 + half;
-    q->x[3] = x1 + half;
-    q->y[0] = snap_away(s1.y + yo - 0.5);
-    q->y[1] = snap_away(s2.y + yo_end - 0.5);
-    q->y[2] = q->y[1];
-    q->y[3] = q->y[0];
+    q.info_dx = x_major ? a.info_m : a.info_n;
+    q.info_dy = x_major ? a.info_n : a.info_m;
+    return q;
 }
 
 /* lp_setup_line.c linear_coef, in y-down coordinates: the attribute at the
  * centre of pixel (px, py) is a0 + dadx px + dady py. */
-static rast_attr_plane line_plane(const line_quad *q, double ooa, line_end v1, double a1, double a2)
+static rast_attr_plane line_plane(const line_quad *q, double ooa, double x1, double y1, double a1,
+                                  double a2)
 {
     double da21 = a1 - a2;
     rast_attr_plane p;
     p.dadx = da21 * q->info_dx * ooa;
     p.dady = da21 * q->info_dy * ooa;
-    p.a0 = a1 - (p.dadx * (v1.x - 0.5) + p.dady * (v1.y - 0.5));
+    p.a0 = a1 - (p.dadx * (x1 - 0.5) + p.dady * (y1 - 0.5));
     return p;
 }
 
@@ -244,18 +233,13 @@ rast_setup_result rast_setup_line(const rast_window_vertex *a, const rast_window
         return RAST_SETUP_OUT_OF_RANGE;
     }
     const double h = (double)fb_height;
-    line_end v1 = make_end(a->x, h - a->y), v2 = make_end(b->x, h - b->y);
-    double dx = v1.x - v2.x, dy = v1.y - v2.y;
+    double x1 = a->x, y1 = h - a->y, x2 = b->x, y2 = h - b->y; /* y down */
+    double dx = x1 - x2, dy = y1 - y2;
     double area = dx * dx + dy * dy;
     if (area == 0.0) {
         return RAST_SETUP_EMPTY;
     }
-    line_quad q = {.info_dx = dx, .info_dy = dy};
-    if (fabs(dx) >= fabs(dy)) {
-        x_major(v1, v2, dx, dy, &q);
-    } else {
-        y_major(v1, v2, dx, dy, &q);
-    }
+    line_quad q = line_quad_of(x1, y1, x2, y2);
     /* Corners back to y up: the sample of row py (256 py, y down) is the
      * sample of row H - 1 - py. */
     int64_t yup[4];
@@ -266,8 +250,8 @@ rast_setup_result rast_setup_line(const rast_window_vertex *a, const rast_window
 
     double ooa = 1.0 / area;
     rast_shade_setup *s = &out->shade;
-    s->z = flip_plane(line_plane(&q, ooa, v1, a->z, b->z), fb_height);
-    s->oow = flip_plane(line_plane(&q, ooa, v1, a->oow, b->oow), fb_height);
+    s->z = flip_plane(line_plane(&q, ooa, x1, y1, a->z, b->z), fb_height);
+    s->oow = flip_plane(line_plane(&q, ooa, x1, y1, a->oow, b->oow), fb_height);
     s->constant_mask = 0;
     for (int i = 0; i < 4; i++) {
         double c1 = channel(&a->color, i), c2 = channel(&b->color, i);
@@ -277,7 +261,7 @@ rast_setup_result rast_setup_line(const rast_window_vertex *a, const rast_window
             s->constant[i] = rast_unorm8(c2);
             s->cw[i] = (rast_attr_plane){c2, 0.0, 0.0};
         } else {
-            s->cw[i] = flip_plane(line_plane(&q, ooa, v1, c1 * a->oow, c2 * b->oow), fb_height);
+            s->cw[i] = flip_plane(line_plane(&q, ooa, x1, y1, c1 * a->oow, c2 * b->oow), fb_height);
         }
     }
     return RAST_SETUP_OK;
