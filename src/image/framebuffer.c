@@ -2,6 +2,7 @@
  * rast/image.h). */
 #include "rast/image.h"
 
+#include "image/image_internal.h"
 #include "image/pages.h"
 
 #include <stdint.h>
@@ -36,6 +37,12 @@ rast_status rast_image_check_size(int width, int height, const char *what, size_
     return RAST_OK;
 }
 
+rast_status rast_image_no_memory(rast_error *err, const char *what, int width, int height)
+{
+    return rast_error_set(err, RAST_ENOMEM, "error: out of memory for a %dx%d %s", width, height,
+                          what);
+}
+
 rast_status rast_framebuffer_init(rast_framebuffer *fb, int width, int height, rast_error *err)
 {
     memset(fb, 0, sizeof *fb);
@@ -48,8 +55,7 @@ rast_status rast_framebuffer_init(rast_framebuffer *fb, int width, int height, r
     fb->depth = rast_pages_zeroed_(n, sizeof *fb->depth);
     if (fb->rgba == NULL || fb->depth == NULL) {
         rast_framebuffer_free(fb);
-        return rast_error_set(err, RAST_ENOMEM, "error: out of memory for a %dx%d framebuffer",
-                              width, height);
+        return rast_image_no_memory(err, "framebuffer", width, height);
     }
     fb->width = width;
     fb->height = height;
@@ -88,8 +94,7 @@ rast_status rast_image_init(rast_image *img, int width, int height, rast_error *
     }
     img->rgba = calloc(n, 4);
     if (img->rgba == NULL) {
-        return rast_error_set(err, RAST_ENOMEM, "error: out of memory for a %dx%d image", width,
-                              height);
+        return rast_image_no_memory(err, "image", width, height);
     }
     img->width = width;
     img->height = height;

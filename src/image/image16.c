@@ -2,6 +2,8 @@
  * rast_image16 in rast/image.h). */
 #include "rast/image.h"
 
+#include "image/image_internal.h"
+
 #include <stdlib.h>
 #include <string.h>
 
@@ -18,8 +20,7 @@ rast_status rast_image16_init(rast_image16 *img, int width, int height, int bits
     }
     img->rgba = calloc(4 * n, sizeof *img->rgba);
     if (img->rgba == NULL) {
-        return rast_error_set(err, RAST_ENOMEM, "error: out of memory for a %dx%d image", width,
-                              height);
+        return rast_image_no_memory(err, "image", width, height);
     }
     img->width = width;
     img->height = height;
@@ -29,11 +30,10 @@ rast_status rast_image16_init(rast_image16 *img, int width, int height, int bits
 
 void rast_image16_free(rast_image16 *img)
 {
-    if (img == NULL) {
-        return;
+    if (img != NULL) {
+        free(img->rgba);
+        memset(img, 0, sizeof *img);
     }
-    free(img->rgba);
-    memset(img, 0, sizeof *img);
 }
 
 static size_t sample_count(int width, int height)

@@ -49,6 +49,12 @@ static inline uint8_t rast_unorm8(double c)
     return (uint8_t)rast_round_half_even((double)scaled);
 }
 
+/* Channel i of c: r, g, b, a for i = 0 .. 3. */
+static inline double rast_color_channel(const rast_color *c, int i)
+{
+    return i == 0 ? c->r : i == 1 ? c->g : i == 2 ? c->b : c->a;
+}
+
 /* A colour to RGBA8. */
 void rast_color_to_rgba8(rast_color c, uint8_t out[4]);
 

@@ -26,6 +26,7 @@
 #include "pipeline/stages.h"
 
 #include "pipeline/color.h"
+#include "pipeline/fixed.h"
 
 #include <math.h>
 
@@ -216,20 +217,11 @@ static rast_attr_plane flip_plane(rast_attr_plane p, int fb_height)
     return u;
 }
 
-static double channel(const rast_color *c, int i)
-{
-    return i == 0 ? c->r : i == 1 ? c->g : i == 2 ? c->b : c->a;
-}
-
-static bool coord_ok(double c)
-{
-    return isfinite(c) && fabs(c) <= RAST_MAX_WINDOW_COORD;
-}
-
 rast_setup_result rast_setup_line(const rast_window_vertex *a, const rast_window_vertex *b,
                                   rast_shading shading, int fb_height, rast_setup_prim *out)
 {
-    if (!coord_ok(a->x) || !coord_ok(a->y) || !coord_ok(b->x) || !coord_ok(b->y)) {
+    if (!rast_window_coord_ok(a->x) || !rast_window_coord_ok(a->y) || !rast_window_coord_ok(b->x) ||
+        !rast_window_coord_ok(b->y)) {
         return RAST_SETUP_OUT_OF_RANGE;
     }
     const double h = (double)fb_height;
@@ -254,12 +246,10 @@ rast_setup_result rast_setup_line(const rast_window_vertex *a, const rast_window
     s->oow = flip_plane(line_plane(&q, ooa, x1, y1, a->oow, b->oow), fb_height);
     s->constant_mask = 0;
     for (int i = 0; i < 4; i++) {
-        double c1 = channel(&a->color, i), c2 = channel(&b->color, i);
+        double c1 = rast_color_channel(&a->color, i), c2 = rast_color_channel(&b->color, i);
         if (shading == RAST_SHADE_FLAT || c1 == c2) {
             /* Flat lines take the colour of their last vertex, as GL does. */
-            s->constant_mask |= 1u << i;
-            s->constant[i] = rast_unorm8(c2);
-            s->cw[i] = (rast_attr_plane){c2, 0.0, 0.0};
+            rast_shade_constant(s, i, c2);
         } else {
             s->cw[i] = flip_plane(line_plane(&q, ooa, x1, y1, c1 * a->oow, c2 * b->oow), fb_height);
         }

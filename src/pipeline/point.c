@@ -20,6 +20,7 @@
 #include "pipeline/stages.h"
 
 #include "pipeline/color.h"
+#include "pipeline/fixed.h"
 
 #include <math.h>
 
@@ -28,21 +29,14 @@ static int64_t iround_away(double v)
     return (int64_t)round(v);
 }
 
-static int64_t floor_div_subpixel(int64_t v)
-{
-    int64_t q = v / RAST_SUBPIXEL_ONE;
-    return (v % RAST_SUBPIXEL_ONE != 0 && v < 0) ? q - 1 : q;
-}
-
 rast_setup_result rast_setup_point(const rast_window_vertex *v, int fb_height, rast_setup_prim *out)
 {
-    if (!isfinite(v->x) || !isfinite(v->y) || fabs(v->x) > RAST_MAX_WINDOW_COORD ||
-        fabs(v->y) > RAST_MAX_WINDOW_COORD) {
+    if (!rast_window_coord_ok(v->x) || !rast_window_coord_ok(v->y)) {
         return RAST_SETUP_OUT_OF_RANGE;
     }
     double y_down = (double)fb_height - v->y;
-    int64_t px = floor_div_subpixel(iround_away(v->x * RAST_SUBPIXEL_ONE));
-    int64_t py_down = floor_div_subpixel(iround_away(y_down * RAST_SUBPIXEL_ONE) - 1);
+    int64_t px = rast_floor_div_subpixel(iround_away(v->x * RAST_SUBPIXEL_ONE));
+    int64_t py_down = rast_floor_div_subpixel(iround_away(y_down * RAST_SUBPIXEL_ONE) - 1);
     int64_t row = (int64_t)fb_height - 1 - py_down;
 
     out->edge_count = 0; /* the box is the whole point */

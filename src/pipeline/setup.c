@@ -37,6 +37,7 @@
 #include "pipeline/stages.h"
 
 #include "pipeline/color.h"
+#include "pipeline/fixed.h"
 
 #include <math.h>
 
@@ -50,20 +51,6 @@ int64_t rast_snapped_area(const int64_t x[3], const int64_t y[3])
     return (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
 }
 
-/* floor(v / 256) for any sign (>> on a negative value is not portable C). */
-static int64_t floor_div_subpixel(int64_t v)
-{
-    int64_t q = v / RAST_SUBPIXEL_ONE;
-    return (v % RAST_SUBPIXEL_ONE != 0 && v < 0) ? q - 1 : q;
-}
-
-/* ceil(v / 256) for any sign. */
-static int64_t ceil_div_subpixel(int64_t v)
-{
-    int64_t q = v / RAST_SUBPIXEL_ONE;
-    return (v % RAST_SUBPIXEL_ONE != 0 && v > 0) ? q + 1 : q;
-}
-
 void rast_setup_edges(const int64_t *x, const int64_t *y, int n, rast_setup_prim *out)
 {
     int64_t minx = x[0], maxx = x[0], miny = y[0], maxy = y[0];
@@ -75,7 +62,7 @@ void rast_setup_edges(const int64_t *x, const int64_t *y, int n, rast_setup_prim
         int64_t bias = (dy < 0 || (dy == 0 && dx > 0)) ? 1 : 0;
         out->edge[i].a = -dy;
         out->edge[i].b = dx;
-        out->edge[i].c = ceil_div_subpixel(dy * x[i] - dx * y[i] + bias);
+        out->edge[i].c = rast_ceil_div_subpixel(dy * x[i] - dx * y[i] + bias);
         minx = x[i] < minx ? x[i] : minx;
         maxx = x[i] > maxx ? x[i] : maxx;
         miny = y[i] < miny ? y[i] : miny;
@@ -84,15 +71,10 @@ void rast_setup_edges(const int64_t *x, const int64_t *y, int n, rast_setup_prim
     out->edge_count = n;
     /* Pixels whose centre can pass: 256 px in [min, max). The fill rule
      * never keeps a centre on the rightmost or topmost boundary. */
-    out->x0 = floor_div_subpixel(minx);
-    out->x1 = floor_div_subpixel(maxx - 1) + 1;
-    out->y0 = floor_div_subpixel(miny);
-    out->y1 = floor_div_subpixel(maxy - 1) + 1;
-}
-
-static bool coord_ok(double c)
-{
-    return isfinite(c) && fabs(c) <= RAST_MAX_WINDOW_COORD;
+    out->x0 = rast_floor_div_subpixel(minx);
+    out->x1 = rast_floor_div_subpixel(maxx - 1) + 1;
+    out->y0 = rast_floor_div_subpixel(miny);
+    out->y1 = rast_floor_div_subpixel(maxy - 1) + 1;
 }
 
 /* The plane through (x_i, y_i, a_i), i = 0..2, evaluated at pixel centres,
@@ -129,11 +111,6 @@ static rast_attr_plane plane_constant(double a)
     return p;
 }
 
-static double channel(const rast_color *c, int i)
-{
-    return i == 0 ? c->r : i == 1 ? c->g : i == 2 ? c->b : c->a;
-}
-
 static void shade_triangle(const rast_window_vertex *const v[3], bool flat, rast_shade_setup *s)
 {
     plane_fit f;
@@ -143,12 +120,10 @@ static void shade_triangle(const rast_window_vertex *const v[3], bool flat, rast
     bool fitted = plane_fit_init(v, &f);
     s->constant_mask = 0;
     for (int i = 0; i < 4; i++) {
-        double c0 = channel(&v[0]->color, i), c1 = channel(&v[1]->color, i),
-               c2 = channel(&v[2]->color, i);
+        double c0 = rast_color_channel(&v[0]->color, i), c1 = rast_color_channel(&v[1]->color, i),
+               c2 = rast_color_channel(&v[2]->color, i);
         if (flat || !fitted || (c0 == c1 && c1 == c2)) {
-            s->constant_mask |= 1u << i;
-            s->constant[i] = rast_unorm8(c2);
-            s->cw[i] = plane_constant(c2);
+            rast_shade_constant(s, i, c2);
         } else {
             s->cw[i] = plane_through(&f, c0 * v[0]->oow, c1 * v[1]->oow, c2 * v[2]->oow);
         }
@@ -162,9 +137,16 @@ static void shade_triangle(const rast_window_vertex *const v[3], bool flat, rast
     }
 }
 
+void rast_shade_constant(rast_shade_setup *s, int channel, double value)
+{
+    s->constant_mask |= 1u << channel;
+    s->constant[channel] = rast_unorm8(value);
+    s->cw[channel] = plane_constant(value);
+}
+
 bool rast_snap_vertex(const rast_window_vertex *v, int64_t *x, int64_t *y)
 {
-    if (!coord_ok(v->x) || !coord_ok(v->y)) {
+    if (!rast_window_coord_ok(v->x) || !rast_window_coord_ok(v->y)) {
         return false;
     }
     *x = rast_snap(v->x);

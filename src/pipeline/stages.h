@@ -152,6 +152,9 @@ typedef struct rast_shade_setup {
     uint8_t constant[4];
 } rast_shade_setup;
 
+/* Make channel `channel` of s constant: `value` at every pixel. */
+void rast_shade_constant(rast_shade_setup *s, int channel, double value);
+
 /* A primitive ready for the rasteriser: the pixels whose centres are inside
  * all edges, within the bounding box [x0, x1) x [y0, y1). */
 typedef struct rast_setup_prim {
