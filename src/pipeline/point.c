@@ -40,6 +40,7 @@ rast_setup_result rast_setup_point(const rast_window_vertex *v, int fb_height, r
     int64_t row = (int64_t)fb_height - 1 - py_down;
 
     out->edge_count = 0; /* the box is the whole point */
+    out->max_step = 0;
     out->x0 = px;
     out->x1 = px + 1;
     out->y0 = row;

@@ -55,10 +55,8 @@ bool rast_prim_finish(rast_prim *p, bool depth_test, int width, int height)
     p->x1 = (int32_t)x1;
     p->y1 = (int32_t)y1;
     p->flags = depth_test ? RAST_PRIM_DEPTH_TEST : 0u;
-    for (int i = 0; i < s->edge_count; i++) {
-        if (llabs(s->edge[i].a) + llabs(s->edge[i].b) >= NARROW_LIMIT) {
-            p->flags |= RAST_PRIM_WIDE;
-        }
+    if (s->max_step >= NARROW_LIMIT) {
+        p->flags |= RAST_PRIM_WIDE;
     }
     return true;
 }

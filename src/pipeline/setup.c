@@ -53,7 +53,7 @@ int64_t rast_snapped_area(const int64_t x[3], const int64_t y[3])
 
 void rast_setup_edges(const int64_t *x, const int64_t *y, int n, rast_setup_prim *out)
 {
-    int64_t minx = x[0], maxx = x[0], miny = y[0], maxy = y[0];
+    int64_t minx = x[0], maxx = x[0], miny = y[0], maxy = y[0], max_step = 0;
     for (int i = 0; i < n; i++) {
         int j = i + 1 < n ? i + 1 : 0;
         int64_t dx = x[j] - x[i], dy = y[j] - y[i];
@@ -63,12 +63,15 @@ void rast_setup_edges(const int64_t *x, const int64_t *y, int n, rast_setup_prim
         out->edge[i].a = -dy;
         out->edge[i].b = dx;
         out->edge[i].c = rast_ceil_div_subpixel(dy * x[i] - dx * y[i] + bias);
+        int64_t step = (dx < 0 ? -dx : dx) + (dy < 0 ? -dy : dy);
+        max_step = step > max_step ? step : max_step;
         minx = x[i] < minx ? x[i] : minx;
         maxx = x[i] > maxx ? x[i] : maxx;
         miny = y[i] < miny ? y[i] : miny;
         maxy = y[i] > maxy ? y[i] : maxy;
     }
     out->edge_count = n;
+    out->max_step = max_step;
     /* Pixels whose centre can pass: 256 px in [min, max). The fill rule
      * never keeps a centre on the rightmost or topmost boundary. */
     out->x0 = rast_floor_div_subpixel(minx);
@@ -111,6 +114,18 @@ static rast_attr_plane plane_constant(double a)
     return p;
 }
 
+static void shade_constant(rast_shade_setup *s, int channel, double value)
+{
+    s->constant_mask |= 1u << channel;
+    s->constant[channel] = rast_unorm8(value);
+    s->cw[channel] = plane_constant(value);
+}
+
+void rast_shade_constant(rast_shade_setup *s, int channel, double value)
+{
+    shade_constant(s, channel, value);
+}
+
 static void shade_triangle(const rast_window_vertex *const v[3], bool flat, rast_shade_setup *s)
 {
     plane_fit f;
@@ -123,7 +138,7 @@ static void shade_triangle(const rast_window_vertex *const v[3], bool flat, rast
         double c0 = rast_color_channel(&v[0]->color, i), c1 = rast_color_channel(&v[1]->color, i),
                c2 = rast_color_channel(&v[2]->color, i);
         if (flat || !fitted || (c0 == c1 && c1 == c2)) {
-            rast_shade_constant(s, i, c2);
+            shade_constant(s, i, c2);
         } else {
             s->cw[i] = plane_through(&f, c0 * v[0]->oow, c1 * v[1]->oow, c2 * v[2]->oow);
         }
@@ -135,13 +150,6 @@ static void shade_triangle(const rast_window_vertex *const v[3], bool flat, rast
         s->z = plane_constant(v[2]->z);
         s->oow = plane_constant(v[2]->oow);
     }
-}
-
-void rast_shade_constant(rast_shade_setup *s, int channel, double value)
-{
-    s->constant_mask |= 1u << channel;
-    s->constant[channel] = rast_unorm8(value);
-    s->cw[channel] = plane_constant(value);
 }
 
 bool rast_snap_vertex(const rast_window_vertex *v, int64_t *x, int64_t *y)

@@ -159,6 +159,9 @@ void rast_shade_constant(rast_shade_setup *s, int channel, double value);
  * all edges, within the bounding box [x0, x1) x [y0, y1). */
 typedef struct rast_setup_prim {
     int edge_count; /* 3 for a triangle, 4 for a line, 0 for a point */
+    /* The largest |a| + |b| of the edges: how far one pixel's step moves an
+     * edge function (the rasteriser picks its arithmetic by it). */
+    int64_t max_step;
     rast_edge edge[4];
     int64_t x0, y0, x1, y1;
     rast_shade_setup shade;
