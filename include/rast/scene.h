@@ -61,12 +61,6 @@ typedef struct rast_color {
     double r, g, b, a;
 } rast_color;
 
-/* Where a statement was written, for error messages. */
-typedef struct rast_source_loc {
-    const char *file; /* owned by the scene (rast_scene.files) */
-    int line, col;
-} rast_source_loc;
-
 typedef enum rast_xform_kind {
     RAST_XF_TRANSLATE,   /* by v */
     RAST_XF_SCALE,       /* by factors v about the point p (origin by default) */

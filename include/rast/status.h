@@ -42,6 +42,14 @@ typedef struct rast_error {
     char message[RAST_ERROR_MAX];
 } rast_error;
 
+/* Where something was written, for error messages: a scene statement
+ * (rast/scene.h keeps these; file then points into the scene's file list).
+ * file NULL: made in code, written nowhere. */
+typedef struct rast_source_loc {
+    const char *file;
+    int line, col;
+} rast_source_loc;
+
 /* A short name for a status ("degenerate input", "out of memory", ...). */
 const char *rast_status_name(rast_status status);
 
@@ -57,6 +65,17 @@ rast_status rast_error_at(rast_error *err, rast_status status, const char *file,
                           const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 6, 7)))
+#endif
+    ;
+
+/* The same, at loc: located (a line or column below 1 is shown as 1, the
+ * start of the file) when loc names a file; otherwise `error: message`,
+ * which rast_error_report prints after the program's name. The one
+ * formatter for errors found at a statement after the scene was read. */
+rast_status rast_error_at_loc(rast_error *err, rast_status status, rast_source_loc loc,
+                              const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 5)))
 #endif
     ;
 

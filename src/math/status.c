@@ -38,22 +38,45 @@ rast_status rast_error_set(rast_error *err, rast_status status, const char *fmt,
     return status;
 }
 
+/* `FILE:LINE:COL: error: message` in err (just `error: message` when file
+ * is NULL): the location first, then the message in what room is left, so
+ * a long message is cut, never the location. */
+static void error_vat(rast_error *err, rast_status status, const char *file, int line, int col,
+                      const char *fmt, va_list ap)
+{
+    int n = (file != NULL)
+                ? snprintf(err->message, sizeof err->message, "%s:%d:%d: error: ", file, line, col)
+                : snprintf(err->message, sizeof err->message, "error: ");
+    size_t used = (n < 0) ? 0 : (size_t)n;
+    if (used < sizeof err->message) {
+        vsnprintf(err->message + used, sizeof err->message - used, fmt, ap);
+    }
+    err->status = status;
+}
+
 rast_status rast_error_at(rast_error *err, rast_status status, const char *file, int line, int col,
                           const char *fmt, ...)
 {
     if (err != NULL) {
-        /* The location first, then the message in what room is left: a long
-         * message is cut, never the location. */
-        int n = snprintf(err->message, sizeof err->message, "%s:%d:%d: error: ", file, line, col);
-        size_t used = (n < 0) ? 0 : (size_t)n;
-        if (used < sizeof err->message) {
-            va_list ap;
-            va_start(ap, fmt);
-            vsnprintf(err->message + used, sizeof err->message - used, fmt, ap);
-            va_end(ap);
-        }
-        err->status = status;
+        va_list ap;
+        va_start(ap, fmt);
+        error_vat(err, status, file, line, col, fmt, ap);
+        va_end(ap);
     }
+    return status;
+}
+
+rast_status rast_error_at_loc(rast_error *err, rast_status status, rast_source_loc loc,
+                              const char *fmt, ...)
+{
+    if (err == NULL) {
+        return status;
+    }
+    va_list ap;
+    va_start(ap, fmt);
+    error_vat(err, status, loc.file, loc.line > 0 ? loc.line : 1, loc.col > 0 ? loc.col : 1, fmt,
+              ap);
+    va_end(ap);
     return status;
 }
 

@@ -1,6 +1,7 @@
 /*
  * rast/status.h: status names, located messages, and how a program prints
- * an error (rast_error_report): one line, never "error: error:".
+ * an error (rast_error_report): one line, never "error: error:"; errors at
+ * a statement's place (rast_error_at_loc).
  */
 #include "check.h"
 
@@ -64,12 +65,36 @@ static void error_at_keeps_the_location_when_cut(void **state)
     assert_string_equal(rast_status_name(RAST_EDEGENERATE), "degenerate input");
 }
 
+/* rast_error_at_loc: at a statement's place when it has one (a line or
+ * column of 0 shown as 1), else unlocated, and then reported with the
+ * program's name. */
+static void error_at_loc_locates_when_it_can(void **state)
+{
+    (void)state;
+    rast_error err;
+    rast_source_loc at = {"s.scene", 7, 3};
+    assert_int_equal(rast_error_at_loc(&err, RAST_EDEGENERATE, at, "rotate: %s", "no axis"),
+                     RAST_EDEGENERATE);
+    assert_int_equal(err.status, RAST_EDEGENERATE);
+    assert_string_equal(err.message, "s.scene:7:3: error: rotate: no axis");
+    rast_error_at_loc(&err, RAST_EINVAL, (rast_source_loc){"s.scene", 0, 0}, "the camera");
+    assert_string_equal(err.message, "s.scene:1:1: error: the camera");
+    rast_error_at_loc(&err, RAST_ELIMIT, (rast_source_loc){NULL, 4, 2}, "%d vertices", 9);
+    assert_int_equal(err.status, RAST_ELIMIT);
+    assert_string_equal(err.message, "error: 9 vertices");
+    char *text = report_of(err.status, err.message);
+    assert_string_equal(text, "prog: error: 9 vertices\n");
+    free(text);
+    assert_int_equal(rast_error_at_loc(NULL, RAST_EIO, at, "ignored"), RAST_EIO);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(located_message_is_printed_as_it_is),
         cmocka_unit_test(unlocated_message_gets_the_program_once),
         cmocka_unit_test(error_at_keeps_the_location_when_cut),
+        cmocka_unit_test(error_at_loc_locates_when_it_can),
     };
     return cmocka_run_group_tests_name("status", tests, NULL, NULL);
 }

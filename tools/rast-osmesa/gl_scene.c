@@ -96,27 +96,7 @@ static bool v3_unit(rast_vec3 a, rast_vec3 *out)
     return true;
 }
 
-/* ---- errors ---- */
-
-static rast_status fail_at(rast_error *err, rast_status st, rast_source_loc loc, const char *fmt,
-                           ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 4, 5)))
-#endif
-    ;
-
-static rast_status fail_at(rast_error *err, rast_status st, rast_source_loc loc, const char *fmt,
-                           ...)
-{
-    char msg[RAST_ERROR_MAX / 2];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
-    va_end(ap);
-    const char *file = loc.file != NULL ? loc.file : "<scene>";
-    return rast_error_at(err, st, file, loc.line > 0 ? loc.line : 1, loc.col > 0 ? loc.col : 1,
-                         "%s", msg);
-}
+/* ---- errors (located at the statement by rast_error_at_loc) ---- */
 
 /* A pending GL error, reported at loc when there is one. */
 static rast_status check_gl(const char *what, const rast_source_loc *loc, rast_error *err)
@@ -128,7 +108,8 @@ static rast_status check_gl(const char *what, const rast_source_loc *loc, rast_e
     while (glGetError() != GL_NO_ERROR) {
     }
     if (loc != NULL) {
-        return fail_at(err, RAST_EINVAL, *loc, "OpenGL error 0x%04x while %s", (unsigned)e, what);
+        return rast_error_at_loc(err, RAST_EINVAL, *loc, "OpenGL error 0x%04x while %s",
+                                 (unsigned)e, what);
     }
     return rast_error_set(err, RAST_EINVAL, "OpenGL error 0x%04x while %s", (unsigned)e, what);
 }
@@ -232,7 +213,8 @@ static rast_status gl_align(FILE *log, const rast_xform *xf, rast_error *err)
 {
     rast_vec3 v, u;
     if (!v3_unit(xf->v, &v) || !v3_unit(xf->u, &u)) {
-        return fail_at(err, RAST_EDEGENERATE, xf->loc, "align: a zero or non-finite direction");
+        return rast_error_at_loc(err, RAST_EDEGENERATE, xf->loc,
+                                 "align: a zero or non-finite direction");
     }
     rast_vec3 axis = v3_cross(v, u);
     double s = v3_len(axis), c = v3_dot(v, u);
@@ -255,7 +237,7 @@ static rast_status gl_quaternion(FILE *log, const rast_xform *xf, rast_error *er
     rast_quat q = xf->q;
     double n = sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
     if (!(n > 0.0) || !isfinite(n)) {
-        return fail_at(err, RAST_EDEGENERATE, xf->loc, "quaternion: zero or not finite");
+        return rast_error_at_loc(err, RAST_EDEGENERATE, xf->loc, "quaternion: zero or not finite");
     }
     rast_vec3 axis = v3(q.x, q.y, q.z);
     double s = v3_len(axis);
@@ -312,7 +294,8 @@ static rast_status gl_xform(FILE *log, const rast_xform *xf, rast_error *err)
         /* glRotate's axis runs through the origin: an axis through p is
          * glTranslated(p) glRotated glTranslated(-p) (notes §2.6 (ii)). */
         if (!v3_unit(xf->v, &unit)) {
-            return fail_at(err, RAST_EDEGENERATE, xf->loc, "rotate: the axis is the zero vector");
+            return rast_error_at_loc(err, RAST_EDEGENERATE, xf->loc,
+                                     "rotate: the axis is the zero vector");
         }
         if (!is_origin(xf->p)) {
             gl_translate(log, xf->p);
@@ -324,8 +307,8 @@ static rast_status gl_xform(FILE *log, const rast_xform *xf, rast_error *err)
         return RAST_OK;
     case RAST_XF_REFLECT:
         if (!v3_unit(xf->v, &unit)) {
-            return fail_at(err, RAST_EDEGENERATE, xf->loc,
-                           "reflect: the normal is the zero vector");
+            return rast_error_at_loc(err, RAST_EDEGENERATE, xf->loc,
+                                     "reflect: the normal is the zero vector");
         }
         if (!is_origin(xf->p)) {
             gl_translate(log, xf->p);
@@ -342,7 +325,7 @@ static rast_status gl_xform(FILE *log, const rast_xform *xf, rast_error *err)
     case RAST_XF_MATRIX:
         return gl_matrix(log, &xf->m);
     }
-    return fail_at(err, RAST_EINVAL, xf->loc, "unknown transform kind %d", (int)xf->kind);
+    return rast_error_at_loc(err, RAST_EINVAL, xf->loc, "unknown transform kind %d", (int)xf->kind);
 }
 
 /* ---- the camera ---- */
@@ -364,13 +347,14 @@ static rast_status gl_look_at(FILE *log, const rast_camera *cam, rast_error *err
 {
     rast_vec3 b, r;
     if (!v3_unit(v3(cam->eye.x - cam->at.x, cam->eye.y - cam->at.y, cam->eye.z - cam->at.z), &b)) {
-        return fail_at(err, RAST_EDEGENERATE, cam->loc, "camera: the eye is at the target");
+        return rast_error_at_loc(err, RAST_EDEGENERATE, cam->loc,
+                                 "camera: the eye is at the target");
     }
     rast_vec3 side = v3_cross(cam->up, b);
     double up_len = v3_len(cam->up);
     if (!(up_len > 0.0) || v3_len(side) < 1e-9 * up_len || !v3_unit(side, &r)) {
-        return fail_at(err, RAST_EDEGENERATE, cam->loc,
-                       "camera: 'up' is zero or along the view direction");
+        return rast_error_at_loc(err, RAST_EDEGENERATE, cam->loc,
+                                 "camera: 'up' is zero or along the view direction");
     }
     double alpha = atan2(b.x, b.z);
     double beta = atan2(-b.y, hypot(b.x, b.z));
@@ -545,21 +529,23 @@ static rast_status check_mesh(const rast_object *obj, size_t per, rast_error *er
 {
     const rast_mesh *m = &obj->mesh;
     if (m->index_count % per != 0) {
-        return fail_at(err, RAST_EINVAL, obj->loc, "%s: %zu indices is not a multiple of %zu",
-                       obj->kind, m->index_count, per);
+        return rast_error_at_loc(err, RAST_EINVAL, obj->loc,
+                                 "%s: %zu indices is not a multiple of %zu", obj->kind,
+                                 m->index_count, per);
     }
     if (m->index_count > (size_t)INT_MAX || m->vertex_count > (size_t)INT_MAX) {
-        return fail_at(err, RAST_ELIMIT, obj->loc, "%s: too many vertices for OpenGL", obj->kind);
+        return rast_error_at_loc(err, RAST_ELIMIT, obj->loc, "%s: too many vertices for OpenGL",
+                                 obj->kind);
     }
     if (m->index_count > 0 && (m->positions == NULL || m->colors == NULL || m->indices == NULL)) {
-        return fail_at(err, RAST_EINVAL, obj->loc, "%s: the mesh has no vertices or colours",
-                       obj->kind);
+        return rast_error_at_loc(err, RAST_EINVAL, obj->loc,
+                                 "%s: the mesh has no vertices or colours", obj->kind);
     }
     for (size_t i = 0; i < m->index_count; i++) {
         if (m->indices[i] >= m->vertex_count) {
-            return fail_at(err, RAST_EINVAL, obj->loc,
-                           "%s: index %u is out of range (%zu vertices)", obj->kind,
-                           (unsigned)m->indices[i], m->vertex_count);
+            return rast_error_at_loc(err, RAST_EINVAL, obj->loc,
+                                     "%s: index %u is out of range (%zu vertices)", obj->kind,
+                                     (unsigned)m->indices[i], m->vertex_count);
         }
     }
     return RAST_OK;
@@ -756,19 +742,20 @@ static rast_status upload_floats(GLuint name, const rast_object *obj, float_sour
     const rast_mesh *m = &obj->mesh;
     size_t k = (size_t)what;
     if (m->vertex_count > SIZE_MAX / (k * sizeof(float))) {
-        return fail_at(err, RAST_ELIMIT, obj->loc, "%s: too many vertices", obj->kind);
+        return rast_error_at_loc(err, RAST_ELIMIT, obj->loc, "%s: too many vertices", obj->kind);
     }
     size_t bytes = m->vertex_count * k * sizeof(float);
     float *f = malloc(bytes > 0 ? bytes : 1);
     if (f == NULL) {
-        return fail_at(err, RAST_ENOMEM, obj->loc, "%s: out of memory for its vertices", obj->kind);
+        return rast_error_at_loc(err, RAST_ENOMEM, obj->loc, "%s: out of memory for its vertices",
+                                 obj->kind);
     }
     for (size_t i = 0; i < m->vertex_count; i++) {
         if (!vertex_floats(m, i, what, f + i * k)) {
             free(f);
-            return fail_at(err, RAST_ELIMIT, obj->loc,
-                           "%s: vertex %zu has a %s that does not fit a float", obj->kind, i + 1,
-                           what == FLOATS_POSITIONS ? "coordinate" : "colour");
+            return rast_error_at_loc(err, RAST_ELIMIT, obj->loc,
+                                     "%s: vertex %zu has a %s that does not fit a float", obj->kind,
+                                     i + 1, what == FLOATS_POSITIONS ? "coordinate" : "colour");
         }
     }
     glBindBuffer(GL_ARRAY_BUFFER, name);
