@@ -27,6 +27,9 @@ foreach(src IN LISTS RAST_UNIT_TESTS)
     ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=STDOUT")
 endforeach()
 
+# The command line rast render and rast-osmesa share (args/picture.h).
+target_link_libraries(test_picture_args PRIVATE rast_args)
+
 # The PNG writer's staging again with named temporary files, the way it
 # works on a filesystem without O_TMPFILE (rast/image.h).
 foreach(name IN ITEMS png png_staging)

@@ -9,6 +9,8 @@
 #ifndef RAST_CLI_H
 #define RAST_CLI_H
 
+#include "args/picture.h"
+
 #include "rast/pipeline.h"
 
 #include <stdbool.h>
@@ -18,24 +20,18 @@
 enum { EXIT_OK = 0, EXIT_RENDER = 1, EXIT_USAGE = 2 };
 
 typedef struct render_args {
-    const char *scene;     /* NULL: the embedded default scene; "-": standard input */
-    const char *output;    /* -o; "-": standard output */
-    const char *depth_out; /* --depth-out; "-": standard output */
+    rast_picture_args pic; /* scene, -o, --size, ... (args/picture.h); "-": standard output */
     int threads;           /* --threads, 0 when not given */
-    int width, height;     /* --size, 0 when not given */
-    int png_level;         /* --png-level, RAST_PNG_LEVEL_DEFAULT when not given */
-    bool stats, trace, trace_all, quiet, rgb;
+    bool stats, trace, trace_all, quiet;
 } render_args;
 
 void cli_usage(FILE *out);
 void cli_render_usage(FILE *out);
 
-typedef enum args_result { ARGS_RUN, ARGS_HELP, ARGS_BAD } args_result;
-
 /* Parse `rast render` arguments (argv[0] is "render"). --help prints the
- * usage on stdout (ARGS_HELP); a usage error prints the reason and the usage
- * on stderr (ARGS_BAD). */
-args_result render_args_parse(int argc, char **argv, render_args *out);
+ * usage on stdout (RAST_ARGS_HELP); a usage error prints the reason and the usage
+ * on stderr (RAST_ARGS_BAD). */
+rast_args_result render_args_parse(int argc, char **argv, render_args *out);
 
 int cli_render(int argc, char **argv);
 

@@ -19,7 +19,7 @@ bool cli_is_stdout(const char *path)
 
 bool cli_writes_stdout(const render_args *a)
 {
-    return cli_is_stdout(a->output) || cli_is_stdout(a->depth_out);
+    return cli_is_stdout(a->pic.output) || cli_is_stdout(a->pic.depth_out);
 }
 
 const char *cli_output_name(const char *path)
@@ -31,28 +31,29 @@ const char *cli_output_name(const char *path)
 static rast_status stream_stdout(const render_args *a, const rast_framebuffer *fb,
                                  rast_png_format format, double zr, rast_error *err)
 {
-    if (cli_is_stdout(a->output)) {
+    if (cli_is_stdout(a->pic.output)) {
         return rast_png_stream_rgba(stdout, "<stdout>", fb->width, fb->height, fb->rgba, format,
-                                    a->png_level, err);
+                                    a->pic.png_level, err);
     }
-    return rast_png_stream_depth(stdout, "<stdout>", fb, zr, a->png_level, err);
+    return rast_png_stream_depth(stdout, "<stdout>", fb, zr, a->pic.png_level, err);
 }
 
 rast_status cli_write_frame(const render_args *a, const rast_framebuffer *fb,
                             rast_png_format format, double zr, rast_error *err)
 {
     if (!cli_writes_stdout(a)) {
-        return rast_png_write_frame(a->output, a->depth_out, fb, format, zr, a->png_level, err);
+        return rast_png_write_frame(a->pic.output, a->pic.depth_out, fb, format, zr,
+                                    a->pic.png_level, err);
     }
     rast_png_pending file;
     bool staged = false;
     rast_status st = RAST_OK;
-    if (cli_is_stdout(a->output) && a->depth_out != NULL) {
-        st = rast_png_stage_depth(&file, a->depth_out, fb, zr, a->png_level, err);
+    if (cli_is_stdout(a->pic.output) && a->pic.depth_out != NULL) {
+        st = rast_png_stage_depth(&file, a->pic.depth_out, fb, zr, a->pic.png_level, err);
         staged = st == RAST_OK;
-    } else if (!cli_is_stdout(a->output)) {
-        st = rast_png_stage_rgba(&file, a->output, fb->width, fb->height, fb->rgba, format,
-                                 a->png_level, err);
+    } else if (!cli_is_stdout(a->pic.output)) {
+        st = rast_png_stage_rgba(&file, a->pic.output, fb->width, fb->height, fb->rgba, format,
+                                 a->pic.png_level, err);
         staged = st == RAST_OK;
     }
     if (st == RAST_OK) {

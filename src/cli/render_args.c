@@ -4,11 +4,11 @@
 #include "rast/pipeline.h"
 
 #include "args/args.h"
+#include "args/picture.h"
 
 #include "rast/image.h"
 #include "rast/scene.h"
 
-#include <stdarg.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -44,20 +44,12 @@ void cli_render_usage(FILE *out)
     fputs(render_usage_text, out);
 }
 
-__attribute__((format(printf, 1, 2))) static bool usage_error(const char *fmt, ...)
+/* rast render's own options: the flags, and --threads N. */
+static rast_option_result render_option(const rast_picture_program *prog, int argc, char **argv,
+                                        int *i)
 {
-    va_list ap;
-    va_start(ap, fmt);
-    fputs("rast render: ", stderr);
-    vfprintf(stderr, fmt, ap);
-    va_end(ap);
-    fputs("\n\n", stderr);
-    cli_render_usage(stderr);
-    return false;
-}
-
-static bool parse_flag(const char *arg, render_args *out)
-{
+    render_args *out = prog->ctx;
+    const char *arg = argv[*i];
     bool *flag = NULL;
     if (strcmp(arg, "--stats") == 0) {
         flag = &out->stats;
@@ -68,91 +60,45 @@ static bool parse_flag(const char *arg, render_args *out)
         flag = &out->trace_all;
     } else if (strcmp(arg, "-q") == 0 || strcmp(arg, "--quiet") == 0) {
         flag = &out->quiet;
-    } else if (strcmp(arg, "--rgb") == 0) {
-        flag = &out->rgb;
     }
     if (flag != NULL) {
         *flag = true;
+        return RAST_OPTION_TAKEN;
     }
-    return flag != NULL;
+    const char *v = NULL;
+    if (!rast_args_option(argc, argv, i, "--threads", &v)) {
+        return RAST_OPTION_NOT_MINE;
+    }
+    if (v == NULL || *v == '\0') {
+        rast_args_usage_error(prog, "option --threads needs a value");
+        return RAST_OPTION_BAD;
+    }
+    if (!rast_args_int(v, 1, RAST_MAX_THREADS, &out->threads)) {
+        rast_args_usage_error(prog, "--threads wants a whole number from 1 to %d, not '%s'",
+                              RAST_MAX_THREADS, v);
+        return RAST_OPTION_BAD;
+    }
+    return RAST_OPTION_TAKEN;
 }
 
-static bool parse_valued(int argc, char **argv, int *i, render_args *out, bool *handled)
-{
-    const char *names[] = {"-o", "--output", "--size", "--depth-out", "--png-level", "--threads"};
-    *handled = false;
-    for (size_t k = 0; k < sizeof names / sizeof names[0]; k++) {
-        const char *v = NULL;
-        if (!rast_args_option(argc, argv, i, names[k], &v)) {
-            continue;
-        }
-        *handled = true;
-        if (v == NULL || *v == '\0') {
-            return usage_error("option %s needs a value", names[k]);
-        }
-        if (k <= 1) {
-            out->output = v;
-        } else if (k == 2) {
-            if (!rast_args_size(v, &out->width, &out->height)) {
-                return usage_error("--size wants WxH with each from 1 to 16384, not '%s'", v);
-            }
-        } else if (k == 3) {
-            out->depth_out = v;
-        } else if (k == 4) {
-            if (!rast_args_png_level(v, &out->png_level)) {
-                return usage_error("%s, not '%s'", RAST_ARGS_PNG_LEVEL_BAD, v);
-            }
-        } else if (!rast_args_int(v, 1, RAST_MAX_THREADS, &out->threads)) {
-            return usage_error("--threads wants a whole number from 1 to %d, not '%s'",
-                               RAST_MAX_THREADS, v);
-        }
-        return true;
-    }
-    return true;
-}
-
-args_result render_args_parse(int argc, char **argv, render_args *out)
+rast_args_result render_args_parse(int argc, char **argv, render_args *out)
 {
     memset(out, 0, sizeof *out);
-    out->png_level = RAST_PNG_LEVEL_DEFAULT;
-    for (int i = 1; i < argc; i++) {
-        const char *arg = argv[i];
-        bool handled = false;
-        if (strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0) {
-            cli_render_usage(stdout);
-            return ARGS_HELP;
-        }
-        if (parse_flag(arg, out)) {
-            continue;
-        }
-        if (!parse_valued(argc, argv, &i, out, &handled)) {
-            return ARGS_BAD;
-        }
-        if (handled) {
-            continue;
-        }
-        if (arg[0] == '-' && arg[1] != '\0') {
-            usage_error("unknown option '%s'", arg);
-            return ARGS_BAD;
-        }
-        if (out->scene != NULL) {
-            usage_error("more than one scene given ('%s')", arg);
-            return ARGS_BAD;
-        }
-        out->scene = arg;
+    const rast_picture_program prog = {"rast render", render_usage_text, render_option, out};
+    rast_args_result r = rast_picture_args_parse(argc, argv, &prog, &out->pic);
+    if (r != RAST_ARGS_RUN) {
+        return r;
     }
-    if (out->output == NULL) {
-        usage_error("%s", "no output file: give -o OUT.png");
-        return ARGS_BAD;
-    }
-    if (out->depth_out != NULL && strcmp(out->depth_out, out->output) == 0) {
-        usage_error("--depth-out and -o both name '%s'", out->output);
-        return ARGS_BAD;
+    const rast_picture_args *pic = &out->pic;
+    if (pic->depth_out != NULL && strcmp(pic->depth_out, pic->output) == 0) {
+        rast_args_usage_error(&prog, "--depth-out and -o both name '%s'", pic->output);
+        return RAST_ARGS_BAD;
     }
     if (cli_writes_stdout(out) && isatty(STDOUT_FILENO)) {
-        usage_error("%s", "standard output is a terminal: redirect it to a file or a pipe to "
-                          "write a PNG there");
-        return ARGS_BAD;
+        rast_args_usage_error(&prog, "%s",
+                              "standard output is a terminal: redirect it to a file or a pipe to "
+                              "write a PNG there");
+        return RAST_ARGS_BAD;
     }
-    return ARGS_RUN;
+    return RAST_ARGS_RUN;
 }

@@ -44,7 +44,7 @@ static bool folder_writable(const char *path)
 
 static bool check_outputs(const render_args *a)
 {
-    const char *paths[2] = {a->output, a->depth_out};
+    const char *paths[2] = {a->pic.output, a->pic.depth_out};
     for (int i = 0; i < 2; i++) {
         if (paths[i] != NULL && !cli_is_stdout(paths[i]) && !folder_writable(paths[i])) {
             fprintf(stderr, "rast: error: cannot write '%s': %s\n", paths[i], strerror(errno));
@@ -58,8 +58,8 @@ static bool check_outputs(const render_args *a)
  * one file twice. */
 static bool outputs_distinct(const render_args *a, const rast_scene *scene)
 {
-    rast_output outputs[2] = {{"-o", a->output, cli_is_stdout(a->output)},
-                              {"--depth-out", a->depth_out, cli_is_stdout(a->depth_out)}};
+    rast_output outputs[2] = {{"-o", a->pic.output, cli_is_stdout(a->pic.output)},
+                              {"--depth-out", a->pic.depth_out, cli_is_stdout(a->pic.depth_out)}};
     char why[1024];
     if (!rast_outputs_distinct(outputs, 2, scene->inputs, scene->input_count, why, sizeof why)) {
         fprintf(stderr, "rast: error: %s; nothing was written\n", why);
@@ -70,10 +70,10 @@ static bool outputs_distinct(const render_args *a, const rast_scene *scene)
 
 static rast_status load_scene(const render_args *a, rast_scene *scene, rast_error *err)
 {
-    if (a->scene == NULL) {
+    if (a->pic.scene == NULL) {
         return rast_scene_load_default(scene, err);
     }
-    return rast_scene_load_file(a->scene, scene, err);
+    return rast_scene_load_file(a->pic.scene, scene, err);
 }
 
 /* The picture and its depth are both staged before either replaces its
@@ -97,7 +97,7 @@ static rast_status render_scene(const render_args *a, rast_scene *scene, rast_er
     st = rast_render(scene, &fb, &opt, &stats, err);
     progress_end(&prog);
     if (st == RAST_OK) {
-        rast_png_format format = a->rgb ? RAST_PNG_RGB8 : RAST_PNG_RGBA8;
+        rast_png_format format = a->pic.rgb ? RAST_PNG_RGB8 : RAST_PNG_RGBA8;
         st = cli_write_frame(a, &fb, format, scene->viewport.zr, err);
     }
     if (st == RAST_OK && a->stats) {
@@ -111,11 +111,11 @@ int cli_render(int argc, char **argv)
 {
     render_args a;
     switch (render_args_parse(argc, argv, &a)) {
-    case ARGS_HELP:
+    case RAST_ARGS_HELP:
         return EXIT_OK;
-    case ARGS_BAD:
+    case RAST_ARGS_BAD:
         return EXIT_USAGE;
-    case ARGS_RUN:
+    case RAST_ARGS_RUN:
         break;
     }
     if (!check_outputs(&a)) {
@@ -130,8 +130,8 @@ int cli_render(int argc, char **argv)
         return EXIT_USAGE;
     }
     if (st == RAST_OK) {
-        if (a.width > 0) {
-            rast_scene_resize(&scene, a.width, a.height);
+        if (a.pic.width > 0) {
+            rast_scene_resize(&scene, a.pic.width, a.pic.height);
         }
         width = scene.width;
         height = scene.height;
@@ -143,7 +143,7 @@ int cli_render(int argc, char **argv)
         return EXIT_RENDER;
     }
     if (!a.quiet) {
-        fprintf(stderr, "rast: wrote %s (%dx%d)\n", cli_output_name(a.output), width, height);
+        fprintf(stderr, "rast: wrote %s (%dx%d)\n", cli_output_name(a.pic.output), width, height);
     }
     return EXIT_OK;
 }

@@ -21,6 +21,7 @@
 
 #include "args/args.h"
 #include "args/outputs.h"
+#include "args/picture.h"
 
 #include "rast/image.h"
 #include "rast/scene.h"
@@ -28,7 +29,6 @@
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 
-#include <stdarg.h>
 #include <stdbool.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -57,90 +57,28 @@ static const char usage_text[] =
     "refused (exit 2) before drawing.\n";
 
 typedef struct osm_args {
-    const char *scene, *output, *depth_out;
-    int width, height;
-    int png_level;
-    bool rgb, verbose;
+    rast_picture_args pic; /* scene, -o, --size, ... (args/picture.h) */
+    bool verbose;
 } osm_args;
 
-typedef enum args_result { ARGS_RUN, ARGS_HELP, ARGS_BAD } args_result;
-
-static args_result usage_error(const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 1, 2)))
-#endif
-    ;
-
-static args_result usage_error(const char *fmt, ...)
+/* rast-osmesa's own option: -v, --verbose. */
+static rast_option_result osm_option(const rast_picture_program *prog, int argc, char **argv,
+                                     int *i)
 {
-    va_list ap;
-    va_start(ap, fmt);
-    fputs("rast-osmesa: ", stderr);
-    vfprintf(stderr, fmt, ap);
-    fputs("\n\n", stderr);
-    fputs(usage_text, stderr);
-    va_end(ap);
-    return ARGS_BAD;
-}
-
-/* An option that takes a value; false with *bad set on a usage error. */
-static bool parse_valued(int argc, char **argv, int *i, osm_args *a, args_result *bad)
-{
-    static const char *const names[] = {"-o", "--output", "--size", "--depth-out", "--png-level"};
-    for (size_t k = 0; k < sizeof names / sizeof names[0]; k++) {
-        const char *v = NULL;
-        if (!rast_args_option(argc, argv, i, names[k], &v)) {
-            continue;
-        }
-        if (v == NULL || *v == '\0') {
-            *bad = usage_error("option %s needs a value", names[k]);
-        } else if (k <= 1) {
-            a->output = v;
-        } else if (k == 2) {
-            if (!rast_args_size(v, &a->width, &a->height)) {
-                *bad = usage_error("--size wants WxH with each from 1 to 16384, not '%s'", v);
-            }
-        } else if (k == 3) {
-            a->depth_out = v;
-        } else if (!rast_args_png_level(v, &a->png_level)) {
-            *bad = usage_error("%s, not '%s'", RAST_ARGS_PNG_LEVEL_BAD, v);
-        }
-        return true;
+    (void)argc;
+    osm_args *a = prog->ctx;
+    if (strcmp(argv[*i], "-v") == 0 || strcmp(argv[*i], "--verbose") == 0) {
+        a->verbose = true;
+        return RAST_OPTION_TAKEN;
     }
-    return false;
+    return RAST_OPTION_NOT_MINE;
 }
 
-static args_result parse_args(int argc, char **argv, osm_args *a)
+static rast_args_result parse_args(int argc, char **argv, osm_args *a)
 {
     memset(a, 0, sizeof *a);
-    a->png_level = RAST_PNG_LEVEL_DEFAULT;
-    for (int i = 1; i < argc; i++) {
-        const char *arg = argv[i];
-        args_result bad = ARGS_RUN;
-        if (strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0) {
-            fputs(usage_text, stdout);
-            return ARGS_HELP;
-        }
-        if (strcmp(arg, "-v") == 0 || strcmp(arg, "--verbose") == 0) {
-            a->verbose = true;
-        } else if (strcmp(arg, "--rgb") == 0) {
-            a->rgb = true;
-        } else if (parse_valued(argc, argv, &i, a, &bad)) {
-            if (bad != ARGS_RUN) {
-                return bad;
-            }
-        } else if (arg[0] == '-' && arg[1] != '\0') {
-            return usage_error("unknown option '%s'", arg);
-        } else if (a->scene != NULL) {
-            return usage_error("more than one scene given ('%s')", arg);
-        } else {
-            a->scene = arg;
-        }
-    }
-    if (a->output == NULL) {
-        return usage_error("no output file: give -o OUT.png");
-    }
-    return ARGS_RUN;
+    const rast_picture_program prog = {"rast-osmesa", usage_text, osm_option, a};
+    return rast_picture_args_parse(argc, argv, &prog, &a->pic);
 }
 
 /* ---- rendering ---- */
@@ -225,7 +163,7 @@ static rast_status write_outputs(const osm_args *a, const rast_scene *sc, const 
                                  rast_error *err)
 {
     uint32_t *depth = NULL;
-    if (a->depth_out != NULL) {
+    if (a->pic.depth_out != NULL) {
         rast_status st = read_depth(fr, &depth, err);
         if (st != RAST_OK) {
             return st;
@@ -233,9 +171,9 @@ static rast_status write_outputs(const osm_args *a, const rast_scene *sc, const 
     }
     rast_framebuffer fb = {fr->width, fr->height, fr->rgba, depth};
     double zr = sc->viewport.zr <= 16777215.0 ? sc->viewport.zr : 16777215.0;
-    rast_png_format format = a->rgb ? RAST_PNG_RGB8 : RAST_PNG_RGBA8;
-    rast_status st =
-        rast_png_write_frame(a->output, a->depth_out, &fb, format, zr, a->png_level, err);
+    rast_png_format format = a->pic.rgb ? RAST_PNG_RGB8 : RAST_PNG_RGBA8;
+    rast_status st = rast_png_write_frame(a->pic.output, a->pic.depth_out, &fb, format, zr,
+                                          a->pic.png_level, err);
     free(depth);
     return st;
 }
@@ -261,7 +199,8 @@ static rast_status render(const osm_args *a, const rast_scene *sc, rast_error *e
  * file twice. */
 static bool outputs_distinct(const osm_args *a, const rast_scene *sc)
 {
-    rast_output outputs[2] = {{"-o", a->output, false}, {"--depth-out", a->depth_out, false}};
+    rast_output outputs[2] = {{"-o", a->pic.output, false},
+                              {"--depth-out", a->pic.depth_out, false}};
     char why[1024];
     if (!rast_outputs_distinct(outputs, 2, sc->inputs, sc->input_count, why, sizeof why)) {
         fprintf(stderr, "rast-osmesa: error: %s; nothing was written\n", why);
@@ -275,24 +214,24 @@ int main(int argc, char **argv)
     rast_png_remove_temps_on_signals();
     osm_args a;
     switch (parse_args(argc, argv, &a)) {
-    case ARGS_HELP:
+    case RAST_ARGS_HELP:
         return EXIT_OK;
-    case ARGS_BAD:
+    case RAST_ARGS_BAD:
         return EXIT_USAGE;
-    case ARGS_RUN:
+    case RAST_ARGS_RUN:
         break;
     }
     rast_error err = {0};
     rast_scene scene;
-    rast_status st = a.scene == NULL ? rast_scene_load_default(&scene, &err)
-                                     : rast_scene_load_file(a.scene, &scene, &err);
+    rast_status st = a.pic.scene == NULL ? rast_scene_load_default(&scene, &err)
+                                         : rast_scene_load_file(a.pic.scene, &scene, &err);
     if (st == RAST_OK && !outputs_distinct(&a, &scene)) {
         rast_scene_free(&scene);
         return EXIT_USAGE;
     }
     if (st == RAST_OK) {
-        if (a.width > 0) {
-            rast_scene_resize(&scene, a.width, a.height);
+        if (a.pic.width > 0) {
+            rast_scene_resize(&scene, a.pic.width, a.pic.height);
         }
         st = render(&a, &scene, &err);
         rast_scene_free(&scene);
@@ -302,7 +241,7 @@ int main(int argc, char **argv)
         return EXIT_RENDER;
     }
     if (a.verbose) {
-        fprintf(stderr, "rast-osmesa: wrote %s\n", a.output);
+        fprintf(stderr, "rast-osmesa: wrote %s\n", a.pic.output);
     }
     return EXIT_OK;
 }
