@@ -182,6 +182,11 @@ rast_status rast_scene_load_string(const char *text, const char *name, rast_scen
 rast_status rast_scene_load_default(rast_scene *out, rast_error *err);
 void rast_scene_free(rast_scene *scene);
 
+/* The word of the scene statement that writes a transform of this kind
+ * ("translate", "rotate", ...; docs/scene-format.md, Transforms), for
+ * messages about it; NULL for a kind no statement writes. */
+const char *rast_xform_statement(rast_xform_kind kind);
+
 /* The defaults a scene starts with before any statement: 512 x 512, black,
  * near 1, far 10, the whole-image viewport. */
 void rast_scene_init(rast_scene *scene);

@@ -1,6 +1,7 @@
 /* Statement arguments: counts, numbers, angles, colours, paths (scene/parser.h). */
 #include "scene/numbers.h"
 #include "scene/parser.h"
+#include "scene/suggest.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -272,28 +273,54 @@ rast_status scene_arg_path(scene_parser *p, const scene_token *t, char **out)
     return (*out == NULL) ? scene_nomem(p, t) : RAST_OK;
 }
 
-bool scene_word_in(const scene_token *t, const char *const *words)
+bool scene_word_is_one_of(const char *word, const char *const *list)
 {
-    for (size_t i = 0; words[i] != NULL; i++) {
-        if (scene_tok_is(t, words[i])) {
+    for (size_t i = 0; list[i] != NULL; i++) {
+        if (strcmp(word, list[i]) == 0) {
             return true;
         }
     }
     return false;
 }
 
-rast_status scene_arg_choice(scene_parser *p, const scene_token *t, const char *const *words,
-                             const char *what, int *index)
+/* The word that row i of rows (each stride bytes, its word first) starts with. */
+static const char *scene_row_word(const void *rows, size_t stride, size_t i)
+{
+    const void *row = (const char *)rows + i * stride;
+    return *(const char *const *)row;
+}
+
+rast_status scene_arg_choice_of(scene_parser *p, const scene_token *t, const void *rows,
+                                size_t count, size_t stride, const char *what, int *index)
 {
     char list[256] = "";
-    for (int i = 0; words[i] != NULL; i++) {
-        if (scene_tok_is(t, words[i])) {
-            *index = i;
+    scene_suggestion near;
+    scene_suggest_init(&near, t);
+    for (size_t i = 0; i < count; i++) {
+        const char *word = scene_row_word(rows, stride, i);
+        if (scene_tok_is(t, word)) {
+            *index = (int)i;
             return RAST_OK;
         }
+        scene_suggest_consider(&near, word);
         size_t used = strlen(list);
-        snprintf(list + used, sizeof list - used, "%s'%s'", i == 0 ? "" : ", ", words[i]);
+        snprintf(list + used, sizeof list - used, "%s'%s'", i == 0 ? "" : ", ", word);
+    }
+    if (near.word != NULL) {
+        return scene_fail_tok(p, t, RAST_EPARSE,
+                              "%s must be one of %s, found '%.*s'; did you mean '%s'?", what, list,
+                              SCENE_TOK_ARGS(t), near.word);
     }
     return scene_fail_tok(p, t, RAST_EPARSE, "%s must be one of %s, found '%.*s'", what, list,
                           SCENE_TOK_ARGS(t));
+}
+
+rast_status scene_arg_choice(scene_parser *p, const scene_token *t, const char *const *words,
+                             const char *what, int *index)
+{
+    size_t n = 0;
+    while (words[n] != NULL) {
+        n++;
+    }
+    return scene_arg_choice_of(p, t, words, n, sizeof words[0], what, index);
 }

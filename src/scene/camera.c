@@ -1,44 +1,46 @@
 /*
- * The camera block (scene/parser.h): a look-at frame (eye, at, up), explicit
+ * The camera block and its table (scene/statements.h): a look-at frame (eye, at, up), explicit
  * view transforms (world -> eye, in order), a placement (eye -> world, which
  * the parser undoes into view transforms), and the notes' standard frustum
  * (§3.2.4) between z = -near and z = -far, with an optional field of view.
  */
-#include "scene/parser.h"
+#include "scene/statements.h"
 
 #include "rast/transform.h"
 
 #include <stdlib.h>
 #include <string.h>
 
-enum { CAM_EYE, CAM_AT, CAM_UP, CAM_NEAR, CAM_FAR, CAM_FOV, CAM_ASPECT, CAM_SETTINGS };
-
-static const char *const camera_settings[] = {"eye", "at",  "up",     "near",
-                                              "far", "fov", "aspect", NULL};
+/* The camera table's rows, in order (scene_row_index gives these). */
+enum {
+    CAM_EYE,
+    CAM_AT,
+    CAM_UP,
+    CAM_NEAR,
+    CAM_FAR,
+    CAM_FOV,
+    CAM_ASPECT,
+    CAM_VIEW,
+    CAM_PLACEMENT,
+    CAM_ROWS
+};
 
 typedef struct scene_camera_ctx {
     rast_camera *cam;
-    scene_token seen[CAM_SETTINGS]; /* where each was given (line 0: not) */
-    bool is_placement;              /* inside `placement {` */
-    rast_xform *list;               /* the placement's transforms, as written */
+    scene_token seen[CAM_ROWS]; /* where each setting was given (line 0: not) */
+    bool is_placement;          /* inside `placement {` */
+    rast_xform *list;           /* the placement's transforms, as written */
     size_t count, cap;
 } scene_camera_ctx;
 
-/* view { ... }: each transform goes straight onto the camera's view list. */
-static rast_status scene_view_stmt(scene_parser *p, scene_lexer *lx, const scene_stmt *st,
-                                   size_t argc, bool opens, void *vctx)
+/* view { ... } or placement { ... }: each transform goes straight onto the
+ * camera's view list, or onto the placement's own list. */
+static rast_status scene_view_xform(scene_parser *p, const scene_call *call)
 {
-    (void)lx;
-    scene_camera_ctx *c = vctx;
-    const scene_token *w = &st->tok[0];
-    if (!scene_is_xform_word(w)) {
-        return scene_misplaced(p, w, c->is_placement ? "in a placement block" : "in a view block");
-    }
-    rast_status s = scene_check_opens(p, st, opens, false);
+    scene_camera_ctx *c = call->ctx;
+    const scene_token *w = &call->st->tok[0];
     rast_xform xf;
-    if (s == RAST_OK) {
-        s = scene_parse_xform(p, st, argc, &xf);
-    }
+    rast_status s = scene_parse_xform(p, call, &xf);
     if (s != RAST_OK) {
         return s;
     }
@@ -47,6 +49,14 @@ static rast_status scene_view_stmt(scene_parser *p, scene_lexer *lx, const scene
     }
     return scene_xform_push(p, w, &c->cam->view, &c->cam->view_count, &p->view_cap, &xf);
 }
+
+static const scene_block scene_view_block = {
+    "view", "in a view block", "a view block", {NULL, NULL}, scene_view_xform, NULL, NULL,
+};
+static const scene_block scene_placement_block = {
+    "placement", "in a placement block", "a placement block", {NULL, NULL}, scene_view_xform, NULL,
+    NULL,
+};
 
 /* placement { M1 M2 ... Mk } puts the camera in the world; the view is its
  * inverse, Mk^-1 ... M2^-1 M1^-1. */
@@ -66,19 +76,14 @@ static rast_status scene_undo_placement(scene_parser *p, scene_camera_ctx *c)
     return RAST_OK;
 }
 
-static rast_status scene_camera_block(scene_parser *p, scene_lexer *lx, const scene_stmt *st,
-                                      size_t argc, bool opens, scene_camera_ctx *c)
+static rast_status scene_camera_view(scene_parser *p, const scene_call *call)
 {
-    rast_status s = scene_check_opens(p, st, opens, true);
-    if (s == RAST_OK) {
-        s = scene_arg_count(p, st, argc, 0, 0, c->is_placement ? "placement {" : "view {");
-    }
-    if (s != RAST_OK) {
-        return s;
-    }
-    scene_token open = st->tok[0];
+    scene_camera_ctx *c = call->ctx;
+    scene_token open = call->st->tok[0];
+    c->is_placement = scene_row_index(&scene_camera_table, call->row) == CAM_PLACEMENT;
     c->count = 0;
-    s = scene_parse_block(p, lx, &open, c->is_placement ? "placement" : "view", scene_view_stmt, c);
+    rast_status s = scene_parse_block(
+        p, call->lx, &open, c->is_placement ? &scene_placement_block : &scene_view_block, c);
     if (s == RAST_OK && c->is_placement) {
         s = scene_undo_placement(p, c);
     }
@@ -89,69 +94,105 @@ static rast_status scene_camera_block(scene_parser *p, scene_lexer *lx, const sc
     return s;
 }
 
-static rast_status scene_camera_setting(scene_parser *p, const scene_stmt *st, size_t argc,
-                                        int which, scene_camera_ctx *c)
+/* ---- the settings ---- */
+
+static rast_status scene_camera_eye(scene_parser *p, const scene_call *c)
 {
-    static const char *const usage[] = {"eye X Y Z", "at X Y Z",    "up X Y Z", "near N",
-                                        "far F",     "fov DEGREES", "aspect A"};
-    const scene_token *w = &st->tok[0];
-    if (c->seen[which].line != 0) {
-        return scene_fail_tok(p, w, RAST_EPARSE, "'%.*s' is given twice (first at line %d)",
-                              SCENE_TOK_ARGS(w), c->seen[which].line);
-    }
-    c->seen[which] = *w;
-    size_t n = (which <= CAM_UP) ? 3 : 1;
-    rast_status s = scene_arg_count(p, st, argc, n, n, usage[which]);
-    if (s != RAST_OK) {
-        return s;
-    }
-    rast_camera *cam = c->cam;
-    const scene_token *a = &st->tok[1];
-    switch (which) {
-    case CAM_EYE:
-        return scene_arg_vec3(p, a, &cam->eye);
-    case CAM_AT:
-        return scene_arg_vec3(p, a, &cam->at);
-    case CAM_UP:
-        return scene_arg_vec3(p, a, &cam->up);
-    case CAM_NEAR:
-        return scene_arg_positive(p, a, "near", &cam->near_plane);
-    case CAM_FAR:
-        return scene_arg_positive(p, a, "far", &cam->far_plane);
-    case CAM_FOV:
-        s = scene_arg_angle(p, a, &cam->fov_deg);
-        if (s == RAST_OK && !(cam->fov_deg > 0 && cam->fov_deg < 180)) {
-            s = scene_fail_tok(p, a, RAST_EINVAL,
-                               "the field of view must lie strictly between 0 and 180 degrees");
-        }
-        return s;
-    default:
-        return scene_arg_positive(p, a, "the aspect", &cam->aspect);
-    }
+    return scene_arg_vec3(p, &c->st->tok[1], &((scene_camera_ctx *)c->ctx)->cam->eye);
 }
 
-static rast_status scene_camera_stmt(scene_parser *p, scene_lexer *lx, const scene_stmt *st,
-                                     size_t argc, bool opens, void *vctx)
+static rast_status scene_camera_at(scene_parser *p, const scene_call *c)
 {
-    scene_camera_ctx *c = vctx;
-    const scene_token *w = &st->tok[0];
-    if (scene_tok_is(w, "view") || scene_tok_is(w, "placement")) {
-        c->is_placement = scene_tok_is(w, "placement");
-        return scene_camera_block(p, lx, st, argc, opens, c);
-    }
-    for (int i = 0; camera_settings[i] != NULL; i++) {
-        if (scene_tok_is(w, camera_settings[i])) {
-            rast_status s = scene_check_opens(p, st, opens, false);
-            return (s != RAST_OK) ? s : scene_camera_setting(p, st, argc, i, c);
-        }
-    }
-    if (scene_is_xform_word(w)) {
-        return scene_fail_tok(p, w, RAST_EPARSE,
-                              "a camera transform goes in a 'view { }' block (world to eye) or "
-                              "a 'placement { }' block (where the camera stands)");
-    }
-    return scene_misplaced(p, w, "in the camera block");
+    return scene_arg_vec3(p, &c->st->tok[1], &((scene_camera_ctx *)c->ctx)->cam->at);
 }
+
+static rast_status scene_camera_up(scene_parser *p, const scene_call *c)
+{
+    return scene_arg_vec3(p, &c->st->tok[1], &((scene_camera_ctx *)c->ctx)->cam->up);
+}
+
+static rast_status scene_camera_near(scene_parser *p, const scene_call *c)
+{
+    rast_camera *cam = ((scene_camera_ctx *)c->ctx)->cam;
+    return scene_arg_positive(p, &c->st->tok[1], "near", &cam->near_plane);
+}
+
+static rast_status scene_camera_far(scene_parser *p, const scene_call *c)
+{
+    rast_camera *cam = ((scene_camera_ctx *)c->ctx)->cam;
+    return scene_arg_positive(p, &c->st->tok[1], "far", &cam->far_plane);
+}
+
+static rast_status scene_camera_fov(scene_parser *p, const scene_call *c)
+{
+    rast_camera *cam = ((scene_camera_ctx *)c->ctx)->cam;
+    const scene_token *a = &c->st->tok[1];
+    rast_status s = scene_arg_angle(p, a, &cam->fov_deg);
+    if (s == RAST_OK && !(cam->fov_deg > 0 && cam->fov_deg < 180)) {
+        s = scene_fail_tok(p, a, RAST_EINVAL,
+                           "the field of view must lie strictly between 0 and 180 degrees");
+    }
+    return s;
+}
+
+static rast_status scene_camera_aspect(scene_parser *p, const scene_call *c)
+{
+    rast_camera *cam = ((scene_camera_ctx *)c->ctx)->cam;
+    return scene_arg_positive(p, &c->st->tok[1], "the aspect", &cam->aspect);
+}
+
+static const scene_statement camera_rows[] = {
+    [CAM_EYE] = {"eye", 3, 3, SCENE_LINE, "eye X Y Z", scene_camera_eye, true, NULL, {0}, 0},
+    [CAM_AT] = {"at", 3, 3, SCENE_LINE, "at X Y Z", scene_camera_at, true, NULL, {0}, 0},
+    [CAM_UP] = {"up", 3, 3, SCENE_LINE, "up X Y Z", scene_camera_up, true, NULL, {0}, 0},
+    [CAM_NEAR] = {"near", 1, 1, SCENE_LINE, "near N", scene_camera_near, true, NULL, {0}, 0},
+    [CAM_FAR] = {"far", 1, 1, SCENE_LINE, "far F", scene_camera_far, true, NULL, {0}, 0},
+    [CAM_FOV] = {"fov", 1, 1, SCENE_LINE, "fov DEGREES", scene_camera_fov, true, NULL, {0}, 0},
+    [CAM_ASPECT] =
+        {"aspect", 1, 1, SCENE_LINE, "aspect A", scene_camera_aspect, true, NULL, {0}, 0},
+    [CAM_VIEW] = {"view", 0, 0, SCENE_BLOCK, "view {", scene_camera_view, false, NULL, {0}, 0},
+    [CAM_PLACEMENT] =
+        {"placement", 0, 0, SCENE_BLOCK, "placement {", scene_camera_view, false, NULL, {0}, 0},
+};
+const scene_table scene_camera_table =
+    SCENE_TABLE("In the camera block", "in the camera block", camera_rows);
+_Static_assert(sizeof camera_rows / sizeof camera_rows[0] == CAM_ROWS, "a row for each CAM_");
+
+/* Each setting at most once. */
+static rast_status scene_camera_before(scene_parser *p, const scene_call *call)
+{
+    scene_camera_ctx *c = call->ctx;
+    const scene_token *w = &call->st->tok[0];
+    if (!call->row->once) {
+        return RAST_OK;
+    }
+    scene_token *seen = &c->seen[scene_row_index(&scene_camera_table, call->row)];
+    if (seen->line != 0) {
+        return scene_fail_tok(p, w, RAST_EPARSE, "'%.*s' is given twice (first at line %d)",
+                              SCENE_TOK_ARGS(w), seen->line);
+    }
+    *seen = *w;
+    return RAST_OK;
+}
+
+/* A transform directly in the camera block: say which block it needs. */
+static rast_status scene_camera_misplaced(scene_parser *p, const scene_call *c)
+{
+    const scene_token *w = &c->st->tok[0];
+    if (scene_table_find(&scene_transform_table, w) == NULL) {
+        return RAST_OK;
+    }
+    return scene_fail_tok(p, w, RAST_EPARSE,
+                          "'%.*s' cannot appear directly in the camera block: a camera transform "
+                          "goes in a 'view { }' block (world to eye) or a 'placement { }' block "
+                          "(where the camera stands)",
+                          SCENE_TOK_ARGS(w));
+}
+
+static const scene_block scene_camera_block = {
+    "camera", "in the camera block", "the camera block",     {&scene_camera_table, NULL},
+    NULL,     scene_camera_before,   scene_camera_misplaced,
+};
 
 /* The token to blame for a bad setting: where it was given, else the
  * camera statement. */
@@ -203,15 +244,9 @@ static rast_status scene_check_camera(scene_parser *p, const scene_camera_ctx *c
     return RAST_OK;
 }
 
-rast_status scene_parse_camera(scene_parser *p, scene_lexer *lx, const scene_stmt *st, size_t argc,
-                               bool opens)
+rast_status scene_parse_camera(scene_parser *p, const scene_call *call)
 {
-    (void)opens;
-    rast_status s = scene_arg_count(p, st, argc, 0, 0, "camera {");
-    if (s != RAST_OK) {
-        return s;
-    }
-    scene_token open = st->tok[0];
+    scene_token open = call->st->tok[0];
     rast_camera *cam = &p->scene->camera;
     cam->loc = scene_loc_of(p, &open);
     /* A look-at camera starts at the origin looking at the origin: give at
@@ -222,7 +257,7 @@ rast_status scene_parse_camera(scene_parser *p, scene_lexer *lx, const scene_stm
     scene_camera_ctx c;
     memset(&c, 0, sizeof c);
     c.cam = cam;
-    s = scene_parse_block(p, lx, &open, "camera", scene_camera_stmt, &c);
+    rast_status s = scene_parse_block(p, call->lx, &open, &scene_camera_block, &c);
     free(c.list);
     if (s != RAST_OK) {
         return s;

@@ -1,11 +1,11 @@
 /*
- * `include "PATH"` (scene/parser.h): read another scene file in place. The
+ * `include "PATH"` (scene/statements.h): read another scene file in place. The
  * path is relative to the including file's folder; a file already being read
  * (found by its device and inode, so two spellings of one file are one) is
  * an include cycle.
  */
 #include "scene/files.h"
-#include "scene/parser.h"
+#include "scene/statements.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -88,13 +88,11 @@ static rast_status scene_include_path(scene_parser *p, const scene_token *at, co
     return s;
 }
 
-rast_status scene_parse_include(scene_parser *p, const scene_stmt *st, size_t argc)
+rast_status scene_parse_include(scene_parser *p, const scene_call *c)
 {
+    const scene_stmt *st = c->st;
     const scene_token *at = &st->tok[0];
-    rast_status s = scene_arg_count(p, st, argc, 1, 1, "include \"PATH\"");
-    if (s != RAST_OK) {
-        return s;
-    }
+    rast_status s;
     if (p->includes >= RAST_SCENE_MAX_INCLUDES) {
         return scene_fail_tok(p, at, RAST_ELIMIT, "the scene runs more than %d includes",
                               RAST_SCENE_MAX_INCLUDES);

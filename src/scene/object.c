@@ -1,7 +1,7 @@
 /*
- * `object KIND [PATH] {` ... `}` (scene/parser.h): what an object is made of,
- * how it is coloured and drawn, and its own transforms in the order they
- * apply.
+ * `object KIND [PATH] {` ... `}` and the object table (scene/statements.h):
+ * what an object is made of, how it is coloured and drawn, and its own
+ * transforms in the order they apply.
  *
  * The statements are gathered here; object_mesh.c then makes the mesh and
  * colours it.
@@ -12,10 +12,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-static const char *const prop_words[] = {"color", "colors",    "shading", "cull",
-                                         "depth", "radius",    "slices",  "stacks",
-                                         "size",  "divisions", NULL};
 
 static void scene_object_ctx_free(scene_object_ctx *c)
 {
@@ -28,11 +24,12 @@ static void scene_object_ctx_free(scene_object_ctx *c)
 
 /* ---- statements ---- */
 
-static rast_status scene_obj_color(scene_parser *p, const scene_stmt *st, size_t argc,
-                                   scene_object_ctx *c)
+static rast_status scene_obj_color(scene_parser *p, const scene_call *call)
 {
-    static const char usage[] =
-        "color R G B [A] | color #rrggbb | color position | color direction";
+    scene_object_ctx *c = call->ctx;
+    const scene_stmt *st = call->st;
+    size_t argc = call->argc;
+    const char *usage = call->row->usage;
     const scene_token *a = &st->tok[1];
     if (argc == 1 && scene_tok_is(a, "position")) {
         c->mode = COLOR_POSITION;
@@ -46,8 +43,8 @@ static rast_status scene_obj_color(scene_parser *p, const scene_stmt *st, size_t
         return scene_fail_tok(p, a, RAST_EPARSE, "unknown colour '%.*s' (usage: %s)",
                               SCENE_TOK_ARGS(a), usage);
     }
-    if (argc != 1 && argc != 3) {
-        rast_status s = scene_arg_count(p, st, argc, argc < 3 ? 3 : 0, 4, usage);
+    if (argc == 2) {
+        rast_status s = scene_arg_count(p, st, argc, 3, 4, usage);
         if (s != RAST_OK) {
             return s;
         }
@@ -57,11 +54,12 @@ static rast_status scene_obj_color(scene_parser *p, const scene_stmt *st, size_t
 }
 
 /* colors: one colour per vertex, each #rrggbb or three numbers r g b. */
-static rast_status scene_obj_colors(scene_parser *p, const scene_stmt *st, size_t argc,
-                                    scene_object_ctx *c)
+static rast_status scene_obj_colors(scene_parser *p, const scene_call *call)
 {
-    rast_status s =
-        scene_arg_count(p, st, argc, 1, (size_t)-1, "colors R G B  R G B ... (one per vertex)");
+    scene_object_ctx *c = call->ctx;
+    const scene_stmt *st = call->st;
+    size_t argc = call->argc;
+    rast_status s = RAST_OK;
     c->colors_at = st->tok[0];
     for (size_t i = 1; s == RAST_OK && i <= argc;) {
         const scene_token *t = &st->tok[i];
@@ -83,14 +81,14 @@ static rast_status scene_obj_colors(scene_parser *p, const scene_stmt *st, size_
 }
 
 /* vertex X Y Z [R G B [A] | #rrggbb[aa]] */
-static rast_status scene_obj_vertex(scene_parser *p, const scene_stmt *st, size_t argc,
-                                    scene_object_ctx *c)
+static rast_status scene_obj_vertex(scene_parser *p, const scene_call *call)
 {
-    static const char usage[] = "vertex X Y Z [R G B [A] | #rrggbb]";
+    scene_object_ctx *c = call->ctx;
+    const scene_stmt *st = call->st;
+    size_t argc = call->argc;
     rast_status s = RAST_OK;
-    if (argc != 3 && argc != 4 && argc != 6 && argc != 7) {
-        s = scene_arg_count(p, st, argc, argc < 3 ? 3 : 0, argc < 6 ? 4 : 7, usage);
-        return s;
+    if (argc == 5) {
+        return scene_arg_count(p, st, argc, 0, 4, call->row->usage);
     }
     if (p->vertices + c->vert_count + 1 > RAST_SCENE_MAX_VERTICES) {
         return scene_fail_tok(p, &st->tok[0], RAST_ELIMIT, "the scene has more than %d vertices",
@@ -112,165 +110,207 @@ static rast_status scene_obj_vertex(scene_parser *p, const scene_stmt *st, size_
     return RAST_OK;
 }
 
-/* A kind-specific statement must be in an object of kind `want` (K_TRIANGLES
- * standing for all three kinds made of vertex lines); kinds names them. */
-static rast_status scene_obj_kind_check(scene_parser *p, const scene_token *w,
-                                        const scene_object_ctx *c, int want, const char *kinds)
-{
-    bool ok = (want == K_TRIANGLES)
-                  ? (c->kind == K_TRIANGLES || c->kind == K_LINES || c->kind == K_POINTS)
-                  : (c->kind == want);
-    if (!ok) {
-        return scene_fail_tok(p, w, RAST_EPARSE, "'%.*s' is only for %s objects (this is a %s)",
-                              SCENE_TOK_ARGS(w), kinds, scene_kind_words[c->kind]);
-    }
-    return RAST_OK;
-}
+/* ---- properties: one value each ---- */
 
-/* The one value of a property statement (all but color and colors). */
-static rast_status scene_obj_prop_value(scene_parser *p, const scene_token *a, int prop,
-                                        scene_object_ctx *c)
+static rast_status scene_obj_shading(scene_parser *p, const scene_call *call)
 {
     static const char *const shading[] = {"smooth", "flat", NULL};
-    static const char *const cull[] = {"none", "back", "front", NULL};
-    static const char *const onoff[] = {"off", "on", NULL};
+    scene_object_ctx *c = call->ctx;
     int choice = 0;
-    long n = 0;
-    const long most = RAST_SCENE_MAX_SUBDIVISIONS;
-    rast_status s = RAST_OK;
-    switch (prop) {
-    case P_SHADING:
-        s = scene_arg_choice(p, a, shading, "'shading'", &choice);
-        c->obj.shading = (choice == 1) ? RAST_SHADE_FLAT : RAST_SHADE_SMOOTH;
-        return s;
-    case P_CULL:
-        s = scene_arg_choice(p, a, cull, "'cull'", &choice);
-        c->obj.cull = (choice == 1)   ? RAST_CULL_BACK
-                      : (choice == 2) ? RAST_CULL_FRONT
-                                      : RAST_CULL_NONE;
-        return s;
-    case P_DEPTH:
-        s = scene_arg_choice(p, a, onoff, "'depth'", &choice);
-        c->obj.depth_test = (choice == 1);
-        return s;
-    case P_RADIUS:
-        return scene_arg_positive(p, a, "the radius", &c->radius);
-    case P_SIZE:
-        return scene_arg_positive(p, a, "the grid size", &c->size);
-    case P_SLICES:
-        s = scene_arg_int(p, a, 3, most, "slices", &n);
-        c->slices = n;
-        return s;
-    case P_STACKS:
-        s = scene_arg_int(p, a, 2, most, "stacks", &n);
-        c->stacks = n;
-        return s;
-    default:
-        s = scene_arg_int(p, a, 1, most, "divisions", &n);
-        c->divisions = n;
-        return s;
-    }
-}
-
-static rast_status scene_obj_prop(scene_parser *p, const scene_stmt *st, size_t argc, int prop,
-                                  scene_object_ctx *c)
-{
-    static const char *const usage[] = {"",
-                                        "",
-                                        "shading flat|smooth",
-                                        "cull back|front|none",
-                                        "depth on|off",
-                                        "radius R",
-                                        "slices N",
-                                        "stacks N",
-                                        "size S",
-                                        "divisions N"};
-    const scene_token *w = &st->tok[0];
-    rast_status s = RAST_OK;
-    if (prop >= P_RADIUS) {
-        int want = (prop == P_SIZE || prop == P_DIVISIONS) ? K_GRID : K_SPHERE;
-        s = scene_obj_kind_check(p, w, c, want, scene_kind_words[want]);
-    }
-    if (s == RAST_OK && c->seen[prop] != 0) {
-        s = scene_fail_tok(p, w, RAST_EPARSE,
-                           "'%.*s' is given twice in this object (first at line %d)",
-                           SCENE_TOK_ARGS(w), c->seen[prop]);
-    }
-    if (s != RAST_OK) {
-        return s;
-    }
-    c->seen[prop] = w->line;
-    if (prop == P_COLOR) {
-        return scene_obj_color(p, st, argc, c);
-    }
-    if (prop == P_COLORS) {
-        return scene_obj_colors(p, st, argc, c);
-    }
-    s = scene_arg_count(p, st, argc, 1, 1, usage[prop]);
-    return (s != RAST_OK) ? s : scene_obj_prop_value(p, &st->tok[1], prop, c);
-}
-
-static rast_status scene_object_stmt(scene_parser *p, scene_lexer *lx, const scene_stmt *st,
-                                     size_t argc, bool opens, void *vctx)
-{
-    (void)lx;
-    scene_object_ctx *c = vctx;
-    const scene_token *w = &st->tok[0];
-    bool known =
-        scene_is_xform_word(w) || scene_word_in(w, prop_words) || scene_tok_is(w, "vertex");
-    if (!known) {
-        return scene_misplaced(p, w, "in an object block");
-    }
-    rast_status s = scene_check_opens(p, st, opens, false);
-    if (s != RAST_OK) {
-        return s;
-    }
-    if (scene_is_xform_word(w)) {
-        rast_xform xf;
-        s = scene_parse_xform(p, st, argc, &xf);
-        return (s != RAST_OK)
-                   ? s
-                   : scene_xform_push(p, w, &c->xforms, &c->xform_count, &c->xform_cap, &xf);
-    }
-    if (scene_tok_is(w, "vertex")) {
-        s = scene_obj_kind_check(p, w, c, K_TRIANGLES, "triangles, lines and points");
-        return (s != RAST_OK) ? s : scene_obj_vertex(p, st, argc, c);
-    }
-    for (int i = 0; i < P_COUNT; i++) {
-        if (scene_tok_is(w, prop_words[i])) {
-            return scene_obj_prop(p, st, argc, i, c);
-        }
-    }
-    return RAST_OK;
-}
-
-const char *const scene_kind_words[] = {"cube",      "pyramid", "quad",   "sphere", "grid",
-                                        "triangles", "lines",   "points", "obj",    NULL};
-
-static rast_status scene_object_head(scene_parser *p, const scene_stmt *st, size_t argc,
-                                     scene_object_ctx *c)
-{
-    static const char usage[] = "object cube|pyramid|quad|sphere|grid|triangles|lines|points [{] "
-                                "| object obj \"PATH\" [{]";
-    rast_status s = scene_arg_count(p, st, argc, 1, 2, usage);
-    if (s == RAST_OK) {
-        s = scene_arg_choice(p, &st->tok[1], scene_kind_words, "the object kind", &c->kind);
-    }
-    if (s == RAST_OK && c->kind == K_OBJ) {
-        if (argc != 2) {
-            return scene_fail_tok(p, &st->tok[1], RAST_EPARSE,
-                                  "an obj object needs its file: object obj \"PATH\"");
-        }
-        s = scene_arg_path(p, &st->tok[2], &c->path);
-    } else if (s == RAST_OK && argc != 1) {
-        s = scene_arg_count(p, st, argc, 1, 1, usage);
-    }
+    rast_status s = scene_arg_choice(p, &call->st->tok[1], shading, "'shading'", &choice);
+    c->obj.shading = (choice == 1) ? RAST_SHADE_FLAT : RAST_SHADE_SMOOTH;
     return s;
 }
 
-rast_status scene_parse_object(scene_parser *p, scene_lexer *lx, const scene_stmt *st, size_t argc,
-                               bool opens)
+static rast_status scene_obj_cull(scene_parser *p, const scene_call *call)
 {
+    static const char *const cull[] = {"none", "back", "front", NULL};
+    static const rast_cull modes[] = {RAST_CULL_NONE, RAST_CULL_BACK, RAST_CULL_FRONT};
+    scene_object_ctx *c = call->ctx;
+    int choice = 0;
+    rast_status s = scene_arg_choice(p, &call->st->tok[1], cull, "'cull'", &choice);
+    c->obj.cull = modes[choice];
+    return s;
+}
+
+static rast_status scene_obj_depth(scene_parser *p, const scene_call *call)
+{
+    static const char *const onoff[] = {"off", "on", NULL};
+    scene_object_ctx *c = call->ctx;
+    int choice = 0;
+    rast_status s = scene_arg_choice(p, &call->st->tok[1], onoff, "'depth'", &choice);
+    c->obj.depth_test = (choice == 1);
+    return s;
+}
+
+static rast_status scene_obj_radius(scene_parser *p, const scene_call *call)
+{
+    scene_object_ctx *c = call->ctx;
+    return scene_arg_positive(p, &call->st->tok[1], "the radius", &c->radius);
+}
+
+static rast_status scene_obj_size(scene_parser *p, const scene_call *call)
+{
+    scene_object_ctx *c = call->ctx;
+    return scene_arg_positive(p, &call->st->tok[1], "the grid size", &c->size);
+}
+
+/* slices, stacks, divisions: a whole number from lo, named by its word. */
+static rast_status scene_obj_count(scene_parser *p, const scene_call *call, long lo, long *out)
+{
+    return scene_arg_int(p, &call->st->tok[1], lo, RAST_SCENE_MAX_SUBDIVISIONS, call->row->word,
+                         out);
+}
+
+static rast_status scene_obj_slices(scene_parser *p, const scene_call *call)
+{
+    return scene_obj_count(p, call, 3, &((scene_object_ctx *)call->ctx)->slices);
+}
+
+static rast_status scene_obj_stacks(scene_parser *p, const scene_call *call)
+{
+    return scene_obj_count(p, call, 2, &((scene_object_ctx *)call->ctx)->stacks);
+}
+
+static rast_status scene_obj_divisions(scene_parser *p, const scene_call *call)
+{
+    return scene_obj_count(p, call, 1, &((scene_object_ctx *)call->ctx)->divisions);
+}
+
+/* ---- the table ---- */
+
+static const char *const for_sphere[] = {"sphere", NULL};
+static const char *const for_grid[] = {"grid", NULL};
+static const char *const for_vertices[] = {"triangles", "lines", "points", NULL};
+
+static const scene_statement object_rows[] = {
+    {"color",
+     1,
+     4,
+     SCENE_LINE,
+     "color R G B [A] | color #rrggbb[aa] | color position | color direction",
+     scene_obj_color,
+     true,
+     NULL,
+     {0},
+     0},
+    {"colors",
+     1,
+     (size_t)-1,
+     SCENE_LINE,
+     "colors R G B  R G B ...",
+     scene_obj_colors,
+     true,
+     NULL,
+     {0},
+     0},
+    {"shading", 1, 1, SCENE_LINE, "shading flat|smooth", scene_obj_shading, true, NULL, {0}, 0},
+    {"cull", 1, 1, SCENE_LINE, "cull back|front|none", scene_obj_cull, true, NULL, {0}, 0},
+    {"depth", 1, 1, SCENE_LINE, "depth on|off", scene_obj_depth, true, NULL, {0}, 0},
+    {"radius", 1, 1, SCENE_LINE, "radius R", scene_obj_radius, true, for_sphere, {0}, 0},
+    {"slices", 1, 1, SCENE_LINE, "slices N", scene_obj_slices, true, for_sphere, {0}, 0},
+    {"stacks", 1, 1, SCENE_LINE, "stacks N", scene_obj_stacks, true, for_sphere, {0}, 0},
+    {"size", 1, 1, SCENE_LINE, "size S", scene_obj_size, true, for_grid, {0}, 0},
+    {"divisions", 1, 1, SCENE_LINE, "divisions N", scene_obj_divisions, true, for_grid, {0}, 0},
+    {"vertex",
+     3,
+     7,
+     SCENE_LINE,
+     "vertex X Y Z [R G B [A] | #rrggbb[aa]]",
+     scene_obj_vertex,
+     false,
+     for_vertices,
+     {0},
+     0},
+};
+const scene_table scene_object_table =
+    SCENE_TABLE("In an object block (with its transforms)", "in an object block", object_rows);
+_Static_assert(sizeof object_rows / sizeof object_rows[0] <= SCENE_OBJECT_ROWS_MAX,
+               "room in scene_object_ctx.seen for every row");
+
+/* "triangles, lines and points" */
+static void scene_kind_list(char *buf, size_t size, const char *const *kinds)
+{
+    buf[0] = '\0';
+    for (size_t i = 0; kinds[i] != NULL; i++) {
+        size_t used = strlen(buf);
+        const char *sep = (i == 0) ? "" : (kinds[i + 1] == NULL) ? " and " : ", ";
+        snprintf(buf + used, size - used, "%s%s", sep, kinds[i]);
+    }
+}
+
+/* A statement for some kinds only must be in one of them; a property is
+ * given at most once. */
+static rast_status scene_object_before(scene_parser *p, const scene_call *call)
+{
+    const scene_object_ctx *c = call->ctx;
+    const scene_statement *row = call->row;
+    const scene_token *w = &call->st->tok[0];
+    if (row->kinds != NULL && !scene_word_is_one_of(c->kind->word, row->kinds)) {
+        char kinds[128];
+        scene_kind_list(kinds, sizeof kinds, row->kinds);
+        return scene_fail_tok(p, w, RAST_EPARSE, "'%.*s' is only for %s objects (this is a %s)",
+                              SCENE_TOK_ARGS(w), kinds, c->kind->word);
+    }
+    if (!row->once) {
+        return RAST_OK;
+    }
+    int *seen = &((scene_object_ctx *)call->ctx)->seen[scene_row_index(&scene_object_table, row)];
+    if (*seen != 0) {
+        return scene_fail_tok(p, w, RAST_EPARSE,
+                              "'%.*s' is given twice in this object (first at line %d)",
+                              SCENE_TOK_ARGS(w), *seen);
+    }
+    *seen = w->line;
+    return RAST_OK;
+}
+
+static rast_status scene_object_xform(scene_parser *p, const scene_call *call)
+{
+    scene_object_ctx *c = call->ctx;
+    rast_xform xf;
+    rast_status s = scene_parse_xform(p, call, &xf);
+    return (s != RAST_OK) ? s
+                          : scene_xform_push(p, &call->st->tok[0], &c->xforms, &c->xform_count,
+                                             &c->xform_cap, &xf);
+}
+
+static const scene_block scene_object_block = {
+    "object",
+    "in an object block",
+    "an object block",
+    {&scene_object_table, NULL},
+    scene_object_xform,
+    scene_object_before,
+    NULL,
+};
+
+/* ---- the object statement ---- */
+
+/* object KIND [PATH]: the kind, and an obj object's file. */
+static rast_status scene_object_head(scene_parser *p, const scene_call *call, scene_object_ctx *c)
+{
+    const scene_stmt *st = call->st;
+    int kind = 0;
+    rast_status s = scene_arg_choice_of(p, &st->tok[1], scene_kinds, scene_kind_count,
+                                        sizeof scene_kinds[0], "the object kind", &kind);
+    if (s != RAST_OK) {
+        return s;
+    }
+    c->kind = &scene_kinds[kind];
+    if (c->kind->takes_path) {
+        if (call->argc != 2) {
+            return scene_fail_tok(p, &st->tok[1], RAST_EPARSE,
+                                  "an obj object needs its file: object obj \"PATH\"");
+        }
+        return scene_arg_path(p, &st->tok[2], &c->path);
+    }
+    return scene_arg_count(p, st, call->argc, 1, 1, call->row->usage);
+}
+
+rast_status scene_parse_object(scene_parser *p, const scene_call *call)
+{
+    const scene_stmt *st = call->st;
     scene_object_ctx c;
     memset(&c, 0, sizeof c);
     c.at = st->tok[0];
@@ -283,11 +323,11 @@ rast_status scene_parse_object(scene_parser *p, scene_lexer *lx, const scene_stm
     c.obj.cull = RAST_CULL_NONE;
     c.obj.depth_test = true;
     c.obj.loc = scene_loc_of(p, &c.at);
-    rast_status s = scene_object_head(p, st, argc, &c);
+    rast_status s = scene_object_head(p, call, &c);
     if (s == RAST_OK) {
-        snprintf(c.obj.kind, sizeof c.obj.kind, "%s", scene_kind_words[c.kind]);
-        if (opens) {
-            s = scene_parse_block(p, lx, &c.at, "object", scene_object_stmt, &c);
+        snprintf(c.obj.kind, sizeof c.obj.kind, "%s", c.kind->word);
+        if (call->opens) {
+            s = scene_parse_block(p, call->lx, &c.at, &scene_object_block, &c);
         }
     }
     if (s == RAST_OK) {

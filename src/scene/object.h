@@ -6,31 +6,30 @@
 #ifndef RAST_SCENE_OBJECT_H
 #define RAST_SCENE_OBJECT_H
 
-#include "scene/parser.h"
+#include "scene/statements.h"
 
 #include "rast/scene.h"
 
 #include <stdbool.h>
 #include <stddef.h>
 
-enum { K_CUBE, K_PYRAMID, K_QUAD, K_SPHERE, K_GRID, K_TRIANGLES, K_LINES, K_POINTS, K_OBJ };
-/* The kinds' names, in the order of the K_ values, NULL-terminated. */
-extern const char *const scene_kind_words[];
+typedef struct scene_object_ctx scene_object_ctx;
 
-/* Statements given at most once per object. */
-enum {
-    P_COLOR,
-    P_COLORS,
-    P_SHADING,
-    P_CULL,
-    P_DEPTH,
-    P_RADIUS,
-    P_SLICES,
-    P_STACKS,
-    P_SIZE,
-    P_DIVISIONS,
-    P_COUNT
-};
+/* The kinds of object, the argument of `object` (object_mesh.c): each
+ * kind's word and how its mesh is made. The kinds made of `vertex` lines
+ * say their primitive and how many vertices make one. */
+typedef struct scene_kind {
+    const char *word;
+    rast_status (*mesh)(scene_parser *p, scene_object_ctx *c);
+    bool takes_path; /* `object obj "PATH"` */
+    rast_primitive primitive;
+    size_t per;
+} scene_kind;
+extern const scene_kind scene_kinds[];
+extern const size_t scene_kind_count;
+
+/* Room for where each object statement was given. */
+#define SCENE_OBJECT_ROWS_MAX 16
 
 typedef enum { COLOR_NONE, COLOR_SOLID, COLOR_POSITION, COLOR_DIRECTION } scene_color_mode;
 
@@ -40,24 +39,24 @@ typedef struct scene_vertex {
     bool has_color;
 } scene_vertex;
 
-typedef struct scene_object_ctx {
-    int kind;
+struct scene_object_ctx {
+    const scene_kind *kind;
     scene_token at; /* the `object` word */
     char *path;     /* an OBJ file, as written */
     rast_xform *xforms;
     size_t xform_count, xform_cap;
-    int seen[P_COUNT]; /* line where each was given, 0: not */
+    int seen[SCENE_OBJECT_ROWS_MAX]; /* line where each statement was given (0: not), by row */
     scene_color_mode mode;
     rast_color color;
     rast_color *colors; /* `colors` */
     size_t color_count, color_cap;
-    scene_token colors_at;
-    scene_vertex *verts; /* `vertex` lines */
+    scene_token colors_at; /* line 0: no `colors` */
+    scene_vertex *verts;   /* `vertex` lines */
     size_t vert_count, vert_cap;
     double radius, size;
     long slices, stacks, divisions;
     rast_object obj; /* what is being built */
-} scene_object_ctx;
+};
 
 /* Make the object's mesh, colour it, and add it to the scene (which then
  * owns the mesh and the transforms). */

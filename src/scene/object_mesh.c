@@ -1,7 +1,8 @@
 /*
- * Building an object once its block is read (scene/object.h): the mesh (a
- * built-in shape, the vertex lines, or an OBJ file), within the scene's
- * vertex and index limits; its colours; and its place in the scene.
+ * Building an object once its block is read (scene/object.h): the table of
+ * kinds and their meshes (a built-in shape, the vertex lines, or an OBJ
+ * file), within the scene's vertex and index limits; its colours; and its
+ * place in the scene.
  *
  * Colours, weakest first: white; the OBJ file's vertex colours; `color`
  * (one colour, or a colour from each vertex's place: `position`,
@@ -37,19 +38,19 @@ static rast_status scene_budget(scene_parser *p, const scene_token *at, size_t n
  * primitive. */
 static rast_status scene_explicit_mesh(scene_parser *p, scene_object_ctx *c)
 {
-    static const rast_primitive prims[] = {RAST_TRIANGLES, RAST_LINES, RAST_POINTS};
-    static const size_t per[] = {3, 2, 1};
-    int k = c->kind - K_TRIANGLES;
-    size_t n = c->vert_count;
-    if (n == 0 || n % per[k] != 0) {
-        return scene_fail_tok(
-            p, &c->at, RAST_EPARSE,
-            n == 0 ? "this %s object has no vertices (add 'vertex X Y Z' lines)"
-                   : "a %s object needs a multiple of %zu vertices, this one has %zu",
-            scene_kind_words[c->kind], per[k], n);
+    size_t n = c->vert_count, per = c->kind->per;
+    if (n == 0) {
+        return scene_fail_tok(p, &c->at, RAST_EPARSE,
+                              "this %s object has no vertices (add 'vertex X Y Z' lines)",
+                              c->kind->word);
+    }
+    if (n % per != 0) {
+        return scene_fail_tok(p, &c->at, RAST_EPARSE,
+                              "a %s object needs a multiple of %zu vertices, this one has %zu",
+                              c->kind->word, per, n);
     }
     rast_mesh *m = &c->obj.mesh;
-    if (scene_mesh_alloc(p->mem, prims[k], n, n, m) != RAST_OK) {
+    if (scene_mesh_alloc(p->mem, c->kind->primitive, n, n, m) != RAST_OK) {
         return scene_nomem(p, &c->at);
     }
     for (size_t i = 0; i < n; i++) {
@@ -92,47 +93,66 @@ static rast_status scene_obj_file_mesh(scene_parser *p, scene_object_ctx *c)
     return s;
 }
 
-static rast_status scene_object_mesh(scene_parser *p, scene_object_ctx *c)
+/* A built-in shape once made (s its status): within the scene's limits. */
+static rast_status scene_shape_made(scene_parser *p, scene_object_ctx *c, rast_status s)
 {
-    rast_mesh *m = &c->obj.mesh;
-    size_t nv = 0, ni = 0;
-    rast_status s = RAST_OK;
-    switch (c->kind) {
-    case K_CUBE:
-        s = scene_shape_cube(p->mem, m);
-        break;
-    case K_PYRAMID:
-        s = scene_shape_pyramid(p->mem, m);
-        break;
-    case K_QUAD:
-        s = scene_shape_quad(p->mem, m);
-        break;
-    case K_SPHERE:
-        scene_sphere_size(c->slices, c->stacks, &nv, &ni);
-        s = scene_budget(p, &c->at, nv, ni);
-        if (s != RAST_OK) {
-            return s;
-        }
-        s = scene_shape_sphere(p->mem, c->radius, c->slices, c->stacks, m);
-        break;
-    case K_GRID:
-        scene_grid_size(c->divisions, &nv, &ni);
-        s = scene_budget(p, &c->at, nv, ni);
-        if (s != RAST_OK) {
-            return s;
-        }
-        s = scene_shape_grid(p->mem, c->size, c->divisions, m);
-        break;
-    case K_OBJ:
-        return scene_obj_file_mesh(p, c);
-    default:
-        return scene_explicit_mesh(p, c);
-    }
     if (s != RAST_OK) {
         return scene_nomem(p, &c->at);
     }
-    return scene_budget(p, &c->at, m->vertex_count, m->index_count);
+    return scene_budget(p, &c->at, c->obj.mesh.vertex_count, c->obj.mesh.index_count);
 }
+
+static rast_status scene_cube_mesh(scene_parser *p, scene_object_ctx *c)
+{
+    return scene_shape_made(p, c, scene_shape_cube(p->mem, &c->obj.mesh));
+}
+
+static rast_status scene_pyramid_mesh(scene_parser *p, scene_object_ctx *c)
+{
+    return scene_shape_made(p, c, scene_shape_pyramid(p->mem, &c->obj.mesh));
+}
+
+static rast_status scene_quad_mesh(scene_parser *p, scene_object_ctx *c)
+{
+    return scene_shape_made(p, c, scene_shape_quad(p->mem, &c->obj.mesh));
+}
+
+/* Spheres and grids are checked against the limits before they are made. */
+static rast_status scene_sphere_mesh(scene_parser *p, scene_object_ctx *c)
+{
+    size_t nv = 0, ni = 0;
+    scene_sphere_size(c->slices, c->stacks, &nv, &ni);
+    rast_status s = scene_budget(p, &c->at, nv, ni);
+    if (s != RAST_OK) {
+        return s;
+    }
+    return scene_shape_made(
+        p, c, scene_shape_sphere(p->mem, c->radius, c->slices, c->stacks, &c->obj.mesh));
+}
+
+static rast_status scene_grid_mesh(scene_parser *p, scene_object_ctx *c)
+{
+    size_t nv = 0, ni = 0;
+    scene_grid_size(c->divisions, &nv, &ni);
+    rast_status s = scene_budget(p, &c->at, nv, ni);
+    if (s != RAST_OK) {
+        return s;
+    }
+    return scene_shape_made(p, c, scene_shape_grid(p->mem, c->size, c->divisions, &c->obj.mesh));
+}
+
+const scene_kind scene_kinds[] = {
+    {"cube", scene_cube_mesh, false, RAST_TRIANGLES, 3},
+    {"pyramid", scene_pyramid_mesh, false, RAST_TRIANGLES, 3},
+    {"quad", scene_quad_mesh, false, RAST_TRIANGLES, 3},
+    {"sphere", scene_sphere_mesh, false, RAST_TRIANGLES, 3},
+    {"grid", scene_grid_mesh, false, RAST_TRIANGLES, 3},
+    {"triangles", scene_explicit_mesh, false, RAST_TRIANGLES, 3},
+    {"lines", scene_explicit_mesh, false, RAST_LINES, 2},
+    {"points", scene_explicit_mesh, false, RAST_POINTS, 1},
+    {"obj", scene_obj_file_mesh, true, RAST_TRIANGLES, 3},
+};
+const size_t scene_kind_count = sizeof scene_kinds / sizeof scene_kinds[0];
 
 /* ---- colours ---- */
 
@@ -182,13 +202,13 @@ static rast_status scene_object_colors(scene_parser *p, scene_object_ctx *c)
             m->colors[i] = c->verts[i].c;
         }
     }
-    if (c->seen[P_COLORS] == 0) {
+    if (c->colors_at.line == 0) {
         return RAST_OK;
     }
     if (c->color_count != m->vertex_count) {
         return scene_fail_tok(p, &c->colors_at, RAST_EPARSE,
                               "'colors' gives %zu colours but this %s has %zu vertices",
-                              c->color_count, scene_kind_words[c->kind], m->vertex_count);
+                              c->color_count, c->kind->word, m->vertex_count);
     }
     memcpy(m->colors, c->colors, m->vertex_count * sizeof *m->colors);
     return RAST_OK;
@@ -220,7 +240,7 @@ static rast_status scene_push_object(scene_parser *p, scene_object_ctx *c)
 
 rast_status scene_object_build(scene_parser *p, scene_object_ctx *c)
 {
-    rast_status s = scene_object_mesh(p, c);
+    rast_status s = c->kind->mesh(p, c);
     if (s == RAST_OK) {
         s = scene_object_colors(p, c);
     }

@@ -1,6 +1,6 @@
 /*
- * The scene file: top-level settings, groups, includes and the block
- * structure every other part of the parser uses (scene/parser.h).
+ * The scene file: the settings and members tables (scene/statements.h),
+ * groups, and loading a scene.
  *
  * A group's transforms apply to everything inside it after the objects' own
  * transforms, innermost group first. The parser flattens them: when a group
@@ -8,125 +8,46 @@
  * (includes too), so each object ends up with its full list in the order
  * the transforms apply (the notes' P . M1 . M2 ..., §2.5).
  */
-#include "scene/parser.h"
 #include "scene/files.h"
 #include "scene/loader.h"
+#include "scene/statements.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-/* Where a list of members (objects, groups, includes) is being read. */
-typedef enum scene_level { SCENE_AT_ROOT, SCENE_AT_INCLUDED, SCENE_AT_GROUP } scene_level;
-
+/* A list of members (objects, groups, includes) being read: a scene file,
+ * an included file or a group. */
 typedef struct scene_members {
-    scene_level level;
     rast_xform *xforms; /* a group's own transforms */
     size_t count, cap;
     bool has_members;
 } scene_members;
 
-static const char *const setting_words[] = {"size", "background", "viewport", "camera", NULL};
+/* ---- settings: size, background, viewport (camera.c: the camera) ---- */
 
-/* ---- blocks ---- */
-
-rast_status scene_parse_block(scene_parser *p, scene_lexer *lx, const scene_token *open,
-                              const char *what, scene_stmt_fn each, void *ctx)
+/* Each setting at most once. */
+static rast_status scene_settings_before(scene_parser *p, const scene_call *c)
 {
-    if (open != NULL && p->depth >= RAST_SCENE_MAX_DEPTH) {
-        return scene_fail_tok(p, open, RAST_ELIMIT, "blocks are nested more than %d deep",
-                              RAST_SCENE_MAX_DEPTH);
+    const scene_token *w = &c->st->tok[0];
+    if (!c->row->once) {
+        return RAST_OK;
     }
-    p->depth += (open != NULL);
-    scene_stmt st = {0};
-    rast_status s;
-    for (;;) {
-        s = scene_lexer_next(lx, &st);
-        if (s != RAST_OK) {
-            break;
-        }
-        if (st.count == 0) {
-            if (open != NULL) {
-                s = scene_fail_tok(p, open, RAST_EPARSE,
-                                   "this '%s' block is never closed (missing '}')", what);
-            }
-            break;
-        }
-        size_t argc;
-        bool opens;
-        s = scene_check_shape(p, &st, &argc, &opens);
-        if (s != RAST_OK) {
-            break;
-        }
-        if (st.tok[0].kind == SCENE_TOK_CLOSE) {
-            if (open == NULL) {
-                s = scene_fail_tok(p, &st.tok[0], RAST_EPARSE, "'}' without a block to close");
-            }
-            break;
-        }
-        s = each(p, lx, &st, argc, opens, ctx);
-        if (s != RAST_OK) {
-            break;
-        }
-    }
-    scene_stmt_free(&st);
-    p->depth -= (open != NULL);
-    return s;
-}
-
-/* ---- where words belong ---- */
-
-rast_status scene_misplaced(scene_parser *p, const scene_token *t, const char *here)
-{
-    static const char *const camera_words[] = {"eye", "at",     "up",   "near",      "far",
-                                               "fov", "aspect", "view", "placement", NULL};
-    static const char *const object_words[] = {"color",  "colors",    "shading", "cull",
-                                               "depth",  "vertex",    "radius",  "slices",
-                                               "stacks", "divisions", NULL};
-    static const char *const member_words[] = {"object", "group", "include", NULL};
-    const char *belongs = NULL;
-    if (scene_word_in(t, setting_words)) {
-        belongs = "at the top level of the scene file";
-    } else if (scene_word_in(t, camera_words)) {
-        belongs = "in the camera block";
-    } else if (scene_word_in(t, object_words)) {
-        belongs = "in an object block";
-    } else if (scene_is_xform_word(t)) {
-        belongs = "in an object, a group, or the camera's view or placement block";
-    } else if (scene_word_in(t, member_words)) {
-        belongs = "at the top level of a scene file or in a group";
-    }
-    if (belongs == NULL) {
-        return scene_fail_tok(p, t, RAST_EPARSE, "unknown statement '%.*s'", SCENE_TOK_ARGS(t));
-    }
-    return scene_fail_tok(p, t, RAST_EPARSE, "'%.*s' cannot appear %s; it belongs %s",
-                          SCENE_TOK_ARGS(t), here, belongs);
-}
-
-/* ---- settings: size, background, viewport ---- */
-
-static rast_status scene_once(scene_parser *p, const scene_token *t, rast_source_loc *at)
-{
+    rast_source_loc *at = &p->setting_at[scene_row_index(&scene_settings_table, c->row)];
     if (at->line != 0) {
-        return scene_fail_tok(p, t, RAST_EPARSE, "'%.*s' is given twice (first at line %d)",
-                              SCENE_TOK_ARGS(t), at->line);
+        return scene_fail_tok(p, w, RAST_EPARSE, "'%.*s' is given twice (first at line %d)",
+                              SCENE_TOK_ARGS(w), at->line);
     }
-    *at = scene_loc_of(p, t);
+    *at = scene_loc_of(p, w);
     return RAST_OK;
 }
 
-static rast_status scene_parse_size(scene_parser *p, const scene_stmt *st, size_t argc)
+static rast_status scene_parse_size(scene_parser *p, const scene_call *c)
 {
     long w = 0, h = 0;
-    rast_status s = scene_once(p, &st->tok[0], &p->size_at);
+    rast_status s = scene_arg_int(p, &c->st->tok[1], 1, RAST_MAX_IMAGE_SIZE, "the image width", &w);
     if (s == RAST_OK) {
-        s = scene_arg_count(p, st, argc, 2, 2, "size WIDTH HEIGHT");
-    }
-    if (s == RAST_OK) {
-        s = scene_arg_int(p, &st->tok[1], 1, RAST_MAX_IMAGE_SIZE, "the image width", &w);
-    }
-    if (s == RAST_OK) {
-        s = scene_arg_int(p, &st->tok[2], 1, RAST_MAX_IMAGE_SIZE, "the image height", &h);
+        s = scene_arg_int(p, &c->st->tok[2], 1, RAST_MAX_IMAGE_SIZE, "the image height", &h);
     }
     if (s == RAST_OK) {
         p->scene->width = (int)w;
@@ -135,63 +56,58 @@ static rast_status scene_parse_size(scene_parser *p, const scene_stmt *st, size_
     return s;
 }
 
-static rast_status scene_parse_background(scene_parser *p, const scene_stmt *st, size_t argc)
+static rast_status scene_parse_background(scene_parser *p, const scene_call *c)
 {
-    static const char usage[] = "background R G B [A] | background #rrggbb[aa]";
-    rast_status s = scene_once(p, &st->tok[0], &p->background_at);
-    if (s == RAST_OK && argc != 1 && argc != 3) {
-        s = scene_arg_count(p, st, argc, argc < 3 ? 3 : 0, 4, usage);
+    rast_status s = RAST_OK;
+    if (c->argc == 2) {
+        s = scene_arg_count(p, c->st, c->argc, 3, 4, c->row->usage);
     }
-    return (s != RAST_OK) ? s : scene_arg_color(p, &st->tok[1], argc, &p->scene->background);
+    return (s != RAST_OK) ? s : scene_arg_color(p, &c->st->tok[1], c->argc, &p->scene->background);
 }
 
 /* The pipeline's limits on a viewport, checked where it is written. */
-static rast_status check_viewport_limits(scene_parser *p, const scene_stmt *st, size_t argc,
+static rast_status check_viewport_limits(scene_parser *p, const scene_call *c,
                                          const rast_viewport *v)
 {
     const double reach = RAST_SCENE_MAX_VIEWPORT_REACH;
+    const scene_token *t = c->st->tok;
     if (fabs(v->x0) + v->w / 2 > reach) {
-        return scene_fail_tok(p, &st->tok[1], RAST_ELIMIT,
+        return scene_fail_tok(p, &t[1], RAST_ELIMIT,
                               "the viewport reaches past x = %.0f (|X0| + W/2 is at most that)",
                               reach);
     }
     if (fabs(v->y0) + v->h / 2 > reach) {
-        return scene_fail_tok(p, &st->tok[2], RAST_ELIMIT,
+        return scene_fail_tok(p, &t[2], RAST_ELIMIT,
                               "the viewport reaches past y = %.0f (|Y0| + H/2 is at most that)",
                               reach);
     }
-    if (argc == 5 && v->zr > RAST_SCENE_MAX_DEPTH_RANGE) {
-        return scene_fail_tok(p, &st->tok[5], RAST_ELIMIT,
+    if (c->argc == 5 && v->zr > RAST_SCENE_MAX_DEPTH_RANGE) {
+        return scene_fail_tok(p, &t[5], RAST_ELIMIT,
                               "the depth range ZR must be at most %.0f (2^32 - 1), found %g",
                               RAST_SCENE_MAX_DEPTH_RANGE, v->zr);
     }
     return RAST_OK;
 }
 
-static rast_status scene_parse_viewport(scene_parser *p, const scene_stmt *st, size_t argc)
+static rast_status scene_parse_viewport(scene_parser *p, const scene_call *c)
 {
     rast_viewport v = {0, 0, 0, 0, 16777215.0};
-    rast_status s = scene_once(p, &st->tok[0], &p->viewport_at);
+    const scene_token *t = c->st->tok;
+    rast_status s = scene_arg_number(p, &t[1], &v.x0);
     if (s == RAST_OK) {
-        s = scene_arg_count(p, st, argc, 4, 5, "viewport X0 Y0 WIDTH HEIGHT [ZR]");
+        s = scene_arg_number(p, &t[2], &v.y0);
     }
     if (s == RAST_OK) {
-        s = scene_arg_number(p, &st->tok[1], &v.x0);
+        s = scene_arg_positive(p, &t[3], "the viewport width", &v.w);
     }
     if (s == RAST_OK) {
-        s = scene_arg_number(p, &st->tok[2], &v.y0);
+        s = scene_arg_positive(p, &t[4], "the viewport height", &v.h);
+    }
+    if (s == RAST_OK && c->argc == 5) {
+        s = scene_arg_positive(p, &t[5], "the depth range ZR", &v.zr);
     }
     if (s == RAST_OK) {
-        s = scene_arg_positive(p, &st->tok[3], "the viewport width", &v.w);
-    }
-    if (s == RAST_OK) {
-        s = scene_arg_positive(p, &st->tok[4], "the viewport height", &v.h);
-    }
-    if (s == RAST_OK && argc == 5) {
-        s = scene_arg_positive(p, &st->tok[5], "the depth range ZR", &v.zr);
-    }
-    if (s == RAST_OK) {
-        s = check_viewport_limits(p, st, argc, &v);
+        s = check_viewport_limits(p, c, &v);
     }
     if (s == RAST_OK) {
         p->scene->viewport = v;
@@ -200,32 +116,38 @@ static rast_status scene_parse_viewport(scene_parser *p, const scene_stmt *st, s
     return s;
 }
 
-static rast_status scene_setting(scene_parser *p, scene_lexer *lx, const scene_stmt *st,
-                                 size_t argc, bool opens)
-{
-    const scene_token *w = &st->tok[0];
-    bool camera = scene_tok_is(w, "camera");
-    rast_status s = scene_check_opens(p, st, opens, camera);
-    if (s != RAST_OK) {
-        return s;
-    }
-    if (camera) {
-        s = scene_once(p, w, &p->camera_at);
-        return (s != RAST_OK) ? s : scene_parse_camera(p, lx, st, argc, opens);
-    }
-    if (scene_tok_is(w, "size")) {
-        return scene_parse_size(p, st, argc);
-    }
-    if (scene_tok_is(w, "background")) {
-        return scene_parse_background(p, st, argc);
-    }
-    return scene_parse_viewport(p, st, argc);
-}
-
-static rast_status scene_members_stmt(scene_parser *p, scene_lexer *lx, const scene_stmt *st,
-                                      size_t argc, bool opens, void *ctx);
+static const scene_statement settings_rows[] = {
+    {"size", 2, 2, SCENE_LINE, "size WIDTH HEIGHT", scene_parse_size, true, NULL, {0}, 0},
+    {"background",
+     1,
+     4,
+     SCENE_LINE,
+     "background R G B [A] | background #rrggbb[aa]",
+     scene_parse_background,
+     true,
+     NULL,
+     {0},
+     0},
+    {"viewport",
+     4,
+     5,
+     SCENE_LINE,
+     "viewport X0 Y0 WIDTH HEIGHT [ZR]",
+     scene_parse_viewport,
+     true,
+     NULL,
+     {0},
+     0},
+    {"camera", 0, 0, SCENE_BLOCK, "camera {", scene_parse_camera, true, NULL, {0}, 0},
+};
+const scene_table scene_settings_table = SCENE_TABLE(
+    "The main scene file's settings", "at the top level of the scene file", settings_rows);
+_Static_assert(sizeof settings_rows / sizeof settings_rows[0] <= SCENE_SETTINGS_MAX,
+               "room in scene_parser.setting_at for every setting");
 
 /* ---- groups ---- */
+
+static const scene_block scene_group_block;
 
 /* Append the group's transforms to each object made inside it. */
 static rast_status scene_apply_group(scene_parser *p, const scene_token *at, const scene_members *g,
@@ -251,20 +173,12 @@ static rast_status scene_apply_group(scene_parser *p, const scene_token *at, con
     return RAST_OK;
 }
 
-static rast_status scene_parse_group(scene_parser *p, scene_lexer *lx, const scene_stmt *st,
-                                     size_t argc, bool opens)
+static rast_status scene_parse_group(scene_parser *p, const scene_call *c)
 {
-    rast_status s = scene_check_opens(p, st, opens, true);
-    if (s == RAST_OK) {
-        s = scene_arg_count(p, st, argc, 0, 0, "group {");
-    }
-    if (s != RAST_OK) {
-        return s;
-    }
-    scene_token open = st->tok[0];
-    scene_members g = {SCENE_AT_GROUP, NULL, 0, 0, false};
+    scene_token open = c->st->tok[0];
+    scene_members g = {NULL, 0, 0, false};
     size_t first = p->scene->object_count;
-    s = scene_parse_block(p, lx, &open, "group", scene_members_stmt, &g);
+    rast_status s = scene_parse_block(p, c->lx, &open, &scene_group_block, &g);
     if (s == RAST_OK) {
         s = scene_apply_group(p, &open, &g, first);
     }
@@ -272,64 +186,96 @@ static rast_status scene_parse_group(scene_parser *p, scene_lexer *lx, const sce
     return s;
 }
 
-static rast_status scene_group_xform(scene_parser *p, const scene_stmt *st, size_t argc,
-                                     scene_members *m)
+/* A transform in a group, before its members. */
+static rast_status scene_group_xform(scene_parser *p, const scene_call *c)
 {
-    const scene_token *w = &st->tok[0];
-    if (m->level != SCENE_AT_GROUP) {
-        return scene_fail_tok(p, w, RAST_EPARSE,
-                              "'%.*s' outside a block: a transform belongs in an object, a group, "
-                              "or the camera's view or placement block",
-                              SCENE_TOK_ARGS(w));
-    }
+    scene_members *m = c->ctx;
+    const scene_token *w = &c->st->tok[0];
     if (m->has_members) {
         return scene_fail_tok(p, w, RAST_EPARSE,
                               "a group's transforms must come before its objects, groups and "
                               "includes (they apply to all of them)");
     }
     rast_xform xf;
-    rast_status s = scene_parse_xform(p, st, argc, &xf);
+    rast_status s = scene_parse_xform(p, c, &xf);
     return (s != RAST_OK) ? s : scene_xform_push(p, w, &m->xforms, &m->count, &m->cap, &xf);
 }
 
-static const char *scene_level_name(scene_level level)
+/* ---- members: object, group, include ---- */
+
+static rast_status scene_member_object(scene_parser *p, const scene_call *c)
 {
-    return level == SCENE_AT_GROUP ? "inside a group" : "at the top level";
+    ((scene_members *)c->ctx)->has_members = true;
+    return scene_parse_object(p, c);
 }
 
-static rast_status scene_members_stmt(scene_parser *p, scene_lexer *lx, const scene_stmt *st,
-                                      size_t argc, bool opens, void *ctx)
+static rast_status scene_member_group(scene_parser *p, const scene_call *c)
 {
-    scene_members *m = ctx;
-    const scene_token *w = &st->tok[0];
-    if (scene_tok_is(w, "object") || scene_tok_is(w, "group") || scene_tok_is(w, "include")) {
-        m->has_members = true;
-        if (scene_tok_is(w, "object")) {
-            return scene_parse_object(p, lx, st, argc, opens);
-        }
-        if (scene_tok_is(w, "group")) {
-            return scene_parse_group(p, lx, st, argc, opens);
-        }
-        rast_status s = scene_check_opens(p, st, opens, false);
-        return (s != RAST_OK) ? s : scene_parse_include(p, st, argc);
-    }
-    if (scene_is_xform_word(w)) {
-        rast_status s = scene_check_opens(p, st, opens, false);
-        return (s != RAST_OK) ? s : scene_group_xform(p, st, argc, m);
-    }
-    if (scene_word_in(w, setting_words)) {
-        if (m->level == SCENE_AT_ROOT) {
-            return scene_setting(p, lx, st, argc, opens);
-        }
-        if (m->level == SCENE_AT_INCLUDED) {
-            return scene_fail_tok(p, w, RAST_EPARSE,
-                                  "'%.*s' cannot appear in an included file: only the main scene "
-                                  "file sets the image size, background, camera and viewport",
-                                  SCENE_TOK_ARGS(w));
-        }
-    }
-    return scene_misplaced(p, w, scene_level_name(m->level));
+    ((scene_members *)c->ctx)->has_members = true;
+    return scene_parse_group(p, c);
 }
+
+static rast_status scene_member_include(scene_parser *p, const scene_call *c)
+{
+    ((scene_members *)c->ctx)->has_members = true;
+    return scene_parse_include(p, c);
+}
+
+static const scene_statement member_rows[] = {
+    {"object",
+     1,
+     2,
+     SCENE_LINE_OR_BLOCK,
+     "object cube|pyramid|quad|sphere|grid|triangles|lines|points [{] | object obj \"PATH\" [{]",
+     scene_member_object,
+     false,
+     NULL,
+     {0},
+     0},
+    {"group", 0, 0, SCENE_BLOCK, "group {", scene_member_group, false, NULL, {0}, 0},
+    {"include", 1, 1, SCENE_LINE, "include \"PATH\"", scene_member_include, false, NULL, {0}, 0},
+};
+const scene_table scene_members_table =
+    SCENE_TABLE("Members, at the top level of any scene file and in groups",
+                "at the top level of a scene file or in a group", member_rows);
+
+/* Outside every block a transform has nothing to act on; an included file
+ * cannot set what only the main scene file sets. */
+static rast_status scene_outside_misplaced(scene_parser *p, const scene_call *c)
+{
+    const scene_token *w = &c->st->tok[0];
+    if (scene_table_find(&scene_transform_table, w) != NULL) {
+        return scene_fail_tok(p, w, RAST_EPARSE,
+                              "'%.*s' outside a block: a transform belongs in an object, a group, "
+                              "or the camera's view or placement block",
+                              SCENE_TOK_ARGS(w));
+    }
+    if (scene_table_find(&scene_settings_table, w) != NULL) {
+        return scene_fail_tok(p, w, RAST_EPARSE,
+                              "'%.*s' cannot appear in an included file: only the main scene "
+                              "file sets the image size, background, camera and viewport",
+                              SCENE_TOK_ARGS(w));
+    }
+    return RAST_OK;
+}
+
+static const scene_block scene_root_block = {
+    "scene",
+    "at the top level",
+    "the top level",
+    {&scene_settings_table, &scene_members_table},
+    NULL,
+    scene_settings_before,
+    scene_outside_misplaced,
+};
+static const scene_block scene_included_block = {
+    "file", "at the top level",      "an included file", {&scene_members_table, NULL}, NULL,
+    NULL,   scene_outside_misplaced,
+};
+static const scene_block scene_group_block = {
+    "group", "inside a group", "a group", {&scene_members_table, NULL}, scene_group_xform, NULL,
+    NULL,
+};
 
 rast_status scene_parse_file_members(scene_parser *p, const scene_file *file, const char *text,
                                      size_t len)
@@ -339,8 +285,8 @@ rast_status scene_parse_file_members(scene_parser *p, const scene_file *file, co
     const scene_file *outer = p->file;
     p->file = file;
     p->include_depth++;
-    scene_members m = {SCENE_AT_INCLUDED, NULL, 0, 0, false};
-    rast_status s = scene_parse_block(p, &lx, NULL, "file", scene_members_stmt, &m);
+    scene_members m = {NULL, 0, 0, false};
+    rast_status s = scene_parse_block(p, &lx, NULL, &scene_included_block, &m);
     p->include_depth--;
     p->file = outer;
     scene_lexer_free(&lx);
@@ -387,8 +333,8 @@ static rast_status scene_load(const char *text, size_t len, const char *name,
         p.file = &root;
         scene_lexer lx;
         scene_lexer_init(&lx, text, len, &root, mem, err);
-        scene_members m = {SCENE_AT_ROOT, NULL, 0, 0, false};
-        s = scene_parse_block(&p, &lx, NULL, "scene", scene_members_stmt, &m);
+        scene_members m = {NULL, 0, 0, false};
+        s = scene_parse_block(&p, &lx, NULL, &scene_root_block, &m);
         scene_lexer_free(&lx);
     }
     if (s != RAST_OK) {

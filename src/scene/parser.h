@@ -1,10 +1,11 @@
 /*
  * scene/parser.h - the state of one scene being read, shared by the parts of
- * the parser: parser.c (files, groups, includes, settings), object.c (object
- * blocks, with object_mesh.c for their geometry and colours), camera.c (the
- * camera block), include.c (includes), transforms.c (transform statements)
- * and args.c (arguments: numbers, angles, colours, paths). Not part of the
- * public API.
+ * the parser: statements.c (blocks, and the tables of their statements,
+ * scene/statements.h), parser.c (settings, groups, loading), object.c
+ * (object blocks, with object_mesh.c for their geometry and colours),
+ * camera.c (the camera block), include.c (includes), transforms.c
+ * (transform statements) and args.c (arguments: numbers, angles, colours,
+ * paths). Not part of the public API.
  */
 #ifndef RAST_SCENE_PARSER_H
 #define RAST_SCENE_PARSER_H
@@ -17,6 +18,9 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+/* Room for this many top-level settings (size, background, ...). */
+#define SCENE_SETTINGS_MAX 8
+
 typedef struct scene_parser {
     rast_scene *scene;
     rast_error *err;
@@ -27,8 +31,9 @@ typedef struct scene_parser {
     int includes;                     /* include statements run */
     int include_depth;
     int depth; /* blocks open, across includes */
-    /* Where each scene setting was given (line 0: not yet). */
-    rast_source_loc size_at, background_at, viewport_at, camera_at;
+    /* Where each scene setting was given (line 0: not yet), by its row in
+     * scene_settings_table. */
+    rast_source_loc setting_at[SCENE_SETTINGS_MAX];
 } scene_parser;
 
 /* ---- errors ---- */
@@ -65,11 +70,16 @@ rast_status scene_arg_color(scene_parser *p, const scene_token *t, size_t n, ras
 /* A path (a "string" or a bare word) as a new string. */
 rast_status scene_arg_path(scene_parser *p, const scene_token *t, char **out);
 /* The token is exactly one of the words in the NULL-terminated list; *index
- * says which. */
+ * says which. Otherwise a located error listing them, with the closest as
+ * a suggestion ("did you mean 'cube'?"). */
 rast_status scene_arg_choice(scene_parser *p, const scene_token *t, const char *const *words,
                              const char *what, int *index);
-/* "is this word in the NULL-terminated list" */
-bool scene_word_in(const scene_token *t, const char *const *words);
+/* The same over count rows of stride bytes that each start with their word
+ * (a `const char *`), such as a table of kinds. */
+rast_status scene_arg_choice_of(scene_parser *p, const scene_token *t, const void *rows,
+                                size_t count, size_t stride, const char *what, int *index);
+/* Whether word is one of the NULL-terminated list. */
+bool scene_word_is_one_of(const char *word, const char *const *list);
 
 /* ---- statement shape ---- */
 /* Braces where they may be: '{' only at the end, '}' only alone, a word
@@ -80,8 +90,6 @@ rast_status scene_check_shape(scene_parser *p, const scene_stmt *st, size_t *arg
 rast_status scene_check_opens(scene_parser *p, const scene_stmt *st, bool opens, bool wants);
 
 /* ---- transforms (transforms.c) ---- */
-bool scene_is_xform_word(const scene_token *t);
-rast_status scene_parse_xform(scene_parser *p, const scene_stmt *st, size_t argc, rast_xform *out);
 /* The transform that undoes xf, for a camera placement; RAST_EDEGENERATE
  * (located at xf) when there is none. */
 rast_status scene_xform_inverse(scene_parser *p, const scene_token *at, const rast_xform *xf,
@@ -89,14 +97,6 @@ rast_status scene_xform_inverse(scene_parser *p, const scene_token *at, const ra
 /* Append xf to a list, counting it against RAST_SCENE_MAX_XFORMS. */
 rast_status scene_xform_push(scene_parser *p, const scene_token *at, rast_xform **list,
                              size_t *count, size_t *cap, const rast_xform *xf);
-
-/* ---- blocks ---- */
-/* Read statements until the '}' that closes the block opened by `open`
- * (NULL: until the end of the file), calling each for every statement. */
-typedef rast_status (*scene_stmt_fn)(scene_parser *p, scene_lexer *lx, const scene_stmt *st,
-                                     size_t argc, bool opens, void *ctx);
-rast_status scene_parse_block(scene_parser *p, scene_lexer *lx, const scene_token *open,
-                              const char *what, scene_stmt_fn each, void *ctx);
 
 /* The scene's own copy of a file name, shared when a file is read twice;
  * NULL when out of memory. */
@@ -106,19 +106,8 @@ const char *scene_add_file(scene_parser *p, const char *name);
  * False when out of memory. */
 bool scene_add_input(scene_parser *p, const char *name, scene_file_id id);
 
-/* include.c: an `include` statement. */
-rast_status scene_parse_include(scene_parser *p, const scene_stmt *st, size_t argc);
 /* parser.c: the members (objects, groups, includes) of an included file. */
 rast_status scene_parse_file_members(scene_parser *p, const scene_file *file, const char *text,
                                      size_t len);
-
-/* object.c: an `object` statement and its block. */
-rast_status scene_parse_object(scene_parser *p, scene_lexer *lx, const scene_stmt *st, size_t argc,
-                               bool opens);
-/* camera.c: the `camera` block. */
-rast_status scene_parse_camera(scene_parser *p, scene_lexer *lx, const scene_stmt *st, size_t argc,
-                               bool opens);
-/* Explain where a word belongs when it is used in the wrong place. */
-rast_status scene_misplaced(scene_parser *p, const scene_token *t, const char *here);
 
 #endif

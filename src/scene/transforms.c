@@ -1,35 +1,18 @@
 /*
- * Transform statements -> rast_xform (scene/parser.h).
+ * Transform statements -> rast_xform: the transforms table
+ * (scene/statements.h), each row's handler filling the rast_xform it is given.
  *
  * Each statement becomes one rast_xform exactly as written: the model keeps
  * the list, never a product, so the OSMesa reference can rebuild each step
  * with GL's own calls. Degenerate input is refused here, at its statement:
  * a zero rotation axis, reflection normal, alignment vector or quaternion.
  */
-#include "scene/parser.h"
+#include "scene/statements.h"
 
 #include "rast/quaternion.h"
 
 #include <math.h>
 #include <string.h>
-
-static const char usage_translate[] = "translate X Y Z";
-static const char usage_scale[] =
-    "scale S | scale SX SY SZ [about PX PY PZ] | scale S about PX PY PZ";
-static const char usage_rotate[] =
-    "rotate x|y|z DEG | rotate DEG about AX AY AZ [through PX PY PZ]";
-static const char usage_reflect[] = "reflect normal NX NY NZ [through PX PY PZ]";
-static const char usage_align[] = "align VX VY VZ to UX UY UZ";
-static const char usage_quaternion[] = "quaternion W X Y Z | quaternion DEG about AX AY AZ";
-static const char usage_matrix[] = "matrix M00 M01 M02 M03 ... M33 (16 numbers, row by row)";
-
-static const char *const xform_words[] = {"translate", "scale",      "rotate", "reflect",
-                                          "align",     "quaternion", "matrix", NULL};
-
-bool scene_is_xform_word(const scene_token *t)
-{
-    return scene_word_in(t, xform_words);
-}
 
 /* The word `want` at argument position i (tokens from 1). */
 static rast_status scene_expect_word(scene_parser *p, const scene_stmt *st, size_t i,
@@ -61,21 +44,26 @@ static rast_status scene_direction(scene_parser *p, const scene_token *t, const 
     return RAST_OK;
 }
 
-static rast_status scene_xf_translate(scene_parser *p, const scene_stmt *st, size_t argc,
-                                      rast_xform *xf)
+/* Each handler fills the rast_xform c->ctx from a statement whose argument
+ * count is within its row's (the forms in between are checked here). */
+
+static rast_status scene_xf_translate(scene_parser *p, const scene_call *c)
 {
-    rast_status s = scene_arg_count(p, st, argc, 3, 3, usage_translate);
+    rast_xform *xf = c->ctx;
     xf->kind = RAST_XF_TRANSLATE;
-    return (s != RAST_OK) ? s : scene_arg_vec3(p, &st->tok[1], &xf->v);
+    return scene_arg_vec3(p, &c->st->tok[1], &xf->v);
 }
 
-static rast_status scene_xf_scale(scene_parser *p, const scene_stmt *st, size_t argc,
-                                  rast_xform *xf)
+static rast_status scene_xf_scale(scene_parser *p, const scene_call *c)
 {
+    const scene_stmt *st = c->st;
+    size_t argc = c->argc;
+    const char *usage = c->row->usage;
+    rast_xform *xf = c->ctx;
     xf->kind = RAST_XF_SCALE;
     size_t factors = (argc == 1 || argc == 5) ? 1 : 3;
     if (argc != 1 && argc != 3 && argc != 5 && argc != 7) {
-        return scene_arg_count(p, st, argc, argc < 3 ? 3 : 0, argc < 7 ? 3 : 7, usage_scale);
+        return scene_arg_count(p, st, argc, argc < 3 ? 3 : 0, argc < 7 ? 3 : 7, usage);
     }
     rast_status s;
     if (factors == 1) {
@@ -88,19 +76,22 @@ static rast_status scene_xf_scale(scene_parser *p, const scene_stmt *st, size_t 
     if (s != RAST_OK || argc == factors) {
         return s;
     }
-    s = scene_expect_word(p, st, 1 + factors, "about", usage_scale);
+    s = scene_expect_word(p, st, 1 + factors, "about", usage);
     return (s != RAST_OK) ? s : scene_arg_vec3(p, &st->tok[2 + factors], &xf->p);
 }
 
-static rast_status scene_xf_rotate(scene_parser *p, const scene_stmt *st, size_t argc,
-                                   rast_xform *xf)
+static rast_status scene_xf_rotate(scene_parser *p, const scene_call *c)
 {
+    const scene_stmt *st = c->st;
+    size_t argc = c->argc;
+    const char *usage = c->row->usage;
+    rast_xform *xf = c->ctx;
     static const char *const axes[] = {"x", "y", "z", NULL};
     if (argc >= 1 && !scene_tok_numeric(&st->tok[1])) {
         int axis = 0;
         rast_status s = scene_arg_choice(p, &st->tok[1], axes, "the axis of 'rotate'", &axis);
         if (s == RAST_OK) {
-            s = scene_arg_count(p, st, argc, 2, 2, usage_rotate);
+            s = scene_arg_count(p, st, argc, 2, 2, usage);
         }
         if (s != RAST_OK) {
             return s;
@@ -112,17 +103,17 @@ static rast_status scene_xf_rotate(scene_parser *p, const scene_stmt *st, size_t
     }
     xf->kind = RAST_XF_ROTATE_AXIS;
     if (argc != 5 && argc != 9) {
-        return scene_arg_count(p, st, argc, argc < 5 ? 5 : 0, argc < 9 ? 5 : 9, usage_rotate);
+        return scene_arg_count(p, st, argc, argc < 5 ? 5 : 0, argc < 9 ? 5 : 9, usage);
     }
     rast_status s = scene_arg_angle(p, &st->tok[1], &xf->angle_deg);
     if (s == RAST_OK) {
-        s = scene_expect_word(p, st, 2, "about", usage_rotate);
+        s = scene_expect_word(p, st, 2, "about", usage);
     }
     if (s == RAST_OK) {
         s = scene_direction(p, &st->tok[3], "the rotation axis", &xf->v);
     }
     if (s == RAST_OK && argc == 9) {
-        s = scene_expect_word(p, st, 6, "through", usage_rotate);
+        s = scene_expect_word(p, st, 6, "through", usage);
         if (s == RAST_OK) {
             s = scene_arg_vec3(p, &st->tok[7], &xf->p);
         }
@@ -130,19 +121,22 @@ static rast_status scene_xf_rotate(scene_parser *p, const scene_stmt *st, size_t
     return s;
 }
 
-static rast_status scene_xf_reflect(scene_parser *p, const scene_stmt *st, size_t argc,
-                                    rast_xform *xf)
+static rast_status scene_xf_reflect(scene_parser *p, const scene_call *c)
 {
+    const scene_stmt *st = c->st;
+    size_t argc = c->argc;
+    const char *usage = c->row->usage;
+    rast_xform *xf = c->ctx;
     xf->kind = RAST_XF_REFLECT;
     if (argc != 4 && argc != 8) {
-        return scene_arg_count(p, st, argc, argc < 4 ? 4 : 0, argc < 8 ? 4 : 8, usage_reflect);
+        return scene_arg_count(p, st, argc, argc < 4 ? 4 : 0, argc < 8 ? 4 : 8, usage);
     }
-    rast_status s = scene_expect_word(p, st, 1, "normal", usage_reflect);
+    rast_status s = scene_expect_word(p, st, 1, "normal", usage);
     if (s == RAST_OK) {
         s = scene_direction(p, &st->tok[2], "the reflection normal", &xf->v);
     }
     if (s == RAST_OK && argc == 8) {
-        s = scene_expect_word(p, st, 5, "through", usage_reflect);
+        s = scene_expect_word(p, st, 5, "through", usage);
         if (s == RAST_OK) {
             s = scene_arg_vec3(p, &st->tok[6], &xf->p);
         }
@@ -150,16 +144,15 @@ static rast_status scene_xf_reflect(scene_parser *p, const scene_stmt *st, size_
     return s;
 }
 
-static rast_status scene_xf_align(scene_parser *p, const scene_stmt *st, size_t argc,
-                                  rast_xform *xf)
+static rast_status scene_xf_align(scene_parser *p, const scene_call *c)
 {
+    const scene_stmt *st = c->st;
+    const char *usage = c->row->usage;
+    rast_xform *xf = c->ctx;
     xf->kind = RAST_XF_ALIGN;
-    rast_status s = scene_arg_count(p, st, argc, 7, 7, usage_align);
+    rast_status s = scene_direction(p, &st->tok[1], "the direction to align", &xf->v);
     if (s == RAST_OK) {
-        s = scene_direction(p, &st->tok[1], "the direction to align", &xf->v);
-    }
-    if (s == RAST_OK) {
-        s = scene_expect_word(p, st, 4, "to", usage_align);
+        s = scene_expect_word(p, st, 4, "to", usage);
     }
     if (s == RAST_OK) {
         s = scene_direction(p, &st->tok[5], "the direction to align to", &xf->u);
@@ -168,16 +161,19 @@ static rast_status scene_xf_align(scene_parser *p, const scene_stmt *st, size_t 
 }
 
 /* quaternion W X Y Z (normalised here) or quaternion DEG about AX AY AZ. */
-static rast_status scene_xf_quaternion(scene_parser *p, const scene_stmt *st, size_t argc,
-                                       rast_xform *xf)
+static rast_status scene_xf_quaternion(scene_parser *p, const scene_call *c)
 {
+    const scene_stmt *st = c->st;
+    size_t argc = c->argc;
+    const char *usage = c->row->usage;
+    rast_xform *xf = c->ctx;
     xf->kind = RAST_XF_QUATERNION;
     if (argc == 5) {
         double deg = 0;
         rast_vec3 axis;
         rast_status s = scene_arg_angle(p, &st->tok[1], &deg);
         if (s == RAST_OK) {
-            s = scene_expect_word(p, st, 2, "about", usage_quaternion);
+            s = scene_expect_word(p, st, 2, "about", usage);
         }
         if (s == RAST_OK) {
             s = scene_direction(p, &st->tok[3], "the rotation axis", &axis);
@@ -188,32 +184,32 @@ static rast_status scene_xf_quaternion(scene_parser *p, const scene_stmt *st, si
         }
         return s;
     }
-    rast_status s = scene_arg_count(p, st, argc, 4, 4, usage_quaternion);
-    double c[4] = {0, 0, 0, 0};
+    rast_status s = scene_arg_count(p, st, argc, 4, 4, usage);
+    double w[4] = {0, 0, 0, 0};
     for (size_t i = 0; s == RAST_OK && i < 4; i++) {
-        s = scene_arg_number(p, &st->tok[1 + i], &c[i]);
+        s = scene_arg_number(p, &st->tok[1 + i], &w[i]);
     }
     if (s != RAST_OK) {
         return s;
     }
-    double norm = sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2] + c[3] * c[3]);
+    double norm = sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2] + w[3] * w[3]);
     if (!(norm > 0) || !isfinite(norm)) {
         return scene_fail_tok(p, &st->tok[1], RAST_EDEGENERATE, "%s",
                               norm == 0 ? "the zero quaternion is not a rotation"
                                         : "this quaternion is too small or too large to normalise");
     }
-    xf->q = rast_quat_make(c[0] / norm, c[1] / norm, c[2] / norm, c[3] / norm);
+    xf->q = rast_quat_make(w[0] / norm, w[1] / norm, w[2] / norm, w[3] / norm);
     return RAST_OK;
 }
 
-static rast_status scene_xf_matrix(scene_parser *p, const scene_stmt *st, size_t argc,
-                                   rast_xform *xf)
+static rast_status scene_xf_matrix(scene_parser *p, const scene_call *c)
 {
+    rast_xform *xf = c->ctx;
     xf->kind = RAST_XF_MATRIX;
-    rast_status s = scene_arg_count(p, st, argc, 16, 16, usage_matrix);
+    rast_status s = RAST_OK;
     double rows[16];
     for (size_t i = 0; s == RAST_OK && i < 16; i++) {
-        s = scene_arg_number(p, &st->tok[1 + i], &rows[i]);
+        s = scene_arg_number(p, &c->st->tok[1 + i], &rows[i]);
     }
     if (s == RAST_OK) {
         xf->m = rast_mat4_make(rows);
@@ -221,34 +217,93 @@ static rast_status scene_xf_matrix(scene_parser *p, const scene_stmt *st, size_t
     return s;
 }
 
-rast_status scene_parse_xform(scene_parser *p, const scene_stmt *st, size_t argc, rast_xform *out)
+static const scene_statement transform_rows[] = {
+    {"translate",
+     3,
+     3,
+     SCENE_LINE,
+     "translate X Y Z",
+     scene_xf_translate,
+     false,
+     NULL,
+     {RAST_XF_TRANSLATE},
+     1},
+    {"scale",
+     1,
+     7,
+     SCENE_LINE,
+     "scale S | scale SX SY SZ [about PX PY PZ] | scale S about PX PY PZ",
+     scene_xf_scale,
+     false,
+     NULL,
+     {RAST_XF_SCALE},
+     1},
+    {"rotate",
+     2,
+     9,
+     SCENE_LINE,
+     "rotate x|y|z DEG | rotate DEG about AX AY AZ [through PX PY PZ]",
+     scene_xf_rotate,
+     false,
+     NULL,
+     {RAST_XF_ROTATE_X, RAST_XF_ROTATE_Y, RAST_XF_ROTATE_Z, RAST_XF_ROTATE_AXIS},
+     4},
+    {"reflect",
+     4,
+     8,
+     SCENE_LINE,
+     "reflect normal NX NY NZ [through PX PY PZ]",
+     scene_xf_reflect,
+     false,
+     NULL,
+     {RAST_XF_REFLECT},
+     1},
+    {"align",
+     7,
+     7,
+     SCENE_LINE,
+     "align VX VY VZ to UX UY UZ",
+     scene_xf_align,
+     false,
+     NULL,
+     {RAST_XF_ALIGN},
+     1},
+    {"quaternion",
+     4,
+     5,
+     SCENE_LINE,
+     "quaternion W X Y Z | quaternion DEG about AX AY AZ",
+     scene_xf_quaternion,
+     false,
+     NULL,
+     {RAST_XF_QUATERNION},
+     1},
+    {"matrix",
+     16,
+     16,
+     SCENE_LINE,
+     "matrix M00 M01 M02 M03 ... M33 (16 numbers, row by row)",
+     scene_xf_matrix,
+     false,
+     NULL,
+     {RAST_XF_MATRIX},
+     1},
+};
+const scene_table scene_transform_table =
+    SCENE_TABLE("Transforms, in an object, a group, or the camera's view or placement block",
+                "in an object, a group, or the camera's view or placement block", transform_rows);
+
+const char *rast_xform_statement(rast_xform_kind kind)
 {
-    rast_xform xf;
-    memset(&xf, 0, sizeof xf);
-    xf.m = rast_mat4_identity();
-    xf.q = rast_quat_make(1, 0, 0, 0);
-    xf.loc = scene_loc_of(p, &st->tok[0]);
-    const scene_token *w = &st->tok[0];
-    rast_status s;
-    if (scene_tok_is(w, "translate")) {
-        s = scene_xf_translate(p, st, argc, &xf);
-    } else if (scene_tok_is(w, "scale")) {
-        s = scene_xf_scale(p, st, argc, &xf);
-    } else if (scene_tok_is(w, "rotate")) {
-        s = scene_xf_rotate(p, st, argc, &xf);
-    } else if (scene_tok_is(w, "reflect")) {
-        s = scene_xf_reflect(p, st, argc, &xf);
-    } else if (scene_tok_is(w, "align")) {
-        s = scene_xf_align(p, st, argc, &xf);
-    } else if (scene_tok_is(w, "quaternion")) {
-        s = scene_xf_quaternion(p, st, argc, &xf);
-    } else {
-        s = scene_xf_matrix(p, st, argc, &xf);
+    for (size_t i = 0; i < scene_transform_table.count; i++) {
+        const scene_statement *row = &scene_transform_table.rows[i];
+        for (size_t k = 0; k < row->make_count; k++) {
+            if (row->makes[k] == kind) {
+                return row->word;
+            }
+        }
     }
-    if (s == RAST_OK) {
-        *out = xf;
-    }
-    return s;
+    return NULL;
 }
 
 static rast_status scene_not_invertible(scene_parser *p, const scene_token *at, const char *why)
