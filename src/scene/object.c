@@ -216,7 +216,7 @@ static const scene_statement object_rows[] = {
      3,
      7,
      SCENE_LINE,
-     "vertex X Y Z [R G B [A] | #rrggbb[aa]]",
+     "vertex X Y Z | vertex X Y Z R G B [A] | vertex X Y Z #rrggbb[aa]",
      scene_obj_vertex,
      false,
      for_vertices,

@@ -26,7 +26,8 @@ rast_set_test_warnings(osmesa_png_pixel)
 
 add_executable(test_gl_matrices ${OSM_DIR}/test_gl_matrices.c
                                 ${PROJECT_SOURCE_DIR}/tools/rast-osmesa/gl_scene.c)
-target_include_directories(test_gl_matrices PRIVATE ${PROJECT_SOURCE_DIR}/tools/rast-osmesa)
+target_include_directories(test_gl_matrices PRIVATE ${PROJECT_SOURCE_DIR}/tools/rast-osmesa
+                           ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(test_gl_matrices PRIVATE rast_test_support PkgConfig::OSMESA)
 rast_set_test_warnings(test_gl_matrices)
 

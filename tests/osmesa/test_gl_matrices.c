@@ -16,10 +16,15 @@
  * size, not exactly. rast's reflection matrices carry the weight
  * w = |n|^2 (notes §2.7), so both sides are divided by their (3,3) entry
  * before the comparison when the chain is affine.
+ *
+ * And the mapping is complete: every transform a scene statement writes
+ * has its GL calls.
  */
 #include "check.h"
 
 #include "gl_scene.h"
+#include "scene/statements.h"
+
 #include "rast/pipeline.h"
 #include "rast/scene.h"
 
@@ -344,7 +349,34 @@ static void zero_axis_is_refused_at_its_statement(void **state)
     one_object_init(&o, &xf, 1);
     rast_error err = {0};
     assert_int_equal(gl_scene_load_matrices(&o.scene, 0, NULL, &err), RAST_EDEGENERATE);
-    assert_non_null(strstr(err.message, "t.scene:3:5: error: "));
+    assert_string_equal(err.message, "t.scene:3:5: error: rotate: the axis is the zero vector");
+}
+
+/* Every kind of transform a scene statement writes (the scene's transform
+ * table) has its GL calls, and no kind is written by two statements: a new
+ * transform statement must come with its mapping to GL. */
+static void every_transform_statement_has_gl_calls(void **state)
+{
+    (void)state;
+    int made[RAST_XF_MATRIX + 1] = {0};
+    const scene_table *t = &scene_transform_table;
+    for (size_t i = 0; i < t->count; i++) {
+        assert_true(t->rows[i].make_count > 0);
+        for (size_t k = 0; k < t->rows[i].make_count; k++) {
+            rast_xform_kind kind = t->rows[i].makes[k];
+            if (!gl_scene_maps_xform(kind)) {
+                fail_msg("'%s' writes kind %d, which rast-osmesa does not draw", t->rows[i].word,
+                         (int)kind);
+            }
+            assert_true((int)kind <= RAST_XF_MATRIX);
+            made[kind]++;
+            assert_string_equal(rast_xform_statement(kind), t->rows[i].word);
+        }
+    }
+    for (int kind = 0; kind <= RAST_XF_MATRIX; kind++) {
+        assert_int_equal(made[kind], 1);
+    }
+    assert_false(gl_scene_maps_xform((rast_xform_kind)(RAST_XF_MATRIX + 1)));
 }
 
 static void eye_at_target_is_refused(void **state)
@@ -374,6 +406,7 @@ int main(void)
         cmocka_unit_test(view_transforms_then_object),
         cmocka_unit_test(zero_axis_is_refused_at_its_statement),
         cmocka_unit_test(eye_at_target_is_refused),
+        cmocka_unit_test(every_transform_statement_has_gl_calls),
     };
     return cmocka_run_group_tests_name("gl_matrices", tests, open_context, close_context);
 }

@@ -120,6 +120,43 @@ static void unknown_words(void **state)
           "t.scene:2:3: error: ", "unknown statement 'zoom'");
 }
 
+/* A misspelt word gets the closest word the tables know; a word close to
+ * none gets the list of what the block takes. */
+static void did_you_mean(void **state)
+{
+    (void)state;
+    fails("Size 5 5\n", RAST_EPARSE,
+          "t.scene:1:1: error: ", "unknown statement 'Size'; did you mean 'size'?");
+    fails("backgruond 1 1 1\n", RAST_EPARSE, "t.scene:1:1: error: ", "did you mean 'background'?");
+    fails("object cube {\n  shadin flat\n}\n", RAST_EPARSE,
+          "t.scene:2:3: error: ", "unknown statement 'shadin'; did you mean 'shading'?");
+    fails("object cube {\n  rotat y 30\n}\n", RAST_EPARSE,
+          "t.scene:2:3: error: ", "did you mean 'rotate'?");
+    fails("nera 1\n", RAST_EPARSE, "t.scene:1:1: error: ",
+          "unknown statement 'nera'; did you mean 'near' (which belongs in the camera block)?");
+    fails("object cubee\n", RAST_EPARSE,
+          "t.scene:1:8: error: ", "found 'cubee'; did you mean 'cube'?");
+    fails("object cube {\n  shading flt\n}\n", RAST_EPARSE,
+          "t.scene:2:11: error: ", "found 'flt'; did you mean 'flat'?");
+    fails("camera {\n  zoom 2\n}\n", RAST_EPARSE, "t.scene:2:3: error: ",
+          "unknown statement 'zoom' (the camera block takes eye, at, up, near, far, fov, aspect, "
+          "view, placement)");
+    fails("bogus\n", RAST_EPARSE, "t.scene:1:1: error: ",
+          "(the top level takes size, background, viewport, camera, object, group, include)");
+    fails("group {\n  bogus\n}\n", RAST_EPARSE, "t.scene:2:3: error: ",
+          "(a group takes object, group, include and the transforms translate, scale, rotate, "
+          "reflect, align, quaternion, matrix)");
+    fails("object cube {\n  frobnicate\n}\n", RAST_EPARSE, "t.scene:2:3: error: ",
+          "(an object block takes color, colors, shading, cull, depth, radius, slices, stacks, "
+          "size, divisions, vertex and the transforms translate, ");
+    /* Nothing is close to a one-letter word: no guess. */
+    rast_scene s;
+    rast_error err = {0};
+    assert_int_not_equal(
+        rast_scene_load_string("object cube {\n  rotate q 30\n}\n", "t.scene", &s, &err), RAST_OK);
+    assert_null(strstr(err.message, "did you mean"));
+}
+
 static void misplaced_statements(void **state)
 {
     (void)state;
@@ -137,8 +174,9 @@ static void misplaced_statements(void **state)
     fails("group {\n  size 5 5\n}\n", RAST_EPARSE,
           "t.scene:2:3: error: ", "'size' cannot appear inside a group");
     fails("group {\n  near 2\n}\n", RAST_EPARSE, "t.scene:2:3: error: ", "camera block");
-    fails("camera {\n  translate 0 0 -5\n}\n", RAST_EPARSE,
-          "t.scene:2:3: error: ", "goes in a 'view { }' block");
+    fails("camera {\n  translate 0 0 -5\n}\n", RAST_EPARSE, "t.scene:2:3: error: ",
+          "'translate' cannot appear directly in the camera block: a camera transform goes in a "
+          "'view { }' block");
     fails("camera {\n  view {\n    near 2\n  }\n}\n", RAST_EPARSE,
           "t.scene:3:5: error: ", "'near' cannot appear in a view block");
     fails("group {\n  object cube\n  rotate y 30\n}\n", RAST_EPARSE,
@@ -691,6 +729,7 @@ int main(void)
         cmocka_unit_test(malformed_statements),
         cmocka_unit_test(wrong_argument_counts),
         cmocka_unit_test(unknown_words),
+        cmocka_unit_test(did_you_mean),
         cmocka_unit_test(misplaced_statements),
         cmocka_unit_test(duplicates),
         cmocka_unit_test(numbers_must_be_finite_decimals),

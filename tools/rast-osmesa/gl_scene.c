@@ -214,7 +214,8 @@ static rast_status gl_align(FILE *log, const rast_xform *xf, rast_error *err)
     rast_vec3 v, u;
     if (!v3_unit(xf->v, &v) || !v3_unit(xf->u, &u)) {
         return rast_error_at_loc(err, RAST_EDEGENERATE, xf->loc,
-                                 "align: a zero or non-finite direction");
+                                 "%s: a zero or non-finite direction",
+                                 rast_xform_statement(xf->kind));
     }
     rast_vec3 axis = v3_cross(v, u);
     double s = v3_len(axis), c = v3_dot(v, u);
@@ -237,7 +238,8 @@ static rast_status gl_quaternion(FILE *log, const rast_xform *xf, rast_error *er
     rast_quat q = xf->q;
     double n = sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
     if (!(n > 0.0) || !isfinite(n)) {
-        return rast_error_at_loc(err, RAST_EDEGENERATE, xf->loc, "quaternion: zero or not finite");
+        return rast_error_at_loc(err, RAST_EDEGENERATE, xf->loc, "%s: zero or not finite",
+                                 rast_xform_statement(xf->kind));
     }
     rast_vec3 axis = v3(q.x, q.y, q.z);
     double s = v3_len(axis);
@@ -265,67 +267,119 @@ static rast_status gl_matrix(FILE *log, const rast_mat4 *m)
     return RAST_OK;
 }
 
-static rast_status gl_xform(FILE *log, const rast_xform *xf, rast_error *err)
+/* The about-point sandwich T_-p . X . T_p (see is_origin): the call
+ * before X and the call after it, none for the origin. */
+static void gl_about_begin(FILE *log, rast_vec3 p)
+{
+    if (!is_origin(p)) {
+        gl_translate(log, p);
+    }
+}
+
+static void gl_about_end(FILE *log, rast_vec3 p)
+{
+    if (!is_origin(p)) {
+        gl_translate(log, v3_neg(p));
+    }
+}
+
+static rast_status gl_xf_translate(FILE *log, const rast_xform *xf, rast_error *err)
+{
+    (void)err;
+    gl_translate(log, xf->v);
+    return RAST_OK;
+}
+
+static rast_status gl_xf_scale(FILE *log, const rast_xform *xf, rast_error *err)
+{
+    (void)err;
+    gl_about_begin(log, xf->p);
+    gl_scale(log, xf->v);
+    gl_about_end(log, xf->p);
+    return RAST_OK;
+}
+
+static rast_status gl_xf_rotate_x(FILE *log, const rast_xform *xf, rast_error *err)
+{
+    (void)err;
+    gl_rotate(log, xf->angle_deg, v3(1, 0, 0));
+    return RAST_OK;
+}
+
+static rast_status gl_xf_rotate_y(FILE *log, const rast_xform *xf, rast_error *err)
+{
+    (void)err;
+    gl_rotate(log, xf->angle_deg, v3(0, 1, 0));
+    return RAST_OK;
+}
+
+static rast_status gl_xf_rotate_z(FILE *log, const rast_xform *xf, rast_error *err)
+{
+    (void)err;
+    gl_rotate(log, xf->angle_deg, v3(0, 0, 1));
+    return RAST_OK;
+}
+
+/* glRotate's axis runs through the origin: an axis through p is
+ * glTranslated(p) glRotated glTranslated(-p) (notes §2.6 (ii)). */
+static rast_status gl_xf_rotate_axis(FILE *log, const rast_xform *xf, rast_error *err)
 {
     rast_vec3 unit;
-    switch (xf->kind) {
-    case RAST_XF_TRANSLATE:
-        gl_translate(log, xf->v);
-        return RAST_OK;
-    case RAST_XF_SCALE:
-        if (!is_origin(xf->p)) {
-            gl_translate(log, xf->p);
-        }
-        gl_scale(log, xf->v);
-        if (!is_origin(xf->p)) {
-            gl_translate(log, v3_neg(xf->p));
-        }
-        return RAST_OK;
-    case RAST_XF_ROTATE_X:
-        gl_rotate(log, xf->angle_deg, v3(1, 0, 0));
-        return RAST_OK;
-    case RAST_XF_ROTATE_Y:
-        gl_rotate(log, xf->angle_deg, v3(0, 1, 0));
-        return RAST_OK;
-    case RAST_XF_ROTATE_Z:
-        gl_rotate(log, xf->angle_deg, v3(0, 0, 1));
-        return RAST_OK;
-    case RAST_XF_ROTATE_AXIS:
-        /* glRotate's axis runs through the origin: an axis through p is
-         * glTranslated(p) glRotated glTranslated(-p) (notes §2.6 (ii)). */
-        if (!v3_unit(xf->v, &unit)) {
-            return rast_error_at_loc(err, RAST_EDEGENERATE, xf->loc,
-                                     "rotate: the axis is the zero vector");
-        }
-        if (!is_origin(xf->p)) {
-            gl_translate(log, xf->p);
-        }
-        gl_rotate(log, xf->angle_deg, xf->v);
-        if (!is_origin(xf->p)) {
-            gl_translate(log, v3_neg(xf->p));
-        }
-        return RAST_OK;
-    case RAST_XF_REFLECT:
-        if (!v3_unit(xf->v, &unit)) {
-            return rast_error_at_loc(err, RAST_EDEGENERATE, xf->loc,
-                                     "reflect: the normal is the zero vector");
-        }
-        if (!is_origin(xf->p)) {
-            gl_translate(log, xf->p);
-        }
-        gl_reflect(log, unit);
-        if (!is_origin(xf->p)) {
-            gl_translate(log, v3_neg(xf->p));
-        }
-        return RAST_OK;
-    case RAST_XF_ALIGN:
-        return gl_align(log, xf, err);
-    case RAST_XF_QUATERNION:
-        return gl_quaternion(log, xf, err);
-    case RAST_XF_MATRIX:
-        return gl_matrix(log, &xf->m);
+    if (!v3_unit(xf->v, &unit)) {
+        return rast_error_at_loc(err, RAST_EDEGENERATE, xf->loc, "%s: the axis is the zero vector",
+                                 rast_xform_statement(xf->kind));
     }
-    return rast_error_at_loc(err, RAST_EINVAL, xf->loc, "unknown transform kind %d", (int)xf->kind);
+    gl_about_begin(log, xf->p);
+    gl_rotate(log, xf->angle_deg, xf->v);
+    gl_about_end(log, xf->p);
+    return RAST_OK;
+}
+
+static rast_status gl_xf_reflect(FILE *log, const rast_xform *xf, rast_error *err)
+{
+    rast_vec3 unit;
+    if (!v3_unit(xf->v, &unit)) {
+        return rast_error_at_loc(err, RAST_EDEGENERATE, xf->loc,
+                                 "%s: the normal is the zero vector",
+                                 rast_xform_statement(xf->kind));
+    }
+    gl_about_begin(log, xf->p);
+    gl_reflect(log, unit);
+    gl_about_end(log, xf->p);
+    return RAST_OK;
+}
+
+static rast_status gl_xf_matrix(FILE *log, const rast_xform *xf, rast_error *err)
+{
+    (void)err;
+    return gl_matrix(log, &xf->m);
+}
+
+/* The GL calls for each kind of transform the scene model holds, indexed
+ * by kind. The scene's transform table (src/scene/statements.h) names the
+ * kinds each statement writes; a test checks that every one of them is
+ * here, so a new transform statement cannot be left out of the reference. */
+typedef rast_status (*gl_xform_fn)(FILE *log, const rast_xform *xf, rast_error *err);
+static const gl_xform_fn gl_xforms[] = {
+    [RAST_XF_TRANSLATE] = gl_xf_translate, [RAST_XF_SCALE] = gl_xf_scale,
+    [RAST_XF_ROTATE_X] = gl_xf_rotate_x,   [RAST_XF_ROTATE_Y] = gl_xf_rotate_y,
+    [RAST_XF_ROTATE_Z] = gl_xf_rotate_z,   [RAST_XF_ROTATE_AXIS] = gl_xf_rotate_axis,
+    [RAST_XF_REFLECT] = gl_xf_reflect,     [RAST_XF_ALIGN] = gl_align,
+    [RAST_XF_QUATERNION] = gl_quaternion,  [RAST_XF_MATRIX] = gl_xf_matrix,
+};
+
+bool gl_scene_maps_xform(rast_xform_kind kind)
+{
+    return (size_t)kind < sizeof gl_xforms / sizeof gl_xforms[0] && gl_xforms[kind] != NULL;
+}
+
+static rast_status gl_xform(FILE *log, const rast_xform *xf, rast_error *err)
+{
+    if (!gl_scene_maps_xform(xf->kind)) {
+        return rast_error_at_loc(err, RAST_EINVAL, xf->loc, "unknown transform kind %d",
+                                 (int)xf->kind);
+    }
+    return gl_xforms[xf->kind](log, xf, err);
 }
 
 /* ---- the camera ---- */

@@ -34,6 +34,7 @@
 #include "rast/scene.h"
 #include "rast/status.h"
 
+#include <stdbool.h>
 #include <stdio.h>
 
 /* Draw the scene into the current GL context, which must be
@@ -67,6 +68,11 @@ rast_status gl_scene_draw_buffers(const rast_scene *scene, const gl_scene_buffer
 /* Delete the buffer objects (the context that made them must be current)
  * and empty *buffers. Accepts an empty one. */
 void gl_scene_buffers_free(gl_scene_buffers *buffers);
+
+/* Whether gl_scene_draw has GL calls for a transform of this kind: true
+ * for every kind a scene statement writes (rast_xform_statement), which a
+ * test checks against the scene's transform table. */
+bool gl_scene_maps_xform(rast_xform_kind kind);
 
 /* Load the projection matrix (the notes' S_fov . N, z flipped for GL) and
  * the modelview matrix (view transforms, look-at, object transforms) of
