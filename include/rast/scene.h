@@ -61,12 +61,6 @@ typedef struct rast_color {
     double r, g, b, a;
 } rast_color;
 
-/* Where a statement was written, for error messages. */
-typedef struct rast_source_loc {
-    const char *file; /* owned by the scene (rast_scene.files) */
-    int line, col;
-} rast_source_loc;
-
 typedef enum rast_xform_kind {
     RAST_XF_TRANSLATE,   /* by v */
     RAST_XF_SCALE,       /* by factors v about the point p (origin by default) */
@@ -187,6 +181,11 @@ rast_status rast_scene_load_string(const char *text, const char *name, rast_scen
 /* The embedded default scene: the notes' pyramid and cube in vertex colours. */
 rast_status rast_scene_load_default(rast_scene *out, rast_error *err);
 void rast_scene_free(rast_scene *scene);
+
+/* The word of the scene statement that writes a transform of this kind
+ * ("translate", "rotate", ...; docs/scene-format.md, Transforms), for
+ * messages about it; NULL for a kind no statement writes. */
+const char *rast_xform_statement(rast_xform_kind kind);
 
 /* The defaults a scene starts with before any statement: 512 x 512, black,
  * near 1, far 10, the whole-image viewport. */
