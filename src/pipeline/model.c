@@ -11,32 +11,10 @@
 #include "rast/transform.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 
 /* A located message when the statement has a location, a plain one when it
  * was built in code. */
-static rast_status fail_at(rast_error *err, rast_status st, rast_source_loc loc, const char *fmt,
-                           ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 4, 5)))
-#endif
-    ;
-
-static rast_status fail_at(rast_error *err, rast_status st, rast_source_loc loc, const char *fmt,
-                           ...)
-{
-    char msg[RAST_ERROR_MAX];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
-    va_end(ap);
-    if (loc.file != NULL) {
-        return rast_error_at(err, st, loc.file, loc.line, loc.col, "%s", msg);
-    }
-    return rast_error_set(err, st, "error: %s", msg);
-}
-
 static const char *xform_name(rast_xform_kind kind)
 {
     switch (kind) {
@@ -107,9 +85,9 @@ rast_status rast_xform_matrix(const rast_xform *xf, rast_mat4 *out, rast_error *
         st = RAST_EINVAL;
     }
     if (st != RAST_OK) {
-        return fail_at(err, st, xf->loc, "%s: %s", xform_name(xf->kind),
-                       st == RAST_EDEGENERATE ? "degenerate (zero axis, normal or vector)"
-                                              : "not a finite transform");
+        return rast_error_at_loc(err, st, xf->loc, "%s: %s", xform_name(xf->kind),
+                                 st == RAST_EDEGENERATE ? "degenerate (zero axis, normal or vector)"
+                                                        : "not a finite transform");
     }
     *out = m;
     return RAST_OK;
@@ -135,8 +113,9 @@ static rast_status view_matrix(const rast_camera *cam, rast_mat4 *out, rast_erro
 {
     rast_mat4 look = rast_mat4_identity();
     if (cam->has_look_at && rast_mat4_look_at(cam->eye, cam->at, cam->up, &look) != RAST_OK) {
-        return fail_at(err, RAST_EDEGENERATE, cam->loc,
-                       "camera: the eye is at the target or up is along the view direction");
+        return rast_error_at_loc(
+            err, RAST_EDEGENERATE, cam->loc,
+            "camera: the eye is at the target or up is along the view direction");
     }
     rast_mat4 rest;
     rast_status st = chain(cam->view, cam->view_count, &rest, err);
@@ -161,9 +140,10 @@ static rast_status fov_matrix(const rast_scene *scene, rast_mat4 *out, rast_erro
         aspect = scene->viewport.w / scene->viewport.h;
     }
     if (!(cam->fov_deg < 180.0) || !isfinite(aspect) || !(aspect > 0.0)) {
-        return fail_at(err, RAST_EINVAL, cam->loc,
-                       "camera: field of view %g must lie in (0, 180) and aspect %g be positive",
-                       cam->fov_deg, aspect);
+        return rast_error_at_loc(
+            err, RAST_EINVAL, cam->loc,
+            "camera: field of view %g must lie in (0, 180) and aspect %g be positive", cam->fov_deg,
+            aspect);
     }
     double t = tan(rast_deg_to_rad(cam->fov_deg) / 2.0);
     out->m[0][0] = 1.0 / (aspect * t);
@@ -191,9 +171,9 @@ rast_status rast_object_matrices_of(const rast_scene *scene, size_t index,
     }
     const rast_camera *cam = &scene->camera;
     if (rast_mat4_clip_volume(cam->near_plane, cam->far_plane, &m.n) != RAST_OK) {
-        return fail_at(err, RAST_EINVAL, cam->loc,
-                       "camera: near %g and far %g need 0 < near < far, both finite",
-                       cam->near_plane, cam->far_plane);
+        return rast_error_at_loc(err, RAST_EINVAL, cam->loc,
+                                 "camera: near %g and far %g need 0 < near < far, both finite",
+                                 cam->near_plane, cam->far_plane);
     }
     const rast_viewport *vp = &scene->viewport;
     m.t = rast_mat4_viewport(vp->w, vp->h, vp->zr, vp->x0, vp->y0);

@@ -21,7 +21,6 @@
 #include "pipeline/tiler.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -65,27 +64,6 @@ static double now_ms(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
-}
-
-static rast_status fail_obj(rast_error *err, rast_status st, const rast_object *obj,
-                            const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 4, 5)))
-#endif
-    ;
-
-static rast_status fail_obj(rast_error *err, rast_status st, const rast_object *obj,
-                            const char *fmt, ...)
-{
-    char msg[RAST_ERROR_MAX];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
-    va_end(ap);
-    if (obj != NULL && obj->loc.file != NULL) {
-        return rast_error_at(err, st, obj->loc.file, obj->loc.line, obj->loc.col, "%s", msg);
-    }
-    return rast_error_set(err, st, "error: %s", msg);
 }
 
 /* Room for `need` elements of `size` bytes in the block `old` holding *cap:
@@ -225,19 +203,21 @@ static rast_status check_mesh(const rast_object *obj, rast_error *err)
     const rast_mesh *m = &obj->mesh;
     size_t per = prim_size(m->primitive);
     if (m->index_count % per != 0) {
-        return fail_obj(err, RAST_EINVAL, obj, "%zu indices do not make whole %s", m->index_count,
-                        per == 3   ? "triangles"
-                        : per == 2 ? "lines"
-                                   : "points");
+        return rast_error_at_loc(err, RAST_EINVAL, obj->loc, "%zu indices do not make whole %s",
+                                 m->index_count,
+                                 per == 3   ? "triangles"
+                                 : per == 2 ? "lines"
+                                            : "points");
     }
     if (m->vertex_count > UINT32_MAX || (m->vertex_count > 0 && m->positions == NULL) ||
         (m->index_count > 0 && m->indices == NULL)) {
-        return fail_obj(err, RAST_EINVAL, obj, "malformed mesh");
+        return rast_error_at_loc(err, RAST_EINVAL, obj->loc, "malformed mesh");
     }
     for (size_t i = 0; i < m->index_count; i++) {
         if (m->indices[i] >= m->vertex_count) {
-            return fail_obj(err, RAST_EINVAL, obj, "index %u is past the %zu vertices",
-                            (unsigned)m->indices[i], m->vertex_count);
+            return rast_error_at_loc(err, RAST_EINVAL, obj->loc,
+                                     "index %u is past the %zu vertices", (unsigned)m->indices[i],
+                                     m->vertex_count);
         }
     }
     return RAST_OK;
