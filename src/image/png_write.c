@@ -247,8 +247,11 @@ static rast_status stage(const char *path, const png_source *src, rast_png_pendi
 {
     char *target = NULL;
     int e = temp_file_target(path, &target);
+    if (e == ENOMEM) {
+        return rast_error_set(err, RAST_ENOMEM, "%s: error: out of memory", path);
+    }
     if (e != 0) {
-        return rast_error_set(err, e == ENOMEM ? RAST_ENOMEM : RAST_EIO,
+        return rast_error_set(err, RAST_EIO,
                               "%s: error: cannot write through the symbolic link: %s", path,
                               strerror(e));
     }

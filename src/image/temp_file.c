@@ -8,6 +8,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <limits.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -16,21 +17,27 @@
 #include <time.h>
 #include <unistd.h>
 
+/* The longest hidden name: a path the system can open, and its extra ".",
+ * "." and "XXXXXX". */
+#define HIDDEN_MAX (PATH_MAX + 16)
+
 /* "DIR/.NAME.XXXXXX" for path "DIR/NAME" (DIR "." when path has no slash,
- * "" for "/NAME"); *dir_len is the length of its folder part. */
-static char *hidden_template(const char *path, size_t *dir_len)
+ * "" for "/NAME") into t, which has HIDDEN_MAX bytes; *dir_len is the length
+ * of its folder part. False when the name does not fit. The name is made
+ * in place, not allocated, so that committing a staged file asks for no
+ * memory: a commit of several files must not fail after the first rename. */
+static bool hidden_template(char t[HIDDEN_MAX], const char *path, size_t *dir_len)
 {
     const char *slash = strrchr(path, '/');
     const char *name = (slash != NULL) ? slash + 1 : path;
     const char *dir = (slash != NULL) ? path : ".";
     size_t n = (slash != NULL) ? (size_t)(slash - path) : 1;
-    size_t len = n + 2 + strlen(name) + 8;
-    char *t = malloc(len);
-    if (t != NULL) {
-        snprintf(t, len, "%.*s/.%s.XXXXXX", (int)n, dir, name);
-    }
     *dir_len = n;
-    return t;
+    if (n > PATH_MAX) {
+        return false;
+    }
+    int len = snprintf(t, HIDDEN_MAX, "%.*s/.%s.XXXXXX", (int)n, dir, name);
+    return len > 0 && len < HIDDEN_MAX;
 }
 
 #ifdef O_TMPFILE
@@ -131,21 +138,24 @@ int temp_file_create(rast_png_pending *p)
     p->fd = -1;
     p->temp = NULL;
     size_t dir_len = 0;
-    char *t = hidden_template(p->target, &dir_len);
-    if (t == NULL) {
-        return ENOMEM;
+    char name[HIDDEN_MAX];
+    if (!hidden_template(name, p->target, &dir_len)) {
+        return ENAMETOOLONG; /* checked here, so the commit cannot meet it */
     }
 #ifdef O_TMPFILE
     bool fallback = true;
-    p->fd = open_unnamed(t, dir_len, &fallback);
+    p->fd = open_unnamed(name, dir_len, &fallback);
     if (p->fd >= 0 || !fallback) {
-        int e = errno;
-        free(t);
-        return p->fd >= 0 ? 0 : e;
+        return p->fd >= 0 ? 0 : errno;
     }
 #else
     (void)dir_len;
 #endif
+    char *t = malloc(strlen(name) + 1);
+    if (t == NULL) {
+        return ENOMEM;
+    }
+    strcpy(t, name);
     p->fd = create_named(t);
     if (p->fd < 0) {
         int e = errno;
@@ -162,9 +172,9 @@ int temp_file_create(rast_png_pending *p)
 static int link_and_rename(rast_png_pending *p)
 {
     size_t dir_len = 0;
-    char *t = hidden_template(p->target, &dir_len);
-    if (t == NULL) {
-        return ENOMEM;
+    char t[HIDDEN_MAX];
+    if (!hidden_template(t, p->target, &dir_len)) {
+        return ENAMETOOLONG;
     }
     char link[64];
     proc_fd_path(link, sizeof link, p->fd);
@@ -177,7 +187,6 @@ static int link_and_rename(rast_png_pending *p)
         e = errno;
         unlink(t);
     }
-    free(t);
     return e;
 }
 #endif

@@ -37,7 +37,8 @@ int temp_file_target(const char *path, char **target);
 int temp_file_create(rast_png_pending *p);
 /* Give the complete file p->target's name, replacing what was there, and
  * close it. Returns 0 or an errno value; either way nothing else is left
- * and p->fd is -1, p->temp NULL (freed). */
+ * and p->fd is -1, p->temp NULL (freed). It asks for no memory, so that
+ * running out cannot stop a commit of several files halfway. */
 int temp_file_commit(rast_png_pending *p);
 /* Remove the file without naming it and close it. */
 void temp_file_discard(rast_png_pending *p);
