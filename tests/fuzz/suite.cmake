@@ -1,18 +1,28 @@
-# Fuzzing the scene reader and the OBJ reader (docs/fuzzing.md).
+# Fuzzing the scene reader, the OBJ reader and the PNG reader
+# (docs/fuzzing.md).
 #
-# Every build: replay_scene and replay_obj run the fuzz targets over the
-# saved inputs in tests/fuzz/regress/ (inputs that once crashed or hung,
-# kept so they never do again), as ctest tests fuzz_regress_scene and
-# fuzz_regress_obj.
+# Every build: replay_scene, replay_obj and replay_png run the fuzz targets
+# over the saved inputs in tests/fuzz/regress/ (the PNG seeds, inputs that
+# once crashed or hung, kept so they never do again), as ctest tests
+# fuzz_regress_scene, fuzz_regress_obj and fuzz_regress_png.
+# make_png_seeds writes the PNG seeds (regress/png came from it).
 #
-# With -DRAST_FUZZ=ON and clang (CC=clang): the libFuzzer programs
-# fuzz_scene and fuzz_obj, with ASan and UBSan, and the library built with
-# coverage for the fuzzer. They are not run by ctest: run them by hand.
+# With -DRAST_FUZZ=ON and clang (the preset fuzz): the libFuzzer programs
+# fuzz_scene, fuzz_obj and fuzz_png, with ASan and UBSan, and the library
+# built with coverage for the fuzzer. ctest does not run them: run.sh does,
+# for a fixed time (tools/quickstart.sh fuzz in CI).
 option(RAST_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
 set(FUZZ_DIR ${CMAKE_CURRENT_LIST_DIR})
 
-foreach(target IN ITEMS scene obj)
+set(RAST_FUZZ_TARGETS scene obj png)
+
+add_executable(make_png_seeds ${FUZZ_DIR}/make_png_seeds.c ${PROJECT_SOURCE_DIR}/tests/support/png_raw.c)
+target_include_directories(make_png_seeds PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(make_png_seeds PRIVATE PkgConfig::PNG)
+rast_set_test_warnings(make_png_seeds)
+
+foreach(target IN LISTS RAST_FUZZ_TARGETS)
   add_executable(replay_${target} ${FUZZ_DIR}/fuzz_${target}.c ${FUZZ_DIR}/replay.c)
   target_link_libraries(replay_${target} PRIVATE rast::rast)
   target_include_directories(replay_${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
@@ -35,7 +45,7 @@ if(RAST_FUZZ)
   endif()
   # Coverage for the fuzzer in the library it explores.
   target_compile_options(rast PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
-  foreach(target IN ITEMS scene obj)
+  foreach(target IN LISTS RAST_FUZZ_TARGETS)
     add_executable(fuzz_${target} ${FUZZ_DIR}/fuzz_${target}.c)
     target_link_libraries(fuzz_${target} PRIVATE rast::rast)
     target_include_directories(fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
