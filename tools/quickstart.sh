@@ -7,6 +7,10 @@
 #                              it in the sanitizer build, the threaded
 #                              rendering tests under ThreadSanitizer, all of
 #                              it in Release
+#   tools/quickstart.sh fuzz [SECONDS]
+#                              build the libFuzzer targets with clang and run
+#                              each for SECONDS (default 60) with a fixed
+#                              seed; fails on any finding (docs/fuzzing.md)
 #
 # On a fresh Debian 12 machine, run as root, it installs the packages it needs
 # with apt-get; run as another user, it prints the one apt-get command needed
@@ -18,7 +22,10 @@ cd "$here"
 mode=${1:-run}
 jobs=$(nproc 2>/dev/null || echo 2)
 
-packages=(gcc make cmake pkg-config python3 libpng-dev libosmesa6-dev libcmocka-dev)
+# clang and its runtime libraries (libFuzzer, the sanitizers) for the fuzz
+# targets; the rest for everything else.
+packages=(gcc make cmake pkg-config python3 libpng-dev libosmesa6-dev libcmocka-dev
+    clang libclang-rt-dev)
 
 missing_packages() {
     local missing=()
@@ -68,8 +75,12 @@ test)
     build release
     ctest --preset release -j "$jobs" --no-label-summary
     ;;
+fuzz)
+    build fuzz
+    tests/fuzz/run.sh "${2:-60}"
+    ;;
 *)
-    echo "usage: tools/quickstart.sh run|test" >&2
+    echo "usage: tools/quickstart.sh run|test|fuzz [SECONDS]" >&2
     exit 2
     ;;
 esac

@@ -1,24 +1,31 @@
 #!/usr/bin/env python3
-"""alloc_sweep.py RAST_FAILALLOC SOURCE_DIR WORK_DIR - fail every allocation.
+"""alloc_sweep.py RAST_FAILALLOC RAST_DIFF_FAILALLOC SOURCE_DIR WORK_DIR
 
-RAST_FAILALLOC is `rast` linked with fail_alloc.c. For each render below, a
-first run fails nothing and counts the K memory requests it makes (malloc,
-calloc, realloc, aligned_alloc, strdup, mmap, pthread_create, ...; K > 0 is
-asserted and printed) and keeps its pictures. Then the render runs K more
-times, with request 1, 2, ..., K failing in turn, each in a fresh folder
-where the outputs already hold an earlier picture. Each run must either
+Fail every memory request of a few renders and comparisons, one at a time.
 
-  - fail cleanly: exit 1, an error on standard error (its first line says
-    "error:"), the earlier pictures untouched and no other file left; or
-  - recover: exit 0 with the same pictures as the first run (rast falls
-    back, say, from huge pages to calloc, or the C library does without a
-    buffer),
+The two programs are `rast` and `rast-diff` linked with fail_alloc.c. For
+each case below, a first run fails nothing and counts the K memory requests
+it makes (malloc, calloc, realloc, aligned_alloc, strdup, mmap,
+pthread_create, ...; K > 0 is asserted and printed) and keeps what it
+wrote. Then the case runs K more times, with request 1, 2, ..., K failing in
+turn, each in a fresh folder where the outputs already hold an earlier
+picture. Each run must either
+
+  - fail cleanly: the program's error exit (rast 1, rast-diff 2), an error
+    on standard error (its first line says "error:"), the earlier pictures
+    untouched and no other file left; or
+  - go on: the first run's exit code, standard output and pictures (rast
+    falls back, say, from huge pages to calloc, or the C library does
+    without a stream buffer),
 
 and never crash, abort, hang or (in the sanitizer build) report a leak or
-any other error. The renders: the default scene on one worker thread, and
-on two with --depth-out; an OBJ model; a scene of includes and groups; lines
-and points. Small images keep it quick; the runs go two at a time.
+any other error. The cases: the default scene on one worker thread, and on
+two with --depth-out; an OBJ model; a scene of includes and groups; lines
+and points; rast-diff comparing two of those pictures, one read from
+standard input, with --diff. Small images keep it quick; the runs go two
+at a time.
 """
+import collections
 import concurrent.futures
 import os
 import re
@@ -26,25 +33,38 @@ import shutil
 import subprocess
 import sys
 
-OLD = b"an earlier picture that a failed render must leave as it was\n"
+OLD = b"an earlier picture that a failed run must leave as it was\n"
 SIZE = ["--size", "64x48"]
 TIMEOUT = 60
+JOBS = 2
 SANITIZER = re.compile(rb"Sanitizer|runtime error:|Assertion .* failed")
 
+# program: "rast" or "rast-diff"; args: {OUT} and {DEPTH} stand for the
+# outputs in each run's folder; stdin: a file fed to standard input or None.
+Case = collections.namedtuple("Case", "name program args stdin error_exit")
 
-def cases(src):
-    """(name, arguments after the program): {OUT} and {DEPTH} stand for
-    the files in each run's folder."""
+
+def cases(src, work):
     scenes = os.path.join(src, "scenes")
     one = ["-q", "--threads", "1"] + SIZE + ["-o", "{OUT}"]
+    default = os.path.join(work, "default.png")
+    obj = os.path.join(work, "obj.png")
     return [
-        ("default", ["render"] + one),
-        ("default-2-threads-depth",
-         ["render", "-q", "--threads", "2"] + SIZE + ["-o", "{OUT}", "--depth-out", "{DEPTH}"]),
-        ("obj", ["render", os.path.join(scenes, "obj-house.scene")] + one),
-        ("includes", ["render", os.path.join(scenes, "include-demo.scene")] + one),
-        ("lines-points", ["render", os.path.join(scenes, "lines-points.scene")] + one),
+        Case("default", "rast", ["render"] + one, None, 1),
+        Case("default-2-threads-depth", "rast",
+             ["render", "-q", "--threads", "2"] + SIZE + ["-o", "{OUT}", "--depth-out", "{DEPTH}"],
+             None, 1),
+        Case("obj", "rast", ["render", os.path.join(scenes, "obj-house.scene")] + one, None, 1),
+        Case("includes", "rast", ["render", os.path.join(scenes, "include-demo.scene")] + one,
+             None, 1),
+        Case("lines-points", "rast", ["render", os.path.join(scenes, "lines-points.scene")] + one,
+             None, 1),
+        # The pictures of the first two cases, kept by keep_picture.
+        Case("diff", "rast-diff", ["-", obj, "--diff", "{OUT}"], default, 2),
     ]
+
+
+Result = collections.namedtuple("Result", "code out err log files others")
 
 
 def read_log(path):
@@ -61,101 +81,115 @@ def read_log(path):
     return log
 
 
-def run(program, args, folder, fail_at):
-    """Run once in a fresh folder whose outputs hold OLD, then remove it;
-    return (exit code, standard output and error, the log, {output: its
-    bytes}, the other files the folder held)."""
+def run(program, case, folder, fail_at):
+    """Run once in a fresh folder whose outputs hold OLD, then remove it."""
     shutil.rmtree(folder, ignore_errors=True)
     os.makedirs(folder)
     paths = {"{OUT}": os.path.join(folder, "out.png"), "{DEPTH}": os.path.join(folder, "depth.png")}
-    argv = [program] + [paths.get(a, a) for a in args]
-    env = dict(os.environ, RAST_FAIL_ALLOC=str(fail_at), RAST_ALLOC_LOG=folder + ".log")
-    env.pop("RAST_THREADS", None)
-    outputs = [os.path.basename(p) for p in paths.values() if p in argv]
+    argv = [program] + [paths.get(a, a) for a in case.args]
+    outputs = [os.path.basename(paths[a]) for a in case.args if a in paths]
     for name in outputs:
         with open(os.path.join(folder, name), "wb") as f:
             f.write(OLD)
+    log_path = folder + ".log"
+    env = dict(os.environ, RAST_FAIL_ALLOC=str(fail_at), RAST_ALLOC_LOG=log_path)
+    env.pop("RAST_THREADS", None)
+    stdin = open(case.stdin, "rb") if case.stdin else subprocess.DEVNULL
     try:
-        proc = subprocess.run(argv, env=env, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
-                              stderr=subprocess.PIPE, timeout=TIMEOUT)
-        code, err = proc.returncode, proc.stdout + proc.stderr
+        proc = subprocess.run(argv, env=env, stdin=stdin, capture_output=True, timeout=TIMEOUT)
+        code, out, err = proc.returncode, proc.stdout, proc.stderr
     except subprocess.TimeoutExpired as e:
-        code, err = "timeout", (e.stderr or b"")
-    log = read_log(env["RAST_ALLOC_LOG"])
+        code, out, err = "timeout", b"", (e.stderr or b"")
+    finally:
+        if case.stdin:
+            stdin.close()
     files = {}
     for name in outputs:
         with open(os.path.join(folder, name), "rb") as f:
             files[name] = f.read()
     others = sorted(set(os.listdir(folder)) - set(outputs))
     shutil.rmtree(folder)
-    if os.path.exists(env["RAST_ALLOC_LOG"]):
-        os.remove(env["RAST_ALLOC_LOG"])
-    return code, err, log, files, others
+    log = read_log(log_path)
+    if os.path.exists(log_path):
+        os.remove(log_path)
+    return Result(code, out, err, log, files, others)
 
 
-def judge(result, reference):
+def judge(case, r, reference):
     """None when the run is one of the two allowed outcomes, else why not."""
-    code, err, log, files, others = result
-    if code not in (0, 1) or SANITIZER.search(err):
-        return f"exit {code}"
-    if others:
-        return f"left {others} behind"
-    if code == 1:
-        first = err.decode(errors="replace").split("\n", 1)[0]
+    if r.code not in (reference.code, case.error_exit) or SANITIZER.search(r.err):
+        return f"exit {r.code}"
+    if r.others:
+        return f"left {r.others} behind"
+    if r.code == case.error_exit:
+        first = r.err.decode(errors="replace").split("\n", 1)[0]
         if "error:" not in first:
-            return "exit 1 without an error message"
-        if any(data != OLD for data in files.values()):
-            return "a failed render changed an output"
+            return f"exit {r.code} without an error message"
+        if any(data != OLD for data in r.files.values()):
+            return "a failed run changed an output"
         return None
-    if files != reference:
-        return "exit 0 but the pictures differ from the run that failed nothing"
+    if r.files != reference.files or r.out != reference.out:
+        return f"exit {r.code} but not what the run that failed nothing wrote"
     return None
 
 
-def sweep(program, work, name, args, jobs):
+def keep_picture(work, case, reference):
+    """The first two cases' pictures are the rast-diff case's inputs."""
+    names = {"default": "default.png", "obj": "obj.png"}
+    if case.name in names:
+        with open(os.path.join(work, names[case.name]), "wb") as f:
+            f.write(reference.files["out.png"])
+
+
+def sweep(programs, work, case):
     """Count, then fail each request in turn; return the number of bad runs."""
-    base = os.path.join(work, name)
-    code, err, log, reference, others = run(program, args, base + "-count", 0)
-    k = log.get("calls", 0)
-    if code != 0 or others or k <= 0:
-        print(f"FAIL {name}: the run that fails nothing: exit {code}, {k} requests, "
-              f"left {others}\n{err.decode(errors='replace')}")
+    program = programs[case.program]
+    base = os.path.join(work, case.name)
+    reference = run(program, case, base + "-count", 0)
+    k = reference.log.get("calls", 0)
+    if (reference.code == case.error_exit or not isinstance(reference.code, int)
+            or reference.code < 0 or reference.others or k <= 0):
+        print(f"FAIL {case.name}: the run that fails nothing: exit {reference.code}, {k} "
+              f"requests, left {reference.others}\n{reference.err.decode(errors='replace')}")
         return 1
-    kinds = ", ".join(f"{key} {v}" for key, v in log.items()
+    keep_picture(work, case, reference)
+    kinds = ", ".join(f"{key} {v}" for key, v in reference.log.items()
                       if key not in ("calls", "failed") and v)
-    print(f"{name}: K = {k} requests ({kinds})", flush=True)
+    print(f"{case.name}: K = {k} requests ({kinds})", flush=True)
 
     def one(n):
-        return n, run(program, args, f"{base}-{n}", n)
+        return n, run(program, case, f"{base}-{n}", n)
 
-    bad = recovered = clean = 0
-    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
-        for n, result in pool.map(one, range(1, k + 1)):
-            why = judge(result, reference)
-            failed = result[2].get("failed", "(none: the run made fewer requests)")
+    bad = went_on = clean = 0
+    with concurrent.futures.ThreadPoolExecutor(max_workers=JOBS) as pool:
+        for n, r in pool.map(one, range(1, k + 1)):
+            why = judge(case, r, reference)
+            failed = r.log.get("failed", "(none: this run made fewer requests)")
             if why is not None:
                 bad += 1
-                print(f"FAIL {name}: request {n} failing ({failed}): {why}\n"
-                      f"  {' '.join(args)}\n  RAST_FAIL_ALLOC={n}\n"
-                      + result[1].decode(errors="replace")[:4000])
-            elif result[0] == 1:
+                print(f"FAIL {case.name}: request {n} failing ({failed}): {why}\n"
+                      f"  RAST_FAIL_ALLOC={n} {case.program} {' '.join(case.args)}"
+                      + (f" <{case.stdin}" if case.stdin else "") + "\n"
+                      + r.err.decode(errors="replace")[:4000])
+            elif r.code == case.error_exit:
                 clean += 1
             else:
-                recovered += 1
-                print(f"  {name}: request {n} failed and rast went on: {failed}")
-    print(f"{name}: {clean} clean errors, {recovered} runs that went on with the same "
-          f"pictures, {bad} bad", flush=True)
+                went_on += 1
+                print(f"  {case.name}: request {n} failed and the run went on: {failed}")
+    print(f"{case.name}: {clean} clean errors, {went_on} runs that went on to the same "
+          f"result, {bad} bad", flush=True)
     return bad
 
 
 def main():
-    if len(sys.argv) != 4:
+    if len(sys.argv) != 5:
         print(__doc__, file=sys.stderr)
         return 2
-    program, src, work = sys.argv[1:]
-    os.makedirs(work, exist_ok=True)
-    jobs = 2
-    bad = sum(sweep(program, work, name, args, jobs) for name, args in cases(src))
+    rast, diff, src, work = sys.argv[1:]
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    programs = {"rast": rast, "rast-diff": diff}
+    bad = sum(sweep(programs, work, case) for case in cases(src, work))
     if bad:
         print(f"FAIL: {bad} runs did not end cleanly")
         return 1

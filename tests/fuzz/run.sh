@@ -57,9 +57,11 @@ for target in scene obj png; do
     echo "fuzz_$target: $seconds s"
     # The working folder is where a scene's includes resolve; standard
     # input is empty, since a scene may include /dev/stdin. New inputs go
-    # to corpus/, the seeds are only read.
+    # to corpus/, the seeds are only read. A valid scene near the vertex
+    # and index limits takes several seconds to build under the sanitizers
+    # (and some 500 MB): -timeout leaves room for that on a busy machine.
     (cd "$run/$target/work" &&
-        "$bin/fuzz_$target" -seed=1 -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+        "$bin/fuzz_$target" -seed=1 -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 \
             -print_final_stats=1 "${dict[@]}" -artifact_prefix="$run/artifacts/$target-" \
             "$run/$target/corpus" "$run/$target/seeds" </dev/null >"$run/$target/log" 2>&1)
     status=$?
