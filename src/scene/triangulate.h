@@ -13,13 +13,13 @@
  *   fan 0 1 2, 0 2 3, ..., 0 n-2 n-1, as it always was;
  * - any other face is cut by ear clipping, trying corners from the second
  *   on, and after each cut the corner before it (its triangle has just
- *   changed, and is often an ear now); a corner
- *   is an ear when it turns left and no other corner of what is left lies
- *   in or on its triangle, corners at the very same place as one of the
- *   triangle's own excepted (a hole joined to the outline by a zero-width
- *   slit repeats the slit's two ends); a corner with no turn at all (on the
- *   line through its neighbours, or at the same place as one) is dropped
- *   without a triangle, as it adds no area.
+ *   changed, and is often an ear now). A corner is an ear when it turns
+ *   left and no other corner of what is left lies in or on its triangle,
+ *   corners at the very same place as one of the triangle's own excepted
+ *   (a hole joined to the outline by a zero-width slit repeats the slit's
+ *   two ends). A corner with no turn at all (on the line through its
+ *   neighbours, or at the same place as one) is dropped without a
+ *   triangle, as it adds no area.
  *
  * A face that cannot be cut fails: SCENE_TRI_FLAT when it has no area (its
  * corners lie on one line, or its loops cancel out), SCENE_TRI_STUCK when no
