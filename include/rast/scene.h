@@ -51,6 +51,7 @@
 #define RAST_SCENE_MAX_LINE            8192    /* characters in one line (scene or OBJ) */
 #define RAST_SCENE_MAX_FILE_BYTES      (256L * 1024L * 1024L)
 #define RAST_SCENE_MAX_STATEMENT_WORDS 1000000 /* words and numbers in one statement */
+#define RAST_SCENE_MAX_WARNINGS        100     /* kept; later ones are dropped */
 /* A viewport may reach at most this many pixels from the origin (|X0| + W/2,
  * |Y0| + H/2), so that window coordinates fit setup's integers; its depth
  * range ZR at most this (a 32-bit depth buffer). */
@@ -172,6 +173,13 @@ typedef struct rast_scene {
      * has none. */
     rast_scene_input *inputs;
     size_t input_count;
+    /* What the loader skipped and why, each a line in the compiler's form
+     * (`FILE:LINE:COL: warning: ...`, then the include chain), in the
+     * order met, each text once, at most RAST_SCENE_MAX_WARNINGS: today the
+     * statements of an OBJ file that rast does not draw (docs/scene-format.md,
+     * "OBJ files"). A program shows them; rendering does not depend on them. */
+    char **warnings;
+    size_t warning_count;
 } rast_scene;
 
 /* Parse a scene file. path "-" reads standard input. Only regular files are

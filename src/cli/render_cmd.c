@@ -125,6 +125,9 @@ int cli_render(int argc, char **argv)
     rast_scene scene;
     int width = 0, height = 0;
     rast_status st = load_scene(&a, &scene, &err);
+    for (size_t i = 0; st == RAST_OK && !a.quiet && i < scene.warning_count; i++) {
+        fprintf(stderr, "%s\n", scene.warnings[i]);
+    }
     if (st == RAST_OK && !outputs_distinct(&a, &scene)) {
         rast_scene_free(&scene);
         return EXIT_USAGE;

@@ -2,7 +2,7 @@
  * scene/context.h - what every part of the scene reader shares: checked
  * allocation (with a failure switch the tests use to prove that every
  * allocation is checked), the chain of files being read, and located errors
- * that name that chain. Not part of the public API.
+ * and warnings that name that chain. Not part of the public API.
  */
 #ifndef RAST_SCENE_CONTEXT_H
 #define RAST_SCENE_CONTEXT_H
@@ -64,5 +64,25 @@ rast_status scene_fail(rast_error *err, const scene_file *file, int line, int co
 
 /* The same message for an allocation that failed. */
 rast_status scene_fail_nomem(rast_error *err, const scene_file *file, int line, int col);
+
+/* ---- warnings ---- */
+
+/* Where warnings go: a list of messages (the scene's rast_scene.warnings,
+ * with its count) and the list's capacity. */
+typedef struct scene_warnings {
+    char ***list;
+    size_t *count, *cap;
+} scene_warnings;
+
+/* Add `FILE:LINE:COL: warning: message`, with the include chain as
+ * scene_fail writes it, to w (none when w is NULL), unless the very same
+ * text is there already or RAST_SCENE_MAX_WARNINGS are. False only when
+ * out of memory. */
+bool scene_warn(scene_warnings *w, scene_mem *mem, const scene_file *file, int line, int col,
+                const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 6, 7)))
+#endif
+    ;
 
 #endif

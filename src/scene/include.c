@@ -54,10 +54,11 @@ static rast_status scene_check_cycle(scene_parser *p, const scene_token *at, sce
 {
     for (const scene_file *f = p->file; f != NULL && id.has_id; f = f->parent) {
         if (f->id.has_id && f->id.dev == id.dev && f->id.ino == id.ino) {
+            char shown[SCENE_SHOWN_PATH_SIZE];
             return scene_fail_tok(p, at, RAST_EPARSE,
                                   "include cycle: '%s' is already being read (it includes "
                                   "itself, directly or through other files)",
-                                  path);
+                                  scene_shown_path(path, shown));
         }
     }
     return RAST_OK;
@@ -72,7 +73,9 @@ static rast_status scene_include_path(scene_parser *p, const scene_token *at, co
         return scene_nomem(p, at);
     }
     if (s != RAST_OK) {
-        return scene_fail_tok(p, at, s, "cannot read included file '%s': %s", path, why);
+        char shown[SCENE_SHOWN_PATH_SIZE];
+        return scene_fail_tok(p, at, s, "cannot read included file '%s': %s",
+                              scene_shown_path(path, shown), why);
     }
     s = scene_check_cycle(p, at, text.id, path);
     const char *name = NULL;

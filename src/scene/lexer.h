@@ -2,11 +2,13 @@
  * scene/lexer.h - from text to statements.
  *
  * Two layers. scene_lines splits a file into lines (LF or CRLF), refusing
- * what is not text (NUL bytes, control characters, a bare CR) and lines
- * longer than RAST_SCENE_MAX_LINE; the OBJ reader uses it too. The scene
- * lexer then cuts each line into tokens and joins them into statements: one
- * statement per line, except that a line whose first word is a number
- * continues the statement above it (so a matrix can take four lines).
+ * what is not text (NUL bytes, control characters, a bare CR, UTF-16) and
+ * lines longer than RAST_SCENE_MAX_LINE; a UTF-8 byte-order mark at the
+ * start of the file is skipped (columns count from after it). The OBJ
+ * reader uses it too. The scene lexer then cuts each line into tokens and
+ * joins them into statements: one statement per line, except that a line
+ * whose first word is a number continues the statement above it (so a
+ * matrix can take four lines).
  *
  * Tokens: bare words and numbers (split at blanks, '#', '"', '{', '}'),
  * "quoted strings" (no escapes, on one line), '{', '}', and #rrggbb or

@@ -8,7 +8,9 @@ void scene_lines_init(scene_lines *lr, const char *text, size_t len, const scene
 {
     lr->text = text;
     lr->len = len;
-    lr->pos = 0;
+    /* A UTF-8 byte-order mark says nothing rast needs: columns count from
+     * after it. */
+    lr->pos = (len >= 3 && memcmp(text, "\xEF\xBB\xBF", 3) == 0) ? 3 : 0;
     lr->line = 1;
     lr->file = file;
     lr->err = err;
@@ -38,12 +40,26 @@ static rast_status scene_check_text(scene_lines *lr, const char *s, size_t n, in
     return RAST_OK;
 }
 
+/* A UTF-16 (or UTF-32) file starts with its byte-order mark, FF FE or FE FF,
+ * neither of which can start UTF-8 text. */
+static bool scene_is_utf16(const scene_lines *lr)
+{
+    const unsigned char *u = (const unsigned char *)lr->text;
+    return lr->pos == 0 && lr->len >= 2 &&
+           ((u[0] == 0xFF && u[1] == 0xFE) || (u[0] == 0xFE && u[1] == 0xFF));
+}
+
 rast_status scene_lines_next(scene_lines *lr, const char **line, size_t *len, int *line_no,
                              bool *got)
 {
     *got = false;
     if (lr->pos >= lr->len) {
         return RAST_OK;
+    }
+    if (scene_is_utf16(lr)) {
+        return scene_fail(lr->err, lr->file, 1, 1, RAST_EPARSE,
+                          "this file is UTF-16 text (it starts with a UTF-16 byte-order mark); "
+                          "rast reads UTF-8 (ASCII is UTF-8)");
     }
     const char *start = lr->text + lr->pos;
     size_t rest = lr->len - lr->pos;

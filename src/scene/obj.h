@@ -1,14 +1,28 @@
 /*
- * scene/obj.h - Wavefront OBJ meshes.
+ * scene/obj.h - Wavefront OBJ files, as exporters write them.
  *
- * Read: `v x y z [w]` (and the common `v x y z r g b` with vertex colours),
- * `f` with three or more corners, fan-triangulated (v0 v1 v2, v0 v2 v3, ...),
- * each corner in any of the forms v, v/vt, v//vn, v/vt/vn, with indices from
- * 1 or negative (relative: -1 is the latest vertex). A corner may only name
- * a vertex (and texture coordinate and normal) written above it.
- * Accepted and ignored: vn, vt, o, g, s, usemtl, mtllib. Anything else is
- * an error. Lines end in LF or CRLF; the last may have no line end; `#`
- * starts a comment. Not part of the public API.
+ * Drawn:
+ * - `v x y z [w]`, and the common `v x y z r g b` with vertex colours;
+ * - `f` with three or more corners, cut into triangles as its shape asks
+ *   (scene/triangulate.h: a convex face is the fan v0 v1 v2, v0 v2 v3, ...,
+ *   any other is ear-clipped in its best-fit plane);
+ * - `l` with two or more vertices, a polyline: a line from each vertex to
+ *   the next;
+ * - `p` with one or more vertices, a point at each.
+ * A corner is v, v/vt, v//vn or v/vt/vn, with indices from 1 or negative
+ * (relative: -1 is the latest written), naming only what is written above.
+ *
+ * Read and ignored: vt, vn (counted, for the indices), o, g, s, usemtl,
+ * mtllib. Skipped with one warning per kind and file: the display and
+ * render attributes (usemap, maplib, lod, bevel, c_interp, d_interp,
+ * shadow_obj, trace_obj, ctech, stech) and the free-form geometry (vp,
+ * cstype, deg, bmat, step, curv, curv2, surf, parm, trim, hole, scrv, sp,
+ * end, con, mg). Anything else is an error.
+ *
+ * Text: lines end in LF or CRLF, the last may have no line end, a UTF-8
+ * byte-order mark at the start is skipped, `#` starts a comment, and a
+ * line whose last character (blanks after it aside) is a backslash, not in
+ * a comment, goes on in the next line. Not part of the public API.
  */
 #ifndef RAST_SCENE_OBJ_H
 #define RAST_SCENE_OBJ_H
@@ -19,11 +33,22 @@
 
 #include <stdbool.h>
 
-/* Parse OBJ text into a triangle mesh (colours white unless every vertex
- * gave one: then *has_colors is true). At most max_vertices vertices and
- * max_indices indices (RAST_ELIMIT beyond). Errors are located in file. */
+/* What an OBJ file draws: its faces as triangles, its `l` lines as line
+ * segments and its `p` points, each kind a mesh of its own (indexed by
+ * rast_primitive) over its own copy of all the file's vertices. A kind the
+ * file lacks is an empty mesh (no arrays, index_count 0). */
+typedef struct scene_obj {
+    rast_mesh part[3];
+    bool has_colors; /* every vertex gave a colour; else all are white */
+} scene_obj;
+
+/* Parse OBJ text. The vertex copies of all kinds together are at most
+ * max_vertices, the indices at most max_indices (RAST_ELIMIT beyond).
+ * Errors are located in file; warnings go to warn (may be NULL). On
+ * failure *out is empty. */
 rast_status scene_obj_parse(const char *text, size_t len, const scene_file *file,
                             size_t max_vertices, size_t max_indices, scene_mem *mem,
-                            rast_error *err, rast_mesh *out, bool *has_colors);
+                            scene_warnings *warn, rast_error *err, scene_obj *out);
+void scene_obj_free(scene_obj *obj);
 
 #endif

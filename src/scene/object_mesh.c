@@ -11,6 +11,7 @@
 #include "scene/obj.h"
 #include "scene/object.h"
 #include "scene/shapes.h"
+#include "scene/shown.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -59,8 +60,11 @@ static rast_status scene_explicit_mesh(scene_parser *p, scene_object_ctx *c)
     return RAST_OK;
 }
 
-/* The OBJ file's mesh; its vertex colours (white without) are the weakest. */
-static rast_status scene_obj_file_mesh(scene_parser *p, scene_object_ctx *c)
+/* The object's mesh from an OBJ file is the first kind it draws (faces,
+ * then lines, then points); the kinds after it wait in extra to become
+ * objects of their own. Its vertex colours (white without) are the
+ * weakest. */
+static rast_status scene_obj_file_mesh(scene_parser *p, scene_object_ctx *c, scene_obj *extra)
 {
     rast_status s = RAST_OK;
     char *path = scene_path_join(p->mem, p->file->name, c->path);
@@ -73,7 +77,9 @@ static rast_status scene_obj_file_mesh(scene_parser *p, scene_object_ctx *c)
     if (s == RAST_ENOMEM) {
         s = scene_nomem(p, &c->at);
     } else if (s != RAST_OK) {
-        s = scene_fail_tok(p, &c->at, s, "cannot read OBJ file '%s': %s", path, why);
+        char shown[SCENE_SHOWN_PATH_SIZE];
+        s = scene_fail_tok(p, &c->at, s, "cannot read OBJ file '%s': %s",
+                           scene_shown_path(path, shown), why);
     }
     const char *name = NULL;
     if (s == RAST_OK &&
@@ -81,18 +87,24 @@ static rast_status scene_obj_file_mesh(scene_parser *p, scene_object_ctx *c)
         s = scene_nomem(p, &c->at);
     }
     if (s == RAST_OK) {
-        bool file_colors = false;
         scene_file file = {name, text.id, p->file, c->at.line, c->at.col};
+        scene_warnings warn = {&p->scene->warnings, &p->scene->warning_count, &p->warning_cap};
         s = scene_obj_parse(text.data, text.len, &file, RAST_SCENE_MAX_VERTICES - p->vertices,
-                            RAST_SCENE_MAX_INDICES - p->indices, p->mem, p->err, &c->obj.mesh,
-                            &file_colors);
+                            RAST_SCENE_MAX_INDICES - p->indices, p->mem, &warn, p->err, extra);
+    }
+    for (int k = 0; s == RAST_OK && k < 3; k++) {
+        if (extra->part[k].index_count > 0) {
+            c->obj.mesh = extra->part[k];
+            extra->part[k] = (rast_mesh){0};
+            break;
+        }
     }
     free(text.data);
     free(path);
     return s;
 }
 
-static rast_status scene_object_mesh(scene_parser *p, scene_object_ctx *c)
+static rast_status scene_object_mesh(scene_parser *p, scene_object_ctx *c, scene_obj *extra)
 {
     rast_mesh *m = &c->obj.mesh;
     size_t nv = 0, ni = 0;
@@ -124,7 +136,7 @@ static rast_status scene_object_mesh(scene_parser *p, scene_object_ctx *c)
         s = scene_shape_grid(p->mem, c->size, c->divisions, m);
         break;
     case K_OBJ:
-        return scene_obj_file_mesh(p, c);
+        return scene_obj_file_mesh(p, c, extra);
     default:
         return scene_explicit_mesh(p, c);
     }
@@ -218,14 +230,50 @@ static rast_status scene_push_object(scene_parser *p, scene_object_ctx *c)
     return RAST_OK;
 }
 
+/* Another kind drawn by the object's OBJ file, as an object like the one
+ * just added (index `main` in the scene): its colours and its transforms. */
+static rast_status scene_push_part(scene_parser *p, scene_object_ctx *c, size_t main, rast_mesh *m)
+{
+    rast_scene *sc = p->scene;
+    const rast_object *o = &sc->objects[main];
+    if (o->xform_count > RAST_SCENE_MAX_XFORMS - p->xforms) {
+        return scene_fail_tok(p, &c->at, RAST_ELIMIT, "the scene has more than %d transforms",
+                              RAST_SCENE_MAX_XFORMS);
+    }
+    c->obj = *o;
+    c->obj.mesh = *m;
+    *m = (rast_mesh){0};
+    memcpy(c->obj.mesh.colors, o->mesh.colors, o->mesh.vertex_count * sizeof *o->mesh.colors);
+    c->xforms = scene_alloc_array(p->mem, o->xform_count, sizeof *c->xforms);
+    if (c->xforms == NULL) {
+        return scene_nomem(p, &c->at);
+    }
+    memcpy(c->xforms, o->xforms, o->xform_count * sizeof *c->xforms);
+    c->xform_count = o->xform_count;
+    c->xform_cap = o->xform_count;
+    p->xforms += o->xform_count;
+    return scene_push_object(p, c);
+}
+
 rast_status scene_object_build(scene_parser *p, scene_object_ctx *c)
 {
-    rast_status s = scene_object_mesh(p, c);
+    scene_obj extra = {0};
+    rast_status s = scene_object_mesh(p, c, &extra);
     if (s == RAST_OK) {
         s = scene_object_colors(p, c);
     }
+    size_t main = p->scene->object_count;
     if (s == RAST_OK) {
         s = scene_push_object(p, c);
     }
+    for (int k = 0; s == RAST_OK && k < 3; k++) {
+        if (extra.part[k].index_count > 0) {
+            s = scene_budget(p, &c->at, extra.part[k].vertex_count, extra.part[k].index_count);
+            if (s == RAST_OK) {
+                s = scene_push_part(p, c, main, &extra.part[k]);
+            }
+        }
+    }
+    scene_obj_free(&extra);
     return s;
 }

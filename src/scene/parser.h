@@ -11,6 +11,7 @@
 
 #include "scene/context.h"
 #include "scene/lexer.h"
+#include "scene/shown.h"
 
 #include "rast/scene.h"
 
@@ -22,7 +23,7 @@ typedef struct scene_parser {
     rast_error *err;
     scene_mem *mem;
     const scene_file *file; /* the file being read now */
-    size_t object_cap, file_cap, view_cap, input_cap;
+    size_t object_cap, file_cap, view_cap, input_cap, warning_cap;
     size_t vertices, indices, xforms; /* totals so far, for the limits */
     int includes;                     /* include statements run */
     int include_depth;
@@ -40,10 +41,11 @@ rast_status scene_fail_tok(scene_parser *p, const scene_token *t, rast_status st
     ;
 rast_status scene_nomem(scene_parser *p, const scene_token *t);
 rast_source_loc scene_loc_of(const scene_parser *p, const scene_token *t);
-/* At most this many characters of a token go into a message. */
-#define SCENE_TOK_SHOWN 40
-/* printf arguments for "%.*s" showing a token. */
-#define SCENE_TOK_ARGS(t) (int)((t)->len < SCENE_TOK_SHOWN ? (t)->len : SCENE_TOK_SHOWN), (t)->text
+/* printf arguments for "%.*s" quoting a token as scene/shown.h says (its
+ * first bytes, nothing invisible as it is), in a buffer that lasts until
+ * the end of the enclosing block. */
+#define SCENE_TOK_ARGS(t)                                                                          \
+    (int)SCENE_SHOWN_SIZE, scene_shown((t)->text, (t)->len, (char[SCENE_SHOWN_SIZE]){0})
 
 /* ---- arguments ---- */
 /* The statement has between min and max arguments (after its first word and

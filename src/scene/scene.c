@@ -46,6 +46,10 @@ void rast_scene_free(rast_scene *scene)
     }
     free(scene->files);
     free(scene->inputs);
+    for (size_t i = 0; i < scene->warning_count; i++) {
+        free(scene->warnings[i]);
+    }
+    free(scene->warnings);
     rast_scene_init(scene);
 }
 

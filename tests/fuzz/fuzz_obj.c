@@ -2,9 +2,11 @@
  * fuzz_obj - a libFuzzer target for the Wavefront OBJ reader.
  *
  * Each input is the text of an OBJ file, read by scene_obj_parse as
- * `object obj` would read it (the scene's limits apply). A mesh that loads
- * must index only its own vertices; a failure must leave the mesh empty and
- * give a message located in the OBJ file.
+ * `object obj` would read it (the scene's limits apply). Each kind of mesh
+ * that loads (triangles, lines, points) must hold whole primitives that
+ * index only its own vertices; a failure must leave every mesh empty and
+ * give a message located in the OBJ file, and every warning is located
+ * there too.
  *
  * docs/fuzzing.md says how to build and run it; replay.c runs the same
  * function over saved inputs as an ordinary test.
@@ -17,9 +19,10 @@
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
-static void check_mesh(const rast_mesh *m)
+/* A kind's mesh is empty, or whole primitives over its own vertices. */
+static void check_mesh(const rast_mesh *m, size_t per)
 {
-    if (m->index_count % 3 != 0) {
+    if (m->index_count % per != 0 || (m->index_count > 0) != (m->positions != NULL)) {
         abort();
     }
     for (size_t i = 0; i < m->index_count; i++) {
@@ -41,19 +44,30 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     scene_file file = {.name = "fuzz.obj"};
     scene_mem mem = {0};
     rast_error err = {0};
-    rast_mesh mesh;
-    memset(&mesh, 0, sizeof mesh);
-    bool has_colors = false;
+    char **list = NULL;
+    size_t count = 0, cap = 0;
+    scene_warnings warn = {&list, &count, &cap};
+    scene_obj obj;
     rast_status st = scene_obj_parse(text, size, &file, RAST_SCENE_MAX_VERTICES,
-                                     RAST_SCENE_MAX_INDICES, &mem, &err, &mesh, &has_colors);
-    if (st == RAST_OK) {
-        check_mesh(&mesh);
-    } else if (mesh.positions != NULL || strncmp(err.message, "fuzz.obj:", 9) != 0) {
+                                     RAST_SCENE_MAX_INDICES, &mem, &warn, &err, &obj);
+    static const size_t per[3] = {3, 2, 1};
+    for (int k = 0; k < 3; k++) {
+        check_mesh(&obj.part[k], per[k]);
+        if (st != RAST_OK && obj.part[k].positions != NULL) {
+            abort();
+        }
+    }
+    if (st != RAST_OK && strncmp(err.message, "fuzz.obj:", 9) != 0) {
         abort();
     }
-    free(mesh.positions);
-    free(mesh.colors);
-    free(mesh.indices);
+    for (size_t i = 0; i < count; i++) {
+        if (strncmp(list[i], "fuzz.obj:", 9) != 0) {
+            abort();
+        }
+        free(list[i]);
+    }
+    free(list);
+    scene_obj_free(&obj);
     free(text);
     return 0;
 }

@@ -20,16 +20,26 @@
 
 static const scene_file obj_file = {"m.obj", {false, 0, 0}, NULL, 0, 0};
 
-/* Parse OBJ text; the mesh must be freed with scene_mesh_free. */
-static rast_status parse(const char *text, rast_mesh *m, rast_error *err, bool *colored)
+/* Parse len bytes of OBJ text with the given limits into its triangles
+ * (the file must draw nothing else); the mesh must be freed with
+ * scene_mesh_free. */
+static rast_status parse_n(const char *text, size_t len, size_t max_v, size_t max_i, rast_mesh *m,
+                           rast_error *err, bool *colored)
 {
-    bool c = false;
-    rast_status st = scene_obj_parse(text, strlen(text), &obj_file, RAST_SCENE_MAX_VERTICES,
-                                     RAST_SCENE_MAX_INDICES, NULL, err, m, &c);
+    scene_obj obj;
+    rast_status st = scene_obj_parse(text, len, &obj_file, max_v, max_i, NULL, NULL, err, &obj);
+    assert_int_equal(obj.part[RAST_LINES].index_count + obj.part[RAST_POINTS].index_count, 0);
+    *m = obj.part[RAST_TRIANGLES];
     if (colored != NULL) {
-        *colored = c;
+        *colored = obj.has_colors;
     }
     return st;
+}
+
+static rast_status parse(const char *text, rast_mesh *m, rast_error *err, bool *colored)
+{
+    return parse_n(text, strlen(text), RAST_SCENE_MAX_VERTICES, RAST_SCENE_MAX_INDICES, m, err,
+                   colored);
 }
 
 static void parse_ok(const char *text, rast_mesh *m)
@@ -180,8 +190,8 @@ static void errors_are_located_in_the_obj(void **state)
                 "m.obj:4:7: error: ", "malformed face corner 'x'");
     parse_fails("v 0 0 0\nv 1 0 0\nf 1 2\n", RAST_EPARSE,
                 "m.obj:3:1: error: ", "at least 3 corners");
-    parse_fails("v 0 0 0\nv 1 0 0\nl 1 2\n", RAST_EPARSE,
-                "m.obj:3:1: error: ", "unsupported OBJ statement 'l'");
+    parse_fails("v 0 0 0\nv 1 0 0\nlx 1 2\n", RAST_EPARSE,
+                "m.obj:3:1: error: ", "unsupported OBJ statement 'lx'");
     parse_fails("v 0 0 0\nv 1 0 0\nv 0 1 0\n", RAST_EPARSE, "m.obj:1:1: error: ", "no faces");
     parse_fails("v 0 nan 0\n", RAST_EPARSE, "m.obj:1:5: error: ", "finite number, found 'nan'");
     parse_fails("v 0 1e999 0\n", RAST_EINVAL, "m.obj:1:5: error: ", "out of range");
@@ -197,9 +207,7 @@ static void nul_bytes_are_refused(void **state)
     rast_error err = {0};
     rast_mesh m = {0};
     bool c;
-    assert_int_equal(
-        scene_obj_parse(text, sizeof text - 1, &obj_file, 100, 100, NULL, &err, &m, &c),
-        RAST_EPARSE);
+    assert_int_equal(parse_n(text, sizeof text - 1, 100, 100, &m, &err, &c), RAST_EPARSE);
     assert_string_equal(err.message,
                         "m.obj:2:6: error: this is not a text file (it contains a NUL byte)");
 }
@@ -211,11 +219,9 @@ static void limits_are_enforced(void **state)
     rast_error err = {0};
     rast_mesh m = {0};
     bool c;
-    assert_int_equal(scene_obj_parse(text, strlen(text), &obj_file, 3, 100, NULL, &err, &m, &c),
-                     RAST_ELIMIT);
+    assert_int_equal(parse_n(text, strlen(text), 3, 100, &m, &err, &c), RAST_ELIMIT);
     assert_non_null(strstr(err.message, "m.obj:4:1: error: "));
-    assert_int_equal(scene_obj_parse(text, strlen(text), &obj_file, 100, 5, NULL, &err, &m, &c),
-                     RAST_ELIMIT);
+    assert_int_equal(parse_n(text, strlen(text), 100, 5, &m, &err, &c), RAST_ELIMIT);
     assert_non_null(strstr(err.message, "m.obj:6:"));
     assert_null(m.positions);
 }
@@ -364,14 +370,16 @@ static void mutated_obj_never_crashes(void **state)
             }
         }
         rast_error err = {0};
-        rast_mesh m = {0};
-        bool c;
-        rast_status st = scene_obj_parse(buf, n, &obj_file, 1000, 1000, NULL, &err, &m, &c);
+        scene_obj obj;
+        rast_status st = scene_obj_parse(buf, n, &obj_file, 1000, 1000, NULL, NULL, &err, &obj);
         if (st == RAST_OK) {
-            for (size_t i = 0; i < m.index_count; i++) {
-                assert_true(m.indices[i] < m.vertex_count);
+            for (int k = 0; k < 3; k++) {
+                const rast_mesh *m = &obj.part[k];
+                for (size_t i = 0; i < m->index_count; i++) {
+                    assert_true(m->indices[i] < m->vertex_count);
+                }
             }
-            scene_mesh_free(&m);
+            scene_obj_free(&obj);
         } else {
             assert_int_equal(strncmp(err.message, "m.obj:", 6), 0);
             assert_non_null(strstr(err.message, ": error: "));

@@ -286,6 +286,9 @@ int main(int argc, char **argv)
     rast_scene scene;
     rast_status st = a.scene == NULL ? rast_scene_load_default(&scene, &err)
                                      : rast_scene_load_file(a.scene, &scene, &err);
+    for (size_t i = 0; st == RAST_OK && i < scene.warning_count; i++) {
+        fprintf(stderr, "%s\n", scene.warnings[i]);
+    }
     if (st == RAST_OK && !outputs_distinct(&a, &scene)) {
         rast_scene_free(&scene);
         return EXIT_USAGE;
