@@ -19,6 +19,10 @@ mode=${1:-run}
 jobs=$(nproc 2>/dev/null || echo 2)
 
 packages=(gcc make cmake pkg-config python3 libpng-dev libosmesa6-dev libcmocka-dev)
+# Only the tests need these: real-world OBJ files (tests/obj, test_obj_render).
+if [ "$mode" = test ]; then
+    packages+=(assimp-testmodels glmark2-data)
+fi
 
 missing_packages() {
     local missing=()
