@@ -174,8 +174,9 @@ typedef struct rast_scene {
     rast_scene_input *inputs;
     size_t input_count;
     /* What the loader skipped and why, each a line in the compiler's form
-     * (`FILE:LINE:COL: warning: ...`, then the include chain), in the
-     * order met, each text once, at most RAST_SCENE_MAX_WARNINGS: today the
+     * (`FILE:LINE:COL: warning: ...`, then the include chain that first
+     * reached it), in the order met, each place once, at most
+     * RAST_SCENE_MAX_WARNINGS: today the
      * statements of an OBJ file that rast does not draw (docs/scene-format.md,
      * "OBJ files"). A program shows them; rendering does not depend on them. */
     char **warnings;

@@ -75,9 +75,10 @@ typedef struct scene_warnings {
 } scene_warnings;
 
 /* Add `FILE:LINE:COL: warning: message`, with the include chain as
- * scene_fail writes it, to w (none when w is NULL), unless the very same
- * text is there already or RAST_SCENE_MAX_WARNINGS are. False only when
- * out of memory. */
+ * scene_fail writes it, to w (none when w is NULL), unless the same
+ * warning at the same place is there already (a file read twice warns
+ * once, with the chain that reached it first) or RAST_SCENE_MAX_WARNINGS
+ * are. False only when out of memory. */
 bool scene_warn(scene_warnings *w, scene_mem *mem, const scene_file *file, int line, int col,
                 const char *fmt, ...)
 #if defined(__GNUC__)

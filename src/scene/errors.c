@@ -41,11 +41,14 @@ rast_status scene_fail_nomem(rast_error *err, const scene_file *file, int line, 
     return scene_fail(err, file, line, col, RAST_ENOMEM, "out of memory");
 }
 
-/* True when the list holds this text already. */
+/* True when the list has this warning already: the same words at the same
+ * place of the same file, however that file was reached. */
 static bool scene_warned(const scene_warnings *w, const char *text)
 {
+    size_t n = strcspn(text, "\n");
     for (size_t i = 0; i < *w->count; i++) {
-        if (strcmp((*w->list)[i], text) == 0) {
+        const char *old = (*w->list)[i];
+        if (strncmp(old, text, n) == 0 && (old[n] == '\0' || old[n] == '\n')) {
             return true;
         }
     }
