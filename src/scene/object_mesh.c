@@ -244,11 +244,13 @@ static rast_status scene_push_part(scene_parser *p, scene_object_ctx *c, size_t 
     c->obj.mesh = *m;
     *m = (rast_mesh){0};
     memcpy(c->obj.mesh.colors, o->mesh.colors, o->mesh.vertex_count * sizeof *o->mesh.colors);
-    c->xforms = scene_alloc_array(p->mem, o->xform_count, sizeof *c->xforms);
-    if (c->xforms == NULL) {
-        return scene_nomem(p, &c->at);
+    if (o->xform_count > 0) {
+        c->xforms = scene_alloc_array(p->mem, o->xform_count, sizeof *c->xforms);
+        if (c->xforms == NULL) {
+            return scene_nomem(p, &c->at);
+        }
+        memcpy(c->xforms, o->xforms, o->xform_count * sizeof *c->xforms);
     }
-    memcpy(c->xforms, o->xforms, o->xform_count * sizeof *c->xforms);
     c->xform_count = o->xform_count;
     c->xform_cap = o->xform_count;
     p->xforms += o->xform_count;
