@@ -43,6 +43,9 @@ struct scene_object_ctx {
     const scene_kind *kind;
     scene_token at; /* the `object` word */
     char *path;     /* an OBJ file, as written */
+    /* While an OBJ file is read: the kinds it draws after the first, which
+     * become objects of their own (scene_object_build). */
+    struct scene_obj *extra;
     rast_xform *xforms;
     size_t xform_count, xform_cap;
     int seen[SCENE_OBJECT_ROWS_MAX]; /* line where each statement was given (0: not), by row */
