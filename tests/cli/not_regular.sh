@@ -17,7 +17,9 @@ complain() { echo "FAIL: $*"; fail=1; }
 mkfifo "$work/pipe.fifo"
 printf 'include "pipe.fifo"\n' >"$work/include-fifo.scene"
 printf 'object obj "pipe.fifo"\n' >"$work/obj-fifo.scene"
-python3 -c 'import socket, sys; socket.socket(socket.AF_UNIX).bind(sys.argv[1])' "$work/scene.sock"
+# Bound by its name inside $work: a socket's whole path may not pass 107
+# bytes, and a deep build folder would.
+(cd "$work" && python3 -c 'import socket; socket.socket(socket.AF_UNIX).bind("scene.sock")')
 
 # refused SCENE REGEX: the error line must match REGEX.
 refused() {
