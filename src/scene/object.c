@@ -253,16 +253,10 @@ static rast_status scene_object_before(scene_parser *p, const scene_call *call)
                               SCENE_TOK_ARGS(w), kinds, c->kind->word);
     }
     if (!row->once) {
-        return RAST_OK;
+        return RAST_OK; /* also the rows of other tables, which have no slot */
     }
     int *seen = &((scene_object_ctx *)call->ctx)->seen[scene_row_index(&scene_object_table, row)];
-    if (*seen != 0) {
-        return scene_fail_tok(p, w, RAST_EPARSE,
-                              "'%.*s' is given twice in this object (first at line %d)",
-                              SCENE_TOK_ARGS(w), *seen);
-    }
-    *seen = w->line;
-    return RAST_OK;
+    return scene_given_once(p, call, seen, " in this object");
 }
 
 static rast_status scene_object_xform(scene_parser *p, const scene_call *call)

@@ -29,17 +29,16 @@ typedef struct scene_members {
 /* Each setting at most once. */
 static rast_status scene_settings_before(scene_parser *p, const scene_call *c)
 {
-    const scene_token *w = &c->st->tok[0];
     if (!c->row->once) {
-        return RAST_OK;
+        return RAST_OK; /* also the rows of other tables, which have no slot */
     }
     rast_source_loc *at = &p->setting_at[scene_row_index(&scene_settings_table, c->row)];
-    if (at->line != 0) {
-        return scene_fail_tok(p, w, RAST_EPARSE, "'%.*s' is given twice (first at line %d)",
-                              SCENE_TOK_ARGS(w), at->line);
+    int first = at->line;
+    rast_status s = scene_given_once(p, c, &first, "");
+    if (s == RAST_OK) {
+        *at = scene_loc_of(p, &c->st->tok[0]);
     }
-    *at = scene_loc_of(p, w);
-    return RAST_OK;
+    return s;
 }
 
 static rast_status scene_parse_size(scene_parser *p, const scene_call *c)

@@ -28,6 +28,21 @@ size_t scene_row_index(const scene_table *table, const scene_statement *row)
     return (size_t)(row - table->rows);
 }
 
+rast_status scene_given_once(scene_parser *p, const scene_call *call, int *first_line,
+                             const char *where)
+{
+    const scene_token *w = &call->st->tok[0];
+    if (!call->row->once) {
+        return RAST_OK;
+    }
+    if (*first_line != 0) {
+        return scene_fail_tok(p, w, RAST_EPARSE, "'%.*s' is given twice%s (first at line %d)",
+                              SCENE_TOK_ARGS(w), where, *first_line);
+    }
+    *first_line = w->line;
+    return RAST_OK;
+}
+
 /* ---- words that are not the block's ---- */
 
 static void suggest_from(scene_suggestion *s, const scene_table *table)
