@@ -12,7 +12,8 @@
  * - The principal argument lies in (-180°, 180°]: the negative real axis has
  *   argument +180°, never -180° (notes §4.9, and the tutorials' range).
  * - Plane points are the notes' row vectors (x, y) = x + yi; multiplying by
- *   cos θ + i sin θ turns a point through θ anticlockwise about the origin.
+ *   cos θ + i sin θ turns a point through θ anticlockwise about the origin:
+ *   that is rast_vec2_rotate and rast_vec2_rotate_about in rast/vec.h.
  * - Functions that cannot fail return the value. Functions that can fail
  *   return a rast_status: RAST_EDEGENERATE for a zero divisor, an argument of
  *   zero, a zero base raised to a negative power, or non-finite input; the
@@ -83,13 +84,5 @@ rast_status rast_complex_pow(rast_complex z, int n, rast_complex *out);
  * RAST_EDEGENERATE when a = 0 (not a quadratic) or a coefficient is not
  * finite. */
 rast_status rast_complex_quadratic(double a, double b, double c, rast_complex roots[2]);
-
-/* Rotation of the plane point p = x + yi through θ anticlockwise about the
- * origin: p (cos θ + i sin θ); and about the centre c: (p - c)(cos θ + i sin θ) + c.
- * RAST_EDEGENERATE for non-finite input. */
-rast_status rast_complex_rotate(rast_vec2 p, double degrees, rast_vec2 *out);
-rast_status rast_complex_rotate_rad(rast_vec2 p, double radians, rast_vec2 *out);
-rast_status rast_complex_rotate_about(rast_vec2 p, rast_vec2 centre, double degrees,
-                                      rast_vec2 *out);
 
 #endif

@@ -182,37 +182,3 @@ rast_status rast_complex_quadratic(double a, double b, double c, rast_complex ro
     }
     return RAST_OK;
 }
-
-rast_status rast_complex_rotate_rad(rast_vec2 p, double radians, rast_vec2 *out)
-{
-    if (!isfinite(p.x) || !isfinite(p.y) || !isfinite(radians)) {
-        return RAST_EDEGENERATE;
-    }
-    /* Multiplying by cos θ + i sin θ adds θ to the argument and keeps the
-     * modulus: a turn about the origin. */
-    rast_complex z =
-        rast_complex_mul(rast_complex_make(p.x, p.y), rast_complex_from_polar_rad(1.0, radians));
-    *out = rast_vec2_make(z.re, z.im);
-    return RAST_OK;
-}
-
-rast_status rast_complex_rotate(rast_vec2 p, double degrees, rast_vec2 *out)
-{
-    return rast_complex_rotate_rad(p, rast_deg_to_rad(degrees), out);
-}
-
-rast_status rast_complex_rotate_about(rast_vec2 p, rast_vec2 centre, double degrees, rast_vec2 *out)
-{
-    if (!isfinite(centre.x) || !isfinite(centre.y)) {
-        return RAST_EDEGENERATE;
-    }
-    /* Move the centre to the origin, turn, move back. */
-    rast_vec2 turned;
-    rast_status s =
-        rast_complex_rotate(rast_vec2_make(p.x - centre.x, p.y - centre.y), degrees, &turned);
-    if (s != RAST_OK) {
-        return s;
-    }
-    *out = rast_vec2_make(turned.x + centre.x, turned.y + centre.y);
-    return RAST_OK;
-}

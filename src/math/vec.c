@@ -1,22 +1,17 @@
-/* Vectors, planes and angles (see rast/vec.h). */
+/* 3D and homogeneous vectors and angles (see rast/vec.h); 2D vectors are in
+ * vec2.c, planes in plane.c. */
 #include "rast/vec.h"
 
 #include <math.h>
 
-double rast_deg_to_rad(double degrees)
+double rast_deg_to_rad(double angle_deg)
 {
-    return degrees * (RAST_PI / 180.0);
+    return angle_deg * (RAST_PI / 180.0);
 }
 
-double rast_rad_to_deg(double radians)
+double rast_rad_to_deg(double angle_rad)
 {
-    return radians * (180.0 / RAST_PI);
-}
-
-rast_vec2 rast_vec2_make(double x, double y)
-{
-    rast_vec2 v = {x, y};
-    return v;
+    return angle_rad * (180.0 / RAST_PI);
 }
 
 rast_vec3 rast_vec3_make(double x, double y, double z)
@@ -86,7 +81,7 @@ rast_status rast_vec3_normalize(rast_vec3 v, rast_vec3 *out)
     return RAST_OK;
 }
 
-rast_status rast_vec3_angle(rast_vec3 a, rast_vec3 b, double *degrees)
+rast_status rast_vec3_angle_rad(rast_vec3 a, rast_vec3 b, double *angle_rad)
 {
     rast_vec3 ua, ub;
     if (rast_vec3_normalize(a, &ua) || rast_vec3_normalize(b, &ub)) {
@@ -96,8 +91,18 @@ rast_status rast_vec3_angle(rast_vec3 a, rast_vec3 b, double *degrees)
      * where acos of the dot product loses half its digits. */
     double s = rast_vec3_length(rast_vec3_cross(ua, ub));
     double c = rast_vec3_dot(ua, ub);
-    *degrees = rast_rad_to_deg(atan2(s, c));
+    *angle_rad = atan2(s, c);
     return RAST_OK;
+}
+
+rast_status rast_vec3_angle(rast_vec3 a, rast_vec3 b, double *angle_deg)
+{
+    double t = 0.0;
+    rast_status st = rast_vec3_angle_rad(a, b, &t);
+    if (st == RAST_OK) {
+        *angle_deg = rast_rad_to_deg(t);
+    }
+    return st;
 }
 
 rast_status rast_vec4_divide(rast_vec4 h, rast_vec3 *out)
@@ -107,20 +112,4 @@ rast_status rast_vec4_divide(rast_vec4 h, rast_vec3 *out)
     }
     *out = rast_vec3_make(h.x / h.w, h.y / h.w, h.z / h.w);
     return RAST_OK;
-}
-
-rast_vec3 rast_plane_normal(rast_plane plane)
-{
-    return rast_vec3_make(plane.a, plane.b, plane.c);
-}
-
-rast_plane rast_plane_through(rast_vec3 normal, rast_vec3 point)
-{
-    rast_plane p = {normal.x, normal.y, normal.z, rast_vec3_dot(normal, point)};
-    return p;
-}
-
-double rast_plane_eval(rast_plane plane, rast_vec3 p)
-{
-    return plane.a * p.x + plane.b * p.y + plane.c * p.z - plane.d;
 }

@@ -223,20 +223,20 @@ static void ch4_rotate_about_origin(void **state)
 {
     (void)state;
     rast_vec2 p;
-    assert_ok(rast_complex_rotate(rast_vec2_make(1, 0), 90, &p));
+    assert_ok(rast_vec2_rotate(rast_vec2_make(1, 0), 90, &p));
     assert_vec2_near(p, rast_vec2_make(0, 1), EXACT);
-    assert_ok(rast_complex_rotate(rast_vec2_make(3, 4), 180, &p));
+    assert_ok(rast_vec2_rotate(rast_vec2_make(3, 4), 180, &p));
     assert_vec2_near(p, rast_vec2_make(-3, -4), EXACT);
     /* 2 + 2i turned by 105° is 2√2[150°]. */
-    assert_ok(rast_complex_rotate(rast_vec2_make(2, 2), 105, &p));
+    assert_ok(rast_vec2_rotate(rast_vec2_make(2, 2), 105, &p));
     assert_vec2_near(p,
                      rast_vec2_make(2 * sqrt(2) * cos(150 * RAST_PI / 180),
                                     2 * sqrt(2) * sin(150 * RAST_PI / 180)),
                      EXACT);
-    assert_ok(rast_complex_rotate_rad(rast_vec2_make(0, 2), -RAST_PI / 2, &p));
+    assert_ok(rast_vec2_rotate_rad(rast_vec2_make(0, 2), -RAST_PI / 2, &p));
     assert_vec2_near(p, rast_vec2_make(2, 0), EXACT);
-    assert_int_equal(rast_complex_rotate(rast_vec2_make(NAN, 0), 90, &p), RAST_EDEGENERATE);
-    assert_int_equal(rast_complex_rotate(rast_vec2_make(1, 0), INFINITY, &p), RAST_EDEGENERATE);
+    assert_int_equal(rast_vec2_rotate(rast_vec2_make(NAN, 0), 90, &p), RAST_EDEGENERATE);
+    assert_int_equal(rast_vec2_rotate(rast_vec2_make(1, 0), INFINITY, &p), RAST_EDEGENERATE);
 }
 
 static void ch4_rotate_about_centre(void **state)
@@ -244,14 +244,13 @@ static void ch4_rotate_about_centre(void **state)
     (void)state;
     rast_vec2 p;
     /* (3, 1) a quarter turn about (1, 1) lands at (1, 3). */
-    assert_ok(rast_complex_rotate_about(rast_vec2_make(3, 1), rast_vec2_make(1, 1), 90, &p));
+    assert_ok(rast_vec2_rotate_about(rast_vec2_make(3, 1), rast_vec2_make(1, 1), 90, &p));
     assert_vec2_near(p, rast_vec2_make(1, 3), EXACT);
     /* The centre itself does not move. */
-    assert_ok(rast_complex_rotate_about(rast_vec2_make(-2, 5), rast_vec2_make(-2, 5), 33, &p));
+    assert_ok(rast_vec2_rotate_about(rast_vec2_make(-2, 5), rast_vec2_make(-2, 5), 33, &p));
     assert_vec2_near(p, rast_vec2_make(-2, 5), 0.0);
-    assert_int_equal(
-        rast_complex_rotate_about(rast_vec2_make(1, 1), rast_vec2_make(NAN, 0), 10, &p),
-        RAST_EDEGENERATE);
+    assert_int_equal(rast_vec2_rotate_about(rast_vec2_make(1, 1), rast_vec2_make(NAN, 0), 10, &p),
+                     RAST_EDEGENERATE);
 }
 
 /* ---- tutorial 1 ---- */
