@@ -53,6 +53,8 @@ typedef struct rast_circle2 {
 } rast_circle2;
 
 rast_rect2 rast_rect2_make(double xmin, double ymin, double xmax, double ymax);
+/* The circle of centre (cx, cy) and radius r (checked where it is used). */
+rast_circle2 rast_circle2_make(double cx, double cy, double r);
 /* The normalised device screen 0 <= x, y <= 1. */
 rast_rect2 rast_rect2_unit(void);
 bool rast_rect2_is_valid(rast_rect2 r);
@@ -65,8 +67,15 @@ bool rast_rect2_contains(rast_rect2 r, rast_vec2 p);
 rast_mat3 rast_mat3_translate2(double tx, double ty);
 /* diag(sx, sy, 1): S_{sx,sy} about the origin. */
 rast_mat3 rast_mat3_scale2(double sx, double sy);
+/* Rotation about the origin by θ, anticlockwise: rows (cos θ, sin θ, 0),
+ * (-sin θ, cos θ, 0), (0, 0, 1), the 2D block of R_z (notes §2.4.1). Whole
+ * multiples of 90° give exact 0 and ±1 in the degree form. A non-finite
+ * angle gives a non-finite matrix. */
+rast_mat3 rast_mat3_rotate2(double angle_deg);
+rast_mat3 rast_mat3_rotate2_rad(double angle_rad);
 /* The rotation about the origin that turns the direction d onto the positive
- * x axis (the notes' R_B in example 3: rotation by -θ, tan θ = d.y / d.x).
+ * x axis (the notes' R_B in example 3: rotation by -θ, tan θ = d.y / d.x,
+ * i.e. rast_mat3_rotate2 of minus rast_vec2_arg(d), built from d itself).
  * RAST_EDEGENERATE for a zero or non-finite d. */
 rast_status rast_mat3_rotate2_onto_x(rast_vec2 d, rast_mat3 *out);
 
@@ -75,8 +84,8 @@ rast_status rast_mat3_rotate2_onto_x(rast_vec2 d, rast_mat3 *out);
 /* T_w: the window's lower left corner to the origin. */
 rast_status rast_mat3_window_tw(rast_rect2 window, rast_mat3 *out);
 /* S_x = viewport width / window width, S_y = viewport height / window height. */
-rast_status rast_window_scale_factors(rast_rect2 window, rast_rect2 viewport, double *sx,
-                                      double *sy);
+rast_status rast_rect2_scale_factors(rast_rect2 window, rast_rect2 viewport, double *sx,
+                                     double *sy);
 /* S_{sx,sy} = diag(S_x, S_y, 1). */
 rast_status rast_mat3_window_scale(rast_rect2 window, rast_rect2 viewport, rast_mat3 *out);
 /* T_v: the origin to the viewport's lower left corner. */
@@ -122,6 +131,12 @@ typedef struct rast_rotated_window {
     int along_x;
 } rast_rotated_window;
 
+/* The window with corners a, b, c, d (indices 0 to 3), not checked: see
+ * rast_rotated_window_check. Example 3: A, B, C, D with lower_left 0 (A) and
+ * along_x 1 (B). */
+rast_rotated_window rast_rotated_window_make(rast_vec2 a, rast_vec2 b, rast_vec2 c, rast_vec2 d,
+                                             int lower_left, int along_x);
+
 /* The four stages, each a matrix a teacher can show:
  * t_w: corner[lower_left] to the origin; r: the edge onto the +x axis;
  * s: the edge lengths onto the viewport's width and height (s_y < 0 when the
@@ -137,6 +152,12 @@ typedef struct rast_rotated_window_stages {
 /* RAST_OK when the corners form a rectangle of non-zero size (within
  * RAST_RECTANGLE_TOL), RAST_EINVAL for bad indices, RAST_EDEGENERATE else. */
 rast_status rast_rotated_window_check(const rast_rotated_window *window);
+/* The angle θ the window is turned by: the direction of the edge from
+ * corner[lower_left] to corner[along_x], from the +x axis, in
+ * (-180°, 180°]. Example 3 has tan θ = 1/2 (θ ≈ 26.57°), and its stage r is
+ * rast_mat3_rotate2(-θ). The same errors as rast_rotated_window_check. */
+rast_status rast_rotated_window_angle(const rast_rotated_window *window, double *angle_deg);
+rast_status rast_rotated_window_angle_rad(const rast_rotated_window *window, double *angle_rad);
 rast_status rast_rotated_window_stages_make(const rast_rotated_window *window, rast_rect2 viewport,
                                             rast_rotated_window_stages *out);
 /* t_w . r . s . t_v. */

@@ -5,6 +5,8 @@
  */
 #include "rast/viewing2d.h"
 
+#include "transform_internal.h"
+
 #include <math.h>
 
 rast_rect2 rast_rect2_make(double xmin, double ymin, double xmax, double ymax)
@@ -41,6 +43,24 @@ rast_mat3 rast_mat3_scale2(double sx, double sy)
     return rast_mat3_make(sx, 0, 0, 0, sy, 0, 0, 0, 1);
 }
 
+/* The row-vector rotation: the notes' R_z block (cos, sin; -sin, cos). */
+static rast_mat3 rotate2_sc(double s, double c)
+{
+    return rast_mat3_make(c, s, 0, -s, c, 0, 0, 0, 1);
+}
+
+rast_mat3 rast_mat3_rotate2(double angle_deg)
+{
+    double s, c;
+    rast_sincos_deg_(angle_deg, &s, &c);
+    return rotate2_sc(s, c);
+}
+
+rast_mat3 rast_mat3_rotate2_rad(double angle_rad)
+{
+    return rotate2_sc(sin(angle_rad), cos(angle_rad));
+}
+
 rast_status rast_mat3_rotate2_onto_x(rast_vec2 d, rast_mat3 *out)
 {
     double len = hypot(d.x, d.y);
@@ -64,8 +84,7 @@ rast_status rast_mat3_window_tw(rast_rect2 window, rast_mat3 *out)
     return RAST_OK;
 }
 
-rast_status rast_window_scale_factors(rast_rect2 window, rast_rect2 viewport, double *sx,
-                                      double *sy)
+rast_status rast_rect2_scale_factors(rast_rect2 window, rast_rect2 viewport, double *sx, double *sy)
 {
     if (!rast_rect2_is_valid(window) || !rast_rect2_is_valid(viewport)) {
         return RAST_EDEGENERATE;
@@ -83,7 +102,7 @@ rast_status rast_window_scale_factors(rast_rect2 window, rast_rect2 viewport, do
 rast_status rast_mat3_window_scale(rast_rect2 window, rast_rect2 viewport, rast_mat3 *out)
 {
     double sx, sy;
-    rast_status st = rast_window_scale_factors(window, viewport, &sx, &sy);
+    rast_status st = rast_rect2_scale_factors(window, viewport, &sx, &sy);
     if (st == RAST_OK) {
         *out = rast_mat3_scale2(sx, sy);
     }
@@ -142,7 +161,7 @@ rast_status rast_mat3_window_to_viewport_closed(rast_rect2 window, rast_rect2 vi
                                                 rast_mat3 *out)
 {
     double sx, sy;
-    rast_status st = rast_window_scale_factors(window, viewport, &sx, &sy);
+    rast_status st = rast_rect2_scale_factors(window, viewport, &sx, &sy);
     if (st != RAST_OK) {
         return st;
     }

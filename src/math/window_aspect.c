@@ -41,7 +41,7 @@ rast_status rast_rect2_subviewport(rast_rect2 window, rast_rect2 viewport, doubl
                                    double align_y, rast_rect2 *out)
 {
     double sx, sy;
-    rast_status st = rast_window_scale_factors(window, viewport, &sx, &sy);
+    rast_status st = rast_rect2_scale_factors(window, viewport, &sx, &sy);
     if (st != RAST_OK) {
         return st;
     }
@@ -73,7 +73,7 @@ rast_status rast_mat3_window_to_subviewport(rast_rect2 window, rast_rect2 viewpo
     }
     /* T_w . S_{s,s} . T_v with the one scale s, so that S_x = S_y exactly. */
     double sx, sy;
-    rast_window_scale_factors(window, viewport, &sx, &sy);
+    rast_rect2_scale_factors(window, viewport, &sx, &sy);
     double s = fmin(sx, sy);
     rast_mat3 tw, tv;
     rast_mat3_window_tw(window, &tw);

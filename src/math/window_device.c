@@ -5,6 +5,12 @@
  */
 #include "rast/viewing2d.h"
 
+rast_circle2 rast_circle2_make(double cx, double cy, double r)
+{
+    rast_circle2 c = {cx, cy, r};
+    return c;
+}
+
 /* The square a circle is inscribed in; invalid when r is not positive. */
 static rast_rect2 bounding_square(rast_circle2 c)
 {

@@ -40,6 +40,13 @@ static edges edges_of(const rast_rotated_window *win)
     return e;
 }
 
+rast_rotated_window rast_rotated_window_make(rast_vec2 a, rast_vec2 b, rast_vec2 c, rast_vec2 d,
+                                             int lower_left, int along_x)
+{
+    rast_rotated_window w = {{a, b, c, d}, lower_left, along_x};
+    return w;
+}
+
 rast_status rast_rotated_window_check(const rast_rotated_window *window)
 {
     if (!indices_ok(window)) {
@@ -60,6 +67,25 @@ rast_status rast_rotated_window_check(const rast_rotated_window *window)
         return RAST_EDEGENERATE;
     }
     return RAST_OK;
+}
+
+rast_status rast_rotated_window_angle_rad(const rast_rotated_window *window, double *angle_rad)
+{
+    rast_status st = rast_rotated_window_check(window);
+    if (st != RAST_OK) {
+        return st;
+    }
+    return rast_vec2_arg_rad(edges_of(window).u, angle_rad);
+}
+
+rast_status rast_rotated_window_angle(const rast_rotated_window *window, double *angle_deg)
+{
+    double t = 0.0;
+    rast_status st = rast_rotated_window_angle_rad(window, &t);
+    if (st == RAST_OK) {
+        *angle_deg = rast_rad_to_deg(t);
+    }
+    return st;
 }
 
 rast_status rast_rotated_window_stages_make(const rast_rotated_window *window, rast_rect2 viewport,

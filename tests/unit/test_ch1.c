@@ -286,7 +286,7 @@ static void ch1_degenerate_window(void **state)
         assert_int_equal(rast_mat3_window_tw(bad[i], &m), RAST_EDEGENERATE);
         assert_int_equal(rast_mat3_window_scale(bad[i], rast_rect2_unit(), &m), RAST_EDEGENERATE);
         assert_int_equal(rast_mat3_viewport_tv(bad[i], &m), RAST_EDEGENERATE);
-        assert_int_equal(rast_window_scale_factors(rast_rect2_unit(), bad[i], &sx, &sy),
+        assert_int_equal(rast_rect2_scale_factors(rast_rect2_unit(), bad[i], &sx, &sy),
                          RAST_EDEGENERATE);
         assert_int_equal(rast_mat3_window_to_viewport(bad[i], rast_rect2_unit(), &m),
                          RAST_EDEGENERATE);
