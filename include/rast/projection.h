@@ -77,7 +77,8 @@ rast_status rast_mat4_perspective(rast_vec3 centre, rast_plane plane, rast_mat4 
  * is possible when they differ in sign, or share it with |D_C| > |D_P|.
  *
  * Why: the line from C through P is X(t) = C + t (P - C) and meets the plane
- * where D_C + t (D_P - D_C) = 0, at t* = D_C / (D_C - D_P). The rule above is
+ * where D_C + t (D_P - D_C) = 0, at t* = D_C / (D_C - D_P)
+ * (rast_plane_intersect_line(plane, C, P, &t, &x) computes it). The rule above is
  * exactly t* > 0: the plane is met in front of C, on P's side, between C and
  * P (0 < t* <= 1, opposite sides or P on the plane) or beyond P (t* > 1, the
  * same side). t* < 0 would give an image behind the eye, "upside down".
@@ -89,11 +90,14 @@ typedef struct rast_projection_check {
     double d_c, d_p;
     bool possible;
 } rast_projection_check;
-rast_projection_check rast_projection_possible(rast_vec3 centre, rast_vec3 point, rast_plane plane);
+rast_projection_check rast_projection_possible(rast_vec3 centre, rast_plane plane, rast_vec3 p);
 
 /* Perspective image of one point: the check above, then the matrix and the
- * divide. RAST_EDEGENERATE when the projection is not possible or the point
- * is the centre of projection. */
+ * divide. The arguments are those of rast_mat4_perspective, then the point,
+ * as rast_mat4_apply_point takes the matrix, then the point. The image is
+ * where the line from C through P meets the plane, at t*: for that crossing
+ * on its own see rast_plane_intersect_line. RAST_EDEGENERATE when the
+ * projection is not possible or the point is the centre of projection. */
 rast_status rast_project_point(rast_vec3 centre, rast_plane plane, rast_vec3 p, rast_vec3 *out);
 
 /* §3.2.4: N(n, f), the standard frustum between z = -n and z = -f (bounded by

@@ -17,7 +17,7 @@
  * Implements: §2.2 translation T_v, §2.3 scaling S (about the origin and about
  * a point), §2.4 R_x, R_y, R_z, §2.5 composition (tilting), §2.6 / A.1
  * rotation R_{θ,v} about any axis, and about an axis through any point
- * (T_-p . R . T_p), A.2 the direct form without 4x4 matrices, §2.7 / A.3
+ * (T_-p . R . T_p), A.2 the direct form on one point, §2.7 / A.3
  * reflection in a plane (through the origin or any point), chapter 2
  * tutorials: the alignment transform, angle and axis from a rotation matrix
  * (trace method), a rigid body rotating at angular speed ω; and the camera
@@ -72,14 +72,14 @@ rast_status rast_mat4_rotate_axis_through(rast_vec3 axis, rast_vec3 point, doubl
 rast_status rast_mat4_rotate_axis_through_rad(rast_vec3 axis, rast_vec3 point, double radians,
                                               rast_mat4 *out);
 
-/* A.2: the same rotation applied to one point directly, p' = R3 (p - c) + c,
- * with the 3x3 matrix and no homogeneous coordinates (c = `point`, on the
- * axis). A.2 prints the column form; in rows it is (p - c) . R + c with the
- * block of §2.6. */
-rast_status rast_rotate_point_direct(rast_vec3 p, rast_vec3 axis, rast_vec3 point, double degrees,
-                                     rast_vec3 *out);
-rast_status rast_rotate_point_direct_rad(rast_vec3 p, rast_vec3 axis, rast_vec3 point,
-                                         double radians, rast_vec3 *out);
+/* A.2: the same rotation applied to one point p directly,
+ * p' = R3 (p - c) + c, with the 3x3 matrix and no homogeneous coordinates
+ * (c = axis_point, on the axis). A.2 prints the column form; in rows it is
+ * (p - c) . R + c with the block of §2.6. */
+rast_status rast_vec3_rotate_axis_through(rast_vec3 p, rast_vec3 axis, rast_vec3 axis_point,
+                                          double angle_deg, rast_vec3 *out);
+rast_status rast_vec3_rotate_axis_through_rad(rast_vec3 p, rast_vec3 axis, rast_vec3 axis_point,
+                                              double angle_rad, rast_vec3 *out);
 
 /* §2.7 / A.3: reflection in the plane through the origin with normal
  * n = (a, b, c), in the notes' unnormalised form: the diagonal holds
@@ -95,9 +95,10 @@ rast_status rast_mat4_reflect_origin_unit(rast_vec3 normal, rast_mat4 *out);
 rast_status rast_mat4_reflect_plane_unit(rast_vec3 normal, rast_vec3 point, rast_mat4 *out);
 
 /* Chapter 2 tutorial 9: the plane in which p and q are mirror images: normal
- * q - p through their midpoint, as a x + b y + c z = d (not scaled down).
- * RAST_EDEGENERATE when p = q. */
-rast_status rast_mirror_plane(rast_vec3 p, rast_vec3 q, rast_plane *out);
+ * q - p through their midpoint, as a x + b y + c z = d, not scaled down
+ * (rast_plane_normalize gives it a unit normal). RAST_EDEGENERATE when
+ * p = q, RAST_EINVAL for a non-finite point. */
+rast_status rast_plane_mirror(rast_vec3 p, rast_vec3 q, rast_plane *out);
 
 /* Chapter 2 tutorial 10: the rotation that turns the direction v onto the
  * direction u (axis v x u, angle between them). Parallel vectors give the
@@ -108,7 +109,8 @@ rast_status rast_mat4_align(rast_vec3 v, rast_vec3 u, rast_mat4 *out);
 /* Chapter 2 tutorials 11-12: the angle (degrees, in [0, 180]) and the unit
  * axis of a rotation matrix, from its trace and the differences of its
  * off-diagonal pairs (R23 - R32, R31 - R13, R12 - R21) in the row-vector
- * convention, so that rast_mat3_rotate_axis(axis, angle) gives r back.
+ * convention, so that rast_mat3_rotate_axis(axis, angle) gives r back: the
+ * outputs in the order that function takes them, axis then angle.
  * (The print of tutorial 12 states its axis with the opposite sense.)
  * The angle is atan2(|differences| / 2, (trace - 1) / 2), accurate near 0°
  * and 180° alike. When sin θ is within rounding of 0 at θ ≈ 0 the axis is
@@ -119,14 +121,17 @@ rast_status rast_mat4_align(rast_vec3 v, rast_vec3 u, rast_mat4 *out);
  * magnitude (the first, on a tie) is positive.
  * RAST_EDEGENERATE if r is not a rotation: a non-finite entry, or r r^T or
  * det r more than 1e-6 away from I and 1. */
-rast_status rast_rotation_angle_axis(rast_mat3 r, double *degrees, rast_vec3 *axis);
-rast_status rast_rotation_angle_axis_rad(rast_mat3 r, double *radians, rast_vec3 *axis);
+rast_status rast_mat3_to_axis_angle(rast_mat3 r, rast_vec3 *axis, double *angle_deg);
+rast_status rast_mat3_to_axis_angle_rad(rast_mat3 r, rast_vec3 *axis, double *angle_rad);
 
-/* Chapter 2 tutorial 13: a rigid body turning at angular speed omega
- * (radians per second) about the axis through the origin; the rotation after
- * t seconds (angle omega * t radians). */
-rast_status rast_mat4_rigid_rotation(rast_vec3 axis, double omega_rad_per_s, double t_s,
+/* Chapter 2 tutorial 13: a rigid body turning at angular speed ω about the
+ * axis through the origin; the rotation after t seconds, by the angle ω t.
+ * ω in degrees per second, or radians per second for the _rad twin (the
+ * tutorial's 3 rad/s). */
+rast_status rast_mat4_rigid_rotation(rast_vec3 axis, double omega_deg_per_s, double t_s,
                                      rast_mat4 *out);
+rast_status rast_mat4_rigid_rotation_rad(rast_vec3 axis, double omega_rad_per_s, double t_s,
+                                         rast_mat4 *out);
 
 /* The camera: world -> eye coordinates for an eye at `eye` looking at `at`
  * with `up` roughly up. The eye looks down its -z axis, x to the right, y up,

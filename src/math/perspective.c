@@ -89,7 +89,7 @@ rast_status rast_mat4_perspective(rast_vec3 centre, rast_plane plane, rast_mat4 
     return rast_store_finite_(rast_mat4_chain(chain, 3), out);
 }
 
-rast_projection_check rast_projection_possible(rast_vec3 centre, rast_vec3 point, rast_plane plane)
+rast_projection_check rast_projection_possible(rast_vec3 centre, rast_plane plane, rast_vec3 point)
 {
     rast_projection_check r;
     r.d_c = rast_plane_eval(plane, centre);
@@ -106,7 +106,7 @@ rast_status rast_project_point(rast_vec3 centre, rast_plane plane, rast_vec3 p, 
     if (!rast_plane_is_finite_(plane) || !rast_vec3_is_finite(centre) || !rast_vec3_is_finite(p)) {
         return RAST_EINVAL;
     }
-    if (!rast_projection_possible(centre, p, plane).possible) {
+    if (!rast_projection_possible(centre, plane, p).possible) {
         return RAST_EDEGENERATE;
     }
     rast_mat4 m;

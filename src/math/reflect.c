@@ -71,7 +71,7 @@ rast_status rast_mat4_reflect_plane_unit(rast_vec3 normal, rast_vec3 point, rast
     return to_unit_w(rast_mat4_reflect_plane(normal, point, out), out);
 }
 
-rast_status rast_mirror_plane(rast_vec3 p, rast_vec3 q, rast_plane *out)
+rast_status rast_plane_mirror(rast_vec3 p, rast_vec3 q, rast_plane *out)
 {
     if (!rast_vec3_is_finite(p) || !rast_vec3_is_finite(q)) {
         return RAST_EINVAL;

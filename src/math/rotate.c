@@ -210,26 +210,32 @@ static rast_status rotate_point_with(rast_mat3 r, rast_vec3 p, rast_vec3 point, 
     return rast_store_finite_vec3_(moved, out);
 }
 
-rast_status rast_rotate_point_direct(rast_vec3 p, rast_vec3 axis, rast_vec3 point, double degrees,
-                                     rast_vec3 *out)
+rast_status rast_vec3_rotate_axis_through(rast_vec3 p, rast_vec3 axis, rast_vec3 axis_point,
+                                          double angle_deg, rast_vec3 *out)
 {
     rast_mat3 r;
-    rast_status st = rast_mat3_rotate_axis(axis, degrees, &r);
-    return st != RAST_OK ? st : rotate_point_with(r, p, point, out);
+    rast_status st = rast_mat3_rotate_axis(axis, angle_deg, &r);
+    return st != RAST_OK ? st : rotate_point_with(r, p, axis_point, out);
 }
 
-rast_status rast_rotate_point_direct_rad(rast_vec3 p, rast_vec3 axis, rast_vec3 point,
-                                         double radians, rast_vec3 *out)
+rast_status rast_vec3_rotate_axis_through_rad(rast_vec3 p, rast_vec3 axis, rast_vec3 axis_point,
+                                              double angle_rad, rast_vec3 *out)
 {
     rast_mat3 r;
-    rast_status st = rast_mat3_rotate_axis_rad(axis, radians, &r);
-    return st != RAST_OK ? st : rotate_point_with(r, p, point, out);
+    rast_status st = rast_mat3_rotate_axis_rad(axis, angle_rad, &r);
+    return st != RAST_OK ? st : rotate_point_with(r, p, axis_point, out);
 }
 
 /* ---- chapter 2 tutorial 13: a body turning at angular speed ω ---- */
 
-rast_status rast_mat4_rigid_rotation(rast_vec3 axis, double omega_rad_per_s, double t_s,
+rast_status rast_mat4_rigid_rotation(rast_vec3 axis, double omega_deg_per_s, double t_s,
                                      rast_mat4 *out)
+{
+    return rast_mat4_rotate_axis(axis, omega_deg_per_s * t_s, out);
+}
+
+rast_status rast_mat4_rigid_rotation_rad(rast_vec3 axis, double omega_rad_per_s, double t_s,
+                                         rast_mat4 *out)
 {
     return rast_mat4_rotate_axis_rad(axis, omega_rad_per_s * t_s, out);
 }

@@ -65,7 +65,7 @@ static rast_vec3 axis_from_symmetric_part(rast_mat3 r, double c, rast_vec3 w)
     return axis;
 }
 
-rast_status rast_rotation_angle_axis_rad(rast_mat3 r, double *radians, rast_vec3 *axis)
+rast_status rast_mat3_to_axis_angle_rad(rast_mat3 r, rast_vec3 *axis, double *angle_rad)
 {
     if (!is_rotation(r)) {
         return RAST_EDEGENERATE;
@@ -78,22 +78,22 @@ rast_status rast_rotation_angle_axis_rad(rast_mat3 r, double *radians, rast_vec3
         rast_vec3_make(r.m[1][2] - r.m[2][1], r.m[2][0] - r.m[0][2], r.m[0][1] - r.m[1][0]), 0.5);
     double s = rast_vec3_length(w);
     if (c > 0.0 && s < ROTATION_ZERO_SIN) {
-        *radians = 0.0;
+        *angle_rad = 0.0;
         *axis = rast_vec3_make(0, 0, 0);
         return RAST_OK;
     }
     /* atan2 rather than acos(c): accurate near 0° and 180° alike. */
-    *radians = atan2(s, c);
+    *angle_rad = atan2(s, c);
     *axis = c >= 0.0 ? rast_vec3_scale(w, 1.0 / s) : axis_from_symmetric_part(r, c, w);
     return RAST_OK;
 }
 
-rast_status rast_rotation_angle_axis(rast_mat3 r, double *degrees, rast_vec3 *axis)
+rast_status rast_mat3_to_axis_angle(rast_mat3 r, rast_vec3 *axis, double *angle_deg)
 {
     double rad;
-    rast_status st = rast_rotation_angle_axis_rad(r, &rad, axis);
+    rast_status st = rast_mat3_to_axis_angle_rad(r, axis, &rad);
     if (st == RAST_OK) {
-        *degrees = rast_rad_to_deg(rad);
+        *angle_deg = rast_rad_to_deg(rad);
     }
     return st;
 }

@@ -58,7 +58,7 @@ static void appA_2(void **state)
 {
     (void)state;
     rast_vec3 axis = v3(0, 1, 1), c = v3(0, 1, 0), o;
-    assert_ok(rast_rotate_point_direct(v3(0, 0, 0), axis, c, 45, &o));
+    assert_ok(rast_vec3_rotate_axis_through(v3(0, 0, 0), axis, c, 45, &o));
     double q = 0.5 * (1 - 1 / SQ2);
     assert_vec3_near(o, v3(0.5, q, -q), TIGHT);
     assert_vec3_near(o, v3(0.5, 0.146, -0.146), 0.0005);
@@ -75,8 +75,9 @@ static void appA_2(void **state)
     assert_ok(rast_mat4_rotate_axis_through(axis, c, 45, &m));
     for (size_t i = 0; i < 4; i++) {
         rast_vec3 direct, homog, direct_rad;
-        assert_ok(rast_rotate_point_direct(some_points[i], axis, c, 45, &direct));
-        assert_ok(rast_rotate_point_direct_rad(some_points[i], axis, c, RAST_PI / 4, &direct_rad));
+        assert_ok(rast_vec3_rotate_axis_through(some_points[i], axis, c, 45, &direct));
+        assert_ok(
+            rast_vec3_rotate_axis_through_rad(some_points[i], axis, c, RAST_PI / 4, &direct_rad));
         assert_ok(rast_mat4_apply_point(m, some_points[i], &homog));
         assert_vec3_near(direct, homog, TIGHT);
         assert_vec3_near(direct_rad, homog, TIGHT);

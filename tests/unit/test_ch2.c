@@ -303,7 +303,7 @@ static void ch2_tut9(void **state)
 {
     (void)state;
     rast_plane pl;
-    assert_ok(rast_mirror_plane(v3(2, -1, 0), v3(4, 1, -4), &pl));
+    assert_ok(rast_plane_mirror(v3(2, -1, 0), v3(4, 1, -4), &pl));
     /* normal (2, 2, -4), d = 14: twice x + y - 2z = 7 */
     assert_near(pl.a / 2, 1, TIGHT);
     assert_near(pl.b / 2, 1, TIGHT);
@@ -336,7 +336,7 @@ static void ch2_tut11(void **state)
     rast_mat3 r = rast_mat3_scale_by(MAT3(4, 4, 7, -8, 1, 4, 1, -8, 4), 1.0 / 9);
     double deg = 0;
     rast_vec3 axis;
-    assert_ok(rast_rotation_angle_axis(r, &deg, &axis));
+    assert_ok(rast_mat3_to_axis_angle(r, &axis, &deg));
     assert_near(deg, 90, TIGHT);
     assert_vec3_near(axis, v3(2.0 / 3, -1.0 / 3, 2.0 / 3), TIGHT); /* along 2i - j + 2k */
 }
@@ -352,7 +352,7 @@ static void ch2_tut12(void **state)
     assert_near(rast_mat3_trace(r), 18.04 / 9, TIGHT);
     double deg = 0;
     rast_vec3 axis;
-    assert_ok(rast_rotation_angle_axis(r, &deg, &axis));
+    assert_ok(rast_mat3_to_axis_angle(r, &axis, &deg));
     /* 59.85° (trace 18.04/9); the print's 59.86 is a rounding slip (ERRATA). */
     assert_near(deg, 59.85, 0.005);
     /* +(3,-1,-2) under the row convention of tutorial 11; the print's
@@ -370,8 +370,8 @@ static void ch2_tut13(void **state)
 {
     (void)state;
     rast_mat4 m5, m10;
-    assert_ok(rast_mat4_rigid_rotation(v3(1, -2, 2), 3, 5, &m5));   /* ωt = 15 rad */
-    assert_ok(rast_mat4_rigid_rotation(v3(1, -2, 2), 3, 10, &m10)); /* ωt = 30 rad */
+    assert_ok(rast_mat4_rigid_rotation_rad(v3(1, -2, 2), 3, 5, &m5));   /* ωt = 15 rad */
+    assert_ok(rast_mat4_rigid_rotation_rad(v3(1, -2, 2), 3, 10, &m10)); /* ωt = 30 rad */
     assert_vec3_near(apply(m5, 1, 0, -1), v3(-0.52, 1.04, 0.80), 0.005);
     assert_vec3_near(apply(m10, 1, 0, -1), v3(-0.60, -0.80, -1.00), 0.005);
 }

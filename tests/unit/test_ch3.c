@@ -149,7 +149,7 @@ static void ch3_per_ex2a(void **state)
         assert_vec4_near(hom(per, V(0, 0, -d)), rast_vec4_make(0, 0, 0, 0), 0.0);
         assert_int_equal(rast_mat4_apply_point(per, V(0, 0, -d), &out), RAST_EDEGENERATE);
         rast_vec3 c = V(0, 0, -d);
-        assert_false(rast_projection_possible(c, V(3, -4, -d), PL(0, 0, 1, 0)).possible);
+        assert_false(rast_projection_possible(c, PL(0, 0, 1, 0), V(3, -4, -d)).possible);
         assert_int_equal(rast_project_point(c, PL(0, 0, 1, 0), V(3, -4, -d), &out),
                          RAST_EDEGENERATE);
         assert_int_equal(rast_project_point(c, PL(0, 0, 1, 0), c, &out), RAST_EDEGENERATE);
@@ -173,11 +173,11 @@ static void ch3_per_ex2b(void **state)
         assert_vec3_near(image(per, p2), V(2, -2, 0), EXACT);
         /* ERRATA: ... but P1 lies beyond the centre (D_C = -D, D_P = -2D), so
          * §3.2.3's test says it cannot be projected; only P2 has an image. */
-        rast_projection_check k1 = rast_projection_possible(c, p1, z0);
+        rast_projection_check k1 = rast_projection_possible(c, z0, p1);
         assert_near(k1.d_c, -d, EXACT);
         assert_near(k1.d_p, -2 * d, EXACT);
         assert_false(k1.possible);
-        assert_true(rast_projection_possible(c, p2, z0).possible);
+        assert_true(rast_projection_possible(c, z0, p2).possible);
         rast_vec3 out = V(7, 7, 7);
         assert_int_equal(rast_project_point(c, z0, p1, &out), RAST_EDEGENERATE);
         assert_vec3_near(out, V(7, 7, 7), 0.0);
@@ -214,7 +214,7 @@ static void ch3_general_ex1(void **state)
     (void)state;
     rast_vec3 c = V(1, 2, 1), p = V(2, -3, 4);
     rast_plane pl = PL(1, -2, -3, 4);
-    rast_projection_check k = rast_projection_possible(c, p, pl);
+    rast_projection_check k = rast_projection_possible(c, pl, p);
     assert_near(k.d_c, -10, EXACT);
     assert_near(k.d_p, -8, EXACT);
     assert_true(k.possible);
@@ -233,8 +233,8 @@ static void ch3_general_ex2(void **state)
     (void)state;
     rast_vec3 c = V(2, 3, 4), p1 = V(2, 4, -1), p2 = V(-3, 6, 4);
     rast_plane pl = PL(3, -1, 1, 5);
-    rast_projection_check k1 = rast_projection_possible(c, p1, pl);
-    rast_projection_check k2 = rast_projection_possible(c, p2, pl);
+    rast_projection_check k1 = rast_projection_possible(c, pl, p1);
+    rast_projection_check k2 = rast_projection_possible(c, pl, p2);
     assert_near(k1.d_c, 2, EXACT);
     assert_near(k1.d_p, -4, EXACT);
     assert_near(k2.d_p, -16, EXACT);
@@ -444,7 +444,7 @@ static void ch3_tut6(void **state)
     (void)state;
     rast_plane pl = PL(2, 3, -1, 3);
     rast_vec3 p = V(5, 4, -6);
-    assert_true(rast_projection_possible(V(0, 0, 0), p, pl).possible);
+    assert_true(rast_projection_possible(V(0, 0, 0), pl, p).possible);
     rast_mat4 per;
     assert_ok(rast_mat4_per_origin(pl, &per));
     assert_vec4_near(hom(per, p), rast_vec4_make(15, 12, -18, 28), EXACT);
@@ -474,7 +474,7 @@ static void ch3_tut7(void **state)
 
 static void check_tut8(rast_vec3 c, rast_vec3 p, rast_plane pl, double dc, double dp, bool yes)
 {
-    rast_projection_check k = rast_projection_possible(c, p, pl);
+    rast_projection_check k = rast_projection_possible(c, pl, p);
     assert_near(k.d_c, dc, EXACT);
     assert_near(k.d_p, dp, EXACT);
     assert_int_equal(k.possible, yes);
@@ -523,7 +523,7 @@ static void ch3_tut10(void **state)
     rast_vec3 c = V(-4, 3, -6), i1, i2;
     assert_ok(rast_project_point(c, pl, V(0, 2, 4), &i1));
     /* (-2, 5, 1) is on the plane (D_P = 0): it is its own image. */
-    assert_near(rast_projection_possible(c, V(-2, 5, 1), pl).d_p, 0, 0.0);
+    assert_near(rast_projection_possible(c, pl, V(-2, 5, 1)).d_p, 0, 0.0);
     assert_ok(rast_project_point(c, pl, V(-2, 5, 1), &i2));
     assert_vec3_near(i1, V(-8.0 / 13, 28.0 / 13, 32.0 / 13), EXACT);
     assert_vec3_near(i2, V(-2, 5, 1), EXACT);
@@ -652,13 +652,13 @@ static void ch3_degenerate_inputs(void **state)
     assert_int_equal(rast_mat4_perspective(V(1, 2, 1), PL(1, -2, -3, -6), &m), RAST_EDEGENERATE);
     assert_int_equal(rast_mat4_perspective(V(0.1, 0.2, 0.3), PL(1, 1, 1, 0.6), &m),
                      RAST_EDEGENERATE); /* 0.1 + 0.2 + 0.3 - 0.6 rounds to ~1e-16 */
-    assert_false(rast_projection_possible(V(1, 2, 1), V(0, 0, 0), PL(1, -2, -3, -6)).possible);
+    assert_false(rast_projection_possible(V(1, 2, 1), PL(1, -2, -3, -6), V(0, 0, 0)).possible);
     /* a direction along the plane, or no direction */
     assert_int_equal(rast_mat4_par_plane(ok, V(1, 2, 0), &m), RAST_EDEGENERATE);
     assert_int_equal(rast_mat4_par_plane(PL(1, 1, 1, 0), V(0.1, 0.2, -0.3), &m), RAST_EDEGENERATE);
     assert_int_equal(rast_mat4_par_plane(ok, V(0, 0, 0), &m), RAST_EDEGENERATE);
     /* a point whose ray runs parallel to the plane, and the centre itself */
-    assert_false(rast_projection_possible(V(0, 0, 5), V(3, 4, 5), ok).possible);
+    assert_false(rast_projection_possible(V(0, 0, 5), ok, V(3, 4, 5)).possible);
     assert_int_equal(rast_project_point(V(0, 0, 5), ok, V(3, 4, 5), &q), RAST_EDEGENERATE);
     assert_int_equal(rast_project_point(V(0, 0, 5), ok, V(0, 0, 5), &q), RAST_EDEGENERATE);
     /* the frustum: 0 < n < f */
@@ -676,7 +676,7 @@ static void ch3_degenerate_inputs(void **state)
     assert_int_equal(rast_mat4_per_origin(PL(0, 0, 1, NAN), &m), RAST_EINVAL);
     assert_int_equal(rast_mat4_perspective(V(NAN, 0, 0), ok, &m), RAST_EINVAL);
     assert_int_equal(rast_project_point(V(0, 0, -5), ok, V(0, NAN, 0), &q), RAST_EINVAL);
-    assert_false(rast_projection_possible(V(0, 0, -5), V(0, NAN, 0), ok).possible);
+    assert_false(rast_projection_possible(V(0, 0, -5), ok, V(0, NAN, 0)).possible);
     assert_false(rast_clip_cube_contains(V(0, NAN, 0)));
     /* nothing was written */
     assert_mat4_near(m, keep, 0.0);

@@ -199,8 +199,8 @@ static void perspective_images_lie_on_plane_and_ray(void **state)
         rast_vec3 c = rast_test_rng_vec3(&rng, -10, 10);
         rast_vec3 p = rast_test_rng_vec3(&rng, -10, 10);
         rast_vec3 p2 = rast_test_rng_vec3(&rng, -10, 10);
-        rast_projection_check k = rast_projection_possible(c, p, pl);
-        rast_projection_check k2 = rast_projection_possible(c, p2, pl);
+        rast_projection_check k = rast_projection_possible(c, pl, p);
+        rast_projection_check k2 = rast_projection_possible(c, pl, p2);
         double len = rast_vec3_length(rast_plane_normal(pl));
         /* keep images within reach: the rays must not run nearly along the plane */
         if (!k.possible || !k2.possible || fabs(k.d_c - k.d_p) < 0.5 * len ||
@@ -238,7 +238,7 @@ static void possible_iff_ray_from_centre_meets_plane(void **state)
         rast_plane pl = random_plane(&rng);
         rast_vec3 c = rast_test_rng_vec3(&rng, -10, 10);
         rast_vec3 p = rast_test_rng_vec3(&rng, -10, 10);
-        rast_projection_check k = rast_projection_possible(c, p, pl);
+        rast_projection_check k = rast_projection_possible(c, pl, p);
         double len = rast_vec3_length(rast_plane_normal(pl));
         if (fabs(k.d_c) < 0.01 * len || fabs(k.d_p) < 0.01 * len ||
             fabs(k.d_c - k.d_p) < 0.01 * len) {

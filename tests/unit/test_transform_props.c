@@ -98,11 +98,11 @@ static void angle_axis_round_trip(void **state)
         assert_ok(rast_mat3_rotate_axis(axis, deg, &r));
         double got_deg = -1;
         rast_vec3 got_axis;
-        assert_ok(rast_rotation_angle_axis(r, &got_deg, &got_axis));
+        assert_ok(rast_mat3_to_axis_angle(r, &got_axis, &got_deg));
         assert_near(got_deg, deg, 1e-9);
         assert_vec3_near(got_axis, axis, 1e-9);
         double got_rad = -1;
-        assert_ok(rast_rotation_angle_axis_rad(r, &got_rad, &got_axis));
+        assert_ok(rast_mat3_to_axis_angle_rad(r, &got_axis, &got_rad));
         assert_near(got_rad, rast_deg_to_rad(deg), 1e-11);
     }
 }
@@ -115,12 +115,12 @@ static void angle_axis_near_0_and_180(void **state)
     double deg = -1;
     rast_mat3 r;
 
-    assert_ok(rast_rotation_angle_axis(rast_mat3_identity(), &deg, &got_axis));
+    assert_ok(rast_mat3_to_axis_angle(rast_mat3_identity(), &got_axis, &deg));
     assert_near(deg, 0.0, 0.0);
     assert_vec3_near(got_axis, v3(0, 0, 0), 0.0);
 
     assert_ok(rast_mat3_rotate_axis(axis, 1e-6, &r));
-    assert_ok(rast_rotation_angle_axis(r, &deg, &got_axis));
+    assert_ok(rast_mat3_to_axis_angle(r, &got_axis, &deg));
     assert_near(deg, 1e-6, 1e-12);
     assert_vec3_near(got_axis, axis, 1e-6);
 
@@ -128,22 +128,22 @@ static void angle_axis_near_0_and_180(void **state)
     const double near_half[] = {179.0, 179.9999, 179.9999999};
     for (size_t i = 0; i < sizeof near_half / sizeof near_half[0]; i++) {
         assert_ok(rast_mat3_rotate_axis(axis, near_half[i], &r));
-        assert_ok(rast_rotation_angle_axis(r, &deg, &got_axis));
+        assert_ok(rast_mat3_to_axis_angle(r, &got_axis, &deg));
         assert_near(deg, near_half[i], 1e-9);
         assert_vec3_near(got_axis, axis, 1e-9);
         assert_ok(rast_mat3_rotate_axis(rast_vec3_neg(axis), near_half[i], &r));
-        assert_ok(rast_rotation_angle_axis(r, &deg, &got_axis));
+        assert_ok(rast_mat3_to_axis_angle(r, &got_axis, &deg));
         assert_vec3_near(got_axis, rast_vec3_neg(axis), 1e-9);
     }
     /* At 180° exactly both senses are the same rotation; the component
      * largest in magnitude (here y) comes out positive. */
     rast_vec3 want = unit(v3(-1, 3, -2));
     assert_ok(rast_mat3_rotate_axis(want, 180, &r));
-    assert_ok(rast_rotation_angle_axis(r, &deg, &got_axis));
+    assert_ok(rast_mat3_to_axis_angle(r, &got_axis, &deg));
     assert_near(deg, 180.0, 1e-12);
     assert_vec3_near(got_axis, want, 1e-12);
     assert_ok(rast_mat3_rotate_axis(rast_vec3_neg(want), 180, &r));
-    assert_ok(rast_rotation_angle_axis(r, &deg, &got_axis));
+    assert_ok(rast_mat3_to_axis_angle(r, &got_axis, &deg));
     assert_near(deg, 180.0, 1e-12);
     assert_vec3_near(got_axis, want, 1e-12);
 }
@@ -168,7 +168,7 @@ static void rotation_through_point_fixes_its_axis(void **state)
         assert_ok(rast_mat4_apply_point(m, q, &got));
         assert_near(rast_vec3_length(rast_vec3_sub(got, p)), rast_vec3_length(rast_vec3_sub(q, p)),
                     TIGHT);
-        assert_ok(rast_rotate_point_direct(q, axis, p, deg, &direct));
+        assert_ok(rast_vec3_rotate_axis_through(q, axis, p, deg, &direct));
         assert_vec3_near(direct, got, TIGHT);
         rast_mat4 m_rad;
         assert_ok(rast_mat4_rotate_axis_through_rad(axis, p, rast_deg_to_rad(deg), &m_rad));
@@ -269,8 +269,9 @@ static void degenerate_inputs_are_refused(void **state)
         assert_int_equal(rast_mat4_rotate_axis_rad(bad[i], 0.5, &m), RAST_EDEGENERATE);
         assert_int_equal(rast_mat3_rotate_axis(bad[i], 30, &r3), RAST_EDEGENERATE);
         assert_int_equal(rast_mat4_rotate_axis_through(bad[i], ok_v, 30, &m), RAST_EDEGENERATE);
-        assert_int_equal(rast_rotate_point_direct(ok_v, bad[i], ok_v, 30, &p), RAST_EDEGENERATE);
-        assert_int_equal(rast_mat4_rigid_rotation(bad[i], 3, 5, &m), RAST_EDEGENERATE);
+        assert_int_equal(rast_vec3_rotate_axis_through(ok_v, bad[i], ok_v, 30, &p),
+                         RAST_EDEGENERATE);
+        assert_int_equal(rast_mat4_rigid_rotation_rad(bad[i], 3, 5, &m), RAST_EDEGENERATE);
         assert_int_equal(rast_mat4_reflect_origin(bad[i], &m), RAST_EDEGENERATE);
         assert_int_equal(rast_mat4_reflect_plane(bad[i], ok_v, &m), RAST_EDEGENERATE);
         assert_int_equal(rast_mat4_reflect_plane_unit(bad[i], ok_v, &m), RAST_EDEGENERATE);
@@ -285,7 +286,7 @@ static void degenerate_inputs_are_refused(void **state)
     assert_int_equal(rast_mat4_look_at(ok_v, ok_v, v3(0, 1, 0), &m), RAST_EDEGENERATE);
     assert_int_equal(rast_mat4_look_at(v3(0, 0, 0), v3(0, 5, 0), v3(0, -2, 0), &m),
                      RAST_EDEGENERATE);
-    assert_int_equal(rast_mirror_plane(ok_v, ok_v, &pl), RAST_EDEGENERATE);
+    assert_int_equal(rast_plane_mirror(ok_v, ok_v, &pl), RAST_EDEGENERATE);
     /* nothing above wrote to its output */
     assert_mat4_near(m, sentinel, 0.0);
     assert_mat3_near(r3, rast_mat3_identity(), 0.0);
@@ -300,7 +301,7 @@ static void degenerate_inputs_are_refused(void **state)
                             rast_mat3_identity()};
     not_rot[2].m[1][0] = NAN;
     for (size_t i = 0; i < 3; i++) {
-        assert_int_equal(rast_rotation_angle_axis(not_rot[i], &deg, &axis), RAST_EDEGENERATE);
+        assert_int_equal(rast_mat3_to_axis_angle(not_rot[i], &axis, &deg), RAST_EDEGENERATE);
     }
     assert_near(deg, -1, 0.0);
     assert_vec3_near(axis, v3(7, 7, 7), 0.0);
@@ -319,7 +320,8 @@ static void overflowing_inputs_are_refused(void **state)
                      RAST_EDEGENERATE); /* eye - at overflows: no direction */
     assert_mat4_near(m, sentinel, 0.0);
     rast_vec3 p = v3(7, 7, 7);
-    assert_int_equal(rast_rotate_point_direct(far, axis, rast_vec3_neg(far), 30, &p), RAST_EINVAL);
+    assert_int_equal(rast_vec3_rotate_axis_through(far, axis, rast_vec3_neg(far), 30, &p),
+                     RAST_EINVAL);
     assert_vec3_near(p, v3(7, 7, 7), 0.0);
 }
 
