@@ -24,7 +24,10 @@
  * the row-vector convention: p' = p . M, so "first q1, then q2" is
  * M(q1) . M(q2), the matrix form of q2 q1.
  *
- * Angles are degrees at the API; the axis-angle functions have _rad twins.
+ * Angles are degrees at the API, and every function that takes or gives an
+ * angle has a _rad twin. Two angles appear, named for what they are: the
+ * whole turn (angle_deg, of the axis-angle functions) and the notes' θ of
+ * the polar form (half_angle_deg), half the turn.
  * Functions that can fail return a rast_status and leave their outputs
  * untouched on failure: RAST_EDEGENERATE for a zero quaternion where an
  * inverse or a direction is needed, a zero axis, a matrix that is not a
@@ -86,32 +89,59 @@ rast_status rast_quat_inverse(rast_quat a, rast_quat *out);
  * (a0 a1 a2 a3) . M(b) = ab, i.e. rows (b0 b1 b2 b3), (-b1 b0 -b3 b2),
  * (-b2 b3 b0 -b1), (-b3 -b2 b1 b0). */
 rast_mat4 rast_quat_product_matrix(rast_quat b);
-/* The row (a0 a1 a2 a3) as a rast_vec4, components in that order
- * (x = a0, y = a1, z = a2, w = a3), for use with rast_vec4_mul_mat4. */
-rast_vec4 rast_quat_to_row(rast_quat a);
-rast_quat rast_quat_from_row(rast_vec4 row);
+
+/* The row (a0 a1 a2 a3) the matrix method multiplies: a[k] is the notes'
+ * a_k, so a[0] is the scalar part (rast_quat.w) and a[1..3] the vector part
+ * (x, y, z). A rast_vec4 would put a0 in .x, beside rast_quat's .x = a1;
+ * this type keeps the notes' subscripts instead. */
+typedef struct rast_quat_row {
+    double a[4];
+} rast_quat_row;
+
+rast_quat_row rast_quat_to_row(rast_quat q);
+rast_quat rast_quat_from_row(rast_quat_row row);
+/* (a0 a1 a2 a3) . M, a row times a matrix:
+ * rast_quat_from_row(rast_quat_row_mul_mat4(rast_quat_to_row(a),
+ * rast_quat_product_matrix(b))) is ab. */
+rast_quat_row rast_quat_row_mul_mat4(rast_quat_row row, rast_mat4 m);
 
 /* ---- §5.5: polar form, powers, square roots ---- */
 
-/* a = r(cos θ + I sin θ): r >= 0, θ in degrees, I a unit vector. */
+/* a = r(cos θ + I sin θ): r >= 0, I a unit vector, and θ, the fields in
+ * the order of that formula. θ is named half_angle: a unit quaternion of
+ * this form turns a point through 2θ (§6.1), so θ is half the turn that
+ * rast_quat_from_axis_angle takes as angle_deg. rast_quat_polar_rad holds
+ * the same with θ in radians. */
 typedef struct rast_quat_polar {
     double r;
-    double theta_deg;
+    double half_angle_deg;
     rast_vec3 axis; /* I */
 } rast_quat_polar;
+
+typedef struct rast_quat_polar_rad {
+    double r;
+    double half_angle_rad;
+    rast_vec3 axis; /* I */
+} rast_quat_polar_rad;
+
+rast_quat_polar rast_quat_polar_make(double r, double half_angle_deg, rast_vec3 axis);
+rast_quat_polar_rad rast_quat_polar_rad_make(double r, double half_angle_rad, rast_vec3 axis);
 
 /* The polar form with θ in [0°, 180°] and I = V(a)/|V(a)| (I = i when
  * V(a) = 0, see above). RAST_EDEGENERATE for the zero quaternion (no
  * argument) or non-finite input. */
 rast_status rast_quat_to_polar(rast_quat a, rast_quat_polar *out);
+rast_status rast_quat_to_polar_rad(rast_quat a, rast_quat_polar_rad *out);
 /* r(cos θ + I sin θ); I is normalised first. RAST_EDEGENERATE for a zero or
  * non-finite axis or non-finite r, θ. */
 rast_status rast_quat_from_polar(rast_quat_polar polar, rast_quat *out);
+rast_status rast_quat_from_polar_rad(rast_quat_polar_rad polar, rast_quat *out);
 
 /* Tutorial 4: a^n in polar form by de Moivre, r^n (cos nθ + I sin nθ) with
  * the I of a and nθ not reduced (so (I)^2 is reported as 1[180°] about I).
  * RAST_EDEGENERATE for a = 0 (no polar form) or non-finite input. */
 rast_status rast_quat_pow_polar(rast_quat a, int n, rast_quat_polar *out);
+rast_status rast_quat_pow_polar_rad(rast_quat a, int n, rast_quat_polar_rad *out);
 /* a^n for any integer n, through the polar form. a^0 = 1 (also for a = 0),
  * 0^n = 0 for n > 0; RAST_EDEGENERATE for a = 0 with n < 0, non-finite input,
  * or overflow. */
@@ -126,28 +156,31 @@ rast_status rast_quat_sqrt(rast_quat a, rast_quat roots[2]);
 
 /* ---- chapter 6: rotation ---- */
 
-/* The unit quaternion cos(φ/2) + I sin(φ/2) that rotates by φ degrees about
- * axis (notes §6.1). RAST_EDEGENERATE for a zero or non-finite axis or a
+/* The unit quaternion cos(φ/2) + I sin(φ/2) that rotates by φ = angle_deg
+ * about axis (notes §6.1): the angle is the whole turn, and the polar form's
+ * half_angle is φ/2. RAST_EDEGENERATE for a zero or non-finite axis or a
  * non-finite angle. */
-rast_status rast_quat_from_axis_angle(rast_vec3 axis, double degrees, rast_quat *out);
-rast_status rast_quat_from_axis_angle_rad(rast_vec3 axis, double radians, rast_quat *out);
+rast_status rast_quat_from_axis_angle(rast_vec3 axis, double angle_deg, rast_quat *out);
+rast_status rast_quat_from_axis_angle_rad(rast_vec3 axis, double angle_rad, rast_quat *out);
 
 /* The rotation of a unit (or any non-zero) quaternion q as a unit axis and an
  * angle in [0°, 180°] (q and -q are the same rotation; the sign of q is
  * chosen so that the angle is at most 180°). For the identity the axis is
  * undefined and i = (1, 0, 0) is returned with angle 0. RAST_EDEGENERATE for
  * the zero or a non-finite quaternion. */
-rast_status rast_quat_to_axis_angle(rast_quat q, rast_vec3 *axis, double *degrees);
-rast_status rast_quat_to_axis_angle_rad(rast_quat q, rast_vec3 *axis, double *radians);
+rast_status rast_quat_to_axis_angle(rast_quat q, rast_vec3 *axis, double *angle_deg);
+rast_status rast_quat_to_axis_angle_rad(rast_quat q, rast_vec3 *axis, double *angle_rad);
 
 /* §6.1: p' = q p q⁻¹ for the point p (as a pure quaternion). q need not be
  * unit: any non-zero multiple of a unit quaternion gives the same turn.
  * RAST_EDEGENERATE for q = 0 or non-finite input. */
 rast_status rast_quat_rotate_point(rast_quat q, rast_vec3 p, rast_vec3 *out);
 /* §6.1 examples 3-4: the same rotation about the parallel axis through
- * `centre`: q (p - c) q⁻¹ + c. */
-rast_status rast_quat_rotate_point_about(rast_quat q, rast_vec3 centre, rast_vec3 p,
-                                         rast_vec3 *out);
+ * axis_point c: q (p - c) q⁻¹ + c. The arguments of rast_quat_rotate_point,
+ * then the point the axis passes through, as rast_mat4_rotate_axis_through
+ * adds it after the axis. */
+rast_status rast_quat_rotate_point_through(rast_quat q, rast_vec3 p, rast_vec3 axis_point,
+                                           rast_vec3 *out);
 
 /* §6.2: the single quaternion for "first q1, then q2": q2 q1. */
 rast_quat rast_quat_compose(rast_quat q1, rast_quat q2);

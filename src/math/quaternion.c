@@ -119,12 +119,21 @@ rast_mat4 rast_quat_product_matrix(rast_quat b)
     return m;
 }
 
-rast_vec4 rast_quat_to_row(rast_quat a)
+rast_quat_row rast_quat_to_row(rast_quat q)
 {
-    return rast_vec4_make(a.w, a.x, a.y, a.z);
+    rast_quat_row row = {{q.w, q.x, q.y, q.z}};
+    return row;
 }
 
-rast_quat rast_quat_from_row(rast_vec4 row)
+rast_quat rast_quat_from_row(rast_quat_row row)
 {
-    return rast_quat_make(row.x, row.y, row.z, row.w);
+    return rast_quat_make(row.a[0], row.a[1], row.a[2], row.a[3]);
+}
+
+rast_quat_row rast_quat_row_mul_mat4(rast_quat_row row, rast_mat4 m)
+{
+    /* The same sums, in the same order, as rast_vec4_mul_mat4. */
+    rast_vec4 v = rast_vec4_mul_mat4(rast_vec4_make(row.a[0], row.a[1], row.a[2], row.a[3]), m);
+    rast_quat_row out = {{v.x, v.y, v.z, v.w}};
+    return out;
 }

@@ -31,11 +31,33 @@ static rast_quat from_polar_rad(double r, double theta, rast_vec3 axis)
     return rast_quat_make(r * cos(theta), axis.x * s, axis.y * s, axis.z * s);
 }
 
+rast_quat_polar rast_quat_polar_make(double r, double half_angle_deg, rast_vec3 axis)
+{
+    rast_quat_polar p = {r, half_angle_deg, axis};
+    return p;
+}
+
+rast_quat_polar_rad rast_quat_polar_rad_make(double r, double half_angle_rad, rast_vec3 axis)
+{
+    rast_quat_polar_rad p = {r, half_angle_rad, axis};
+    return p;
+}
+
 /* The polar form at the API: the angle in degrees. */
 static rast_quat_polar polar_deg(double r, double theta_rad, rast_vec3 axis)
 {
-    rast_quat_polar p = {.r = r, .theta_deg = rast_rad_to_deg(theta_rad), .axis = axis};
-    return p;
+    return rast_quat_polar_make(r, rast_rad_to_deg(theta_rad), axis);
+}
+
+rast_status rast_quat_to_polar_rad(rast_quat a, rast_quat_polar_rad *out)
+{
+    double r = 0.0, theta = 0.0;
+    rast_vec3 axis;
+    rast_status s = polar_rad(a, &r, &theta, &axis);
+    if (s == RAST_OK) {
+        *out = rast_quat_polar_rad_make(r, theta, axis);
+    }
+    return s;
 }
 
 rast_status rast_quat_to_polar(rast_quat a, rast_quat_polar *out)
@@ -49,15 +71,24 @@ rast_status rast_quat_to_polar(rast_quat a, rast_quat_polar *out)
     return s;
 }
 
-rast_status rast_quat_from_polar(rast_quat_polar polar, rast_quat *out)
+rast_status rast_quat_from_polar_rad(rast_quat_polar_rad polar, rast_quat *out)
 {
     rast_vec3 axis;
-    if (!isfinite(polar.r) || !isfinite(polar.theta_deg) ||
+    if (!isfinite(polar.r) || !isfinite(polar.half_angle_rad) ||
         rast_vec3_normalize(polar.axis, &axis) != RAST_OK) {
         return RAST_EDEGENERATE;
     }
-    *out = from_polar_rad(polar.r, rast_deg_to_rad(polar.theta_deg), axis);
+    *out = from_polar_rad(polar.r, polar.half_angle_rad, axis);
     return RAST_OK;
+}
+
+rast_status rast_quat_from_polar(rast_quat_polar polar, rast_quat *out)
+{
+    if (!isfinite(polar.half_angle_deg)) {
+        return RAST_EDEGENERATE;
+    }
+    return rast_quat_from_polar_rad(
+        rast_quat_polar_rad_make(polar.r, rast_deg_to_rad(polar.half_angle_deg), polar.axis), out);
 }
 
 /* de Moivre in radians: r^n and nθ, with the I of a. */
@@ -75,6 +106,17 @@ static rast_status pow_polar_rad(rast_quat a, int n, double *r, double *theta, r
     *r = rn;
     *theta = (double)n * t1;
     return RAST_OK;
+}
+
+rast_status rast_quat_pow_polar_rad(rast_quat a, int n, rast_quat_polar_rad *out)
+{
+    double r = 0.0, theta = 0.0;
+    rast_vec3 axis;
+    rast_status s = pow_polar_rad(a, n, &r, &theta, &axis);
+    if (s == RAST_OK) {
+        *out = rast_quat_polar_rad_make(r, theta, axis);
+    }
+    return s;
 }
 
 rast_status rast_quat_pow_polar(rast_quat a, int n, rast_quat_polar *out)

@@ -3,25 +3,25 @@
 
 #include <math.h>
 
-rast_status rast_quat_from_axis_angle_rad(rast_vec3 axis, double radians, rast_quat *out)
+rast_status rast_quat_from_axis_angle_rad(rast_vec3 axis, double angle_rad, rast_quat *out)
 {
     rast_vec3 u;
-    if (!isfinite(radians) || rast_vec3_normalize(axis, &u) != RAST_OK) {
+    if (!isfinite(angle_rad) || rast_vec3_normalize(axis, &u) != RAST_OK) {
         return RAST_EDEGENERATE;
     }
     /* q = cos θ + I sin θ turns by 2θ, so θ is half the wanted angle. */
-    double half = radians / 2.0;
+    double half = angle_rad / 2.0;
     double s = sin(half);
     *out = rast_quat_make(cos(half), u.x * s, u.y * s, u.z * s);
     return RAST_OK;
 }
 
-rast_status rast_quat_from_axis_angle(rast_vec3 axis, double degrees, rast_quat *out)
+rast_status rast_quat_from_axis_angle(rast_vec3 axis, double angle_deg, rast_quat *out)
 {
-    return rast_quat_from_axis_angle_rad(axis, rast_deg_to_rad(degrees), out);
+    return rast_quat_from_axis_angle_rad(axis, rast_deg_to_rad(angle_deg), out);
 }
 
-rast_status rast_quat_to_axis_angle_rad(rast_quat q, rast_vec3 *axis, double *radians)
+rast_status rast_quat_to_axis_angle_rad(rast_quat q, rast_vec3 *axis, double *angle_rad)
 {
     rast_quat u;
     if (rast_quat_normalize(q, &u) != RAST_OK) {
@@ -34,17 +34,17 @@ rast_status rast_quat_to_axis_angle_rad(rast_quat q, rast_vec3 *axis, double *ra
     }
     rast_vec3 v = rast_quat_vector(u);
     double len = rast_vec3_length(v);
-    *radians = 2.0 * atan2(len, u.w);
+    *angle_rad = 2.0 * atan2(len, u.w);
     *axis = len > 0.0 ? rast_vec3_scale(v, 1.0 / len) : rast_vec3_make(1.0, 0.0, 0.0);
     return RAST_OK;
 }
 
-rast_status rast_quat_to_axis_angle(rast_quat q, rast_vec3 *axis, double *degrees)
+rast_status rast_quat_to_axis_angle(rast_quat q, rast_vec3 *axis, double *angle_deg)
 {
-    double radians = 0.0;
-    rast_status s = rast_quat_to_axis_angle_rad(q, axis, &radians);
+    double rad = 0.0;
+    rast_status s = rast_quat_to_axis_angle_rad(q, axis, &rad);
     if (s == RAST_OK) {
-        *degrees = rast_rad_to_deg(radians);
+        *angle_deg = rast_rad_to_deg(rad);
     }
     return s;
 }
@@ -61,18 +61,19 @@ rast_status rast_quat_rotate_point(rast_quat q, rast_vec3 p, rast_vec3 *out)
     return RAST_OK;
 }
 
-rast_status rast_quat_rotate_point_about(rast_quat q, rast_vec3 centre, rast_vec3 p, rast_vec3 *out)
+rast_status rast_quat_rotate_point_through(rast_quat q, rast_vec3 p, rast_vec3 axis_point,
+                                           rast_vec3 *out)
 {
-    if (!rast_vec3_is_finite(centre)) {
+    if (!rast_vec3_is_finite(axis_point)) {
         return RAST_EDEGENERATE;
     }
     /* Translate the axis to the origin, rotate, translate back. */
     rast_vec3 turned;
-    rast_status s = rast_quat_rotate_point(q, rast_vec3_sub(p, centre), &turned);
+    rast_status s = rast_quat_rotate_point(q, rast_vec3_sub(p, axis_point), &turned);
     if (s != RAST_OK) {
         return s;
     }
-    *out = rast_vec3_add(turned, centre);
+    *out = rast_vec3_add(turned, axis_point);
     return RAST_OK;
 }
 

@@ -145,7 +145,7 @@ static void appA_4_pyramid(void **state)
     assert_ok(rast_quat_rotate_point(q, rast_vec3_make(0, 0, 1), &p));
     assert_vec3_near(p, rast_vec3_make(0.5, 0.146, 0.854), 0.0005);
     assert_ok(
-        rast_quat_rotate_point_about(q, rast_vec3_make(0, 1, 0), rast_vec3_make(0, 0, 0), &p));
+        rast_quat_rotate_point_through(q, rast_vec3_make(0, 0, 0), rast_vec3_make(0, 1, 0), &p));
     assert_vec3_near(p, rast_vec3_make(0.5, 0.5 * (1 - 1 / sqrt(2)), -0.5 * (1 - 1 / sqrt(2))),
                      EXACT);
     rast_mat4 m;

@@ -220,12 +220,12 @@ static void ch5_matrix_ex(void **state)
     rast_quat a = Q(2, 3, -1, 2), b = Q(-1, 2, 1, -3);
     rast_mat4 m = rast_quat_product_matrix(b);
     assert_mat4_near(m, MAT4(-1, 2, 1, -3, -2, -1, 3, 1, -1, -3, -1, -2, 3, -1, 2, -1), 0.0);
-    rast_quat ab = rast_quat_from_row(rast_vec4_mul_mat4(rast_quat_to_row(a), m));
+    rast_quat ab = rast_quat_from_row(rast_quat_row_mul_mat4(rast_quat_to_row(a), m));
     assert_quat_near(ab, Q(-1, 2, 16, -3), 0.0);
     assert_quat_near(mul(a, b), Q(-1, 2, 16, -3), 0.0);
     /* The order matters: ba differs. */
-    rast_quat ba =
-        rast_quat_from_row(rast_vec4_mul_mat4(rast_quat_to_row(b), rast_quat_product_matrix(a)));
+    rast_quat ba = rast_quat_from_row(
+        rast_quat_row_mul_mat4(rast_quat_to_row(b), rast_quat_product_matrix(a)));
     assert_quat_near(ba, mul(b, a), 0.0);
     assert_true(fabs(ba.y - ab.y) > 1);
 }
@@ -237,7 +237,7 @@ static void ch5_polar_ex1(void **state)
     (void)state;
     rast_quat_polar p = polar_ok(Q(1, 1, -2, 1));
     assert_near(p.r, sqrt(7), EXACT);
-    assert_near(p.theta_deg, 67.79, 0.005);
+    assert_near(p.half_angle_deg, 67.79, 0.005);
     assert_vec3_near(p.axis, unit(1, -2, 1), EXACT);
     rast_quat back;
     assert_ok(rast_quat_from_polar(p, &back));
@@ -249,7 +249,7 @@ static void ch5_polar_ex2(void **state)
     (void)state;
     rast_quat_polar p = polar_ok(Q(-1, 1, 2, -2));
     assert_near(p.r, sqrt(10), EXACT);
-    assert_near(p.theta_deg, 108.43, 0.005);
+    assert_near(p.half_angle_deg, 108.43, 0.005);
     assert_vec3_near(p.axis, rast_vec3_make(1.0 / 3, 2.0 / 3, -2.0 / 3), EXACT);
 }
 
@@ -258,7 +258,7 @@ static void ch5_polar_ex3(void **state)
     (void)state;
     rast_quat_polar p = polar_ok(Q(0, 1, -2, 0));
     assert_near(p.r, sqrt(5), EXACT);
-    assert_near(p.theta_deg, 90, EXACT);
+    assert_near(p.half_angle_deg, 90, EXACT);
     assert_vec3_near(p.axis, unit(1, -2, 0), EXACT);
 }
 
@@ -269,7 +269,7 @@ static void ch5_polar_ex4(void **state)
      * answer √3 (cos 90° + I sin 90°), I = (i + j + k)/√3, is right. */
     rast_quat_polar p = polar_ok(Q(0, 1, 1, 1));
     assert_near(p.r, sqrt(3), EXACT);
-    assert_near(p.theta_deg, 90, EXACT);
+    assert_near(p.half_angle_deg, 90, EXACT);
     assert_vec3_near(p.axis, unit(1, 1, 1), EXACT);
 }
 
@@ -279,10 +279,10 @@ static void ch5_polar_real_quaternion(void **state)
     /* No vector part: I is undefined and rast takes i. */
     rast_quat_polar p = polar_ok(Q(-4, 0, 0, 0));
     assert_near(p.r, 4, 0.0);
-    assert_near(p.theta_deg, 180, EXACT);
+    assert_near(p.half_angle_deg, 180, EXACT);
     assert_vec3_near(p.axis, rast_vec3_make(1, 0, 0), 0.0);
     p = polar_ok(Q(2.5, 0, 0, 0));
-    assert_near(p.theta_deg, 0, 0.0);
+    assert_near(p.half_angle_deg, 0, 0.0);
     assert_vec3_near(p.axis, rast_vec3_make(1, 0, 0), 0.0);
     /* Zero has no argument. */
     rast_quat_polar z = {9, 9, {9, 9, 9}};
@@ -398,7 +398,7 @@ static void ch5_tut3i(void **state)
     (void)state;
     rast_quat_polar p = polar_ok(Q(2, -1, 0, 1));
     assert_near(p.r, sqrt(6), EXACT);
-    assert_near(p.theta_deg, 35.26, 0.005);
+    assert_near(p.half_angle_deg, 35.26, 0.005);
     assert_vec3_near(p.axis, unit(-1, 0, 1), EXACT);
 }
 
@@ -407,7 +407,7 @@ static void ch5_tut3ii(void **state)
     (void)state;
     rast_quat_polar p = polar_ok(Q(0.5, 0.5, -0.5, -0.5));
     assert_near(p.r, 1, EXACT);
-    assert_near(p.theta_deg, 60, EXACT);
+    assert_near(p.half_angle_deg, 60, EXACT);
     assert_vec3_near(p.axis, unit(1, -1, -1), EXACT);
 }
 
@@ -416,7 +416,7 @@ static void ch5_tut3iii(void **state)
     (void)state;
     rast_quat_polar p = polar_ok(Q(0, 2, 1, -3));
     assert_near(p.r, sqrt(14), EXACT);
-    assert_near(p.theta_deg, 90, EXACT);
+    assert_near(p.half_angle_deg, 90, EXACT);
     assert_vec3_near(p.axis, unit(2, 1, -3), EXACT);
 }
 
@@ -425,7 +425,7 @@ static void ch5_tut3iv(void **state)
     (void)state;
     rast_quat_polar p = polar_ok(Q(-1, 0, 1, 2));
     assert_near(p.r, sqrt(6), EXACT);
-    assert_near(p.theta_deg, 114.09, 0.005);
+    assert_near(p.half_angle_deg, 114.09, 0.005);
     assert_vec3_near(p.axis, unit(0, 1, 2), EXACT);
 }
 
@@ -457,13 +457,13 @@ static void ch5_tut4i(void **state)
     rast_quat_polar p;
     assert_ok(rast_quat_pow_polar(a, 2, &p));
     assert_near(p.r, 3, EXACT);
-    assert_near(p.theta_deg, 109.47, 0.005);
+    assert_near(p.half_angle_deg, 109.47, 0.005);
     assert_vec3_near(p.axis, unit(1, 0, -1), EXACT);
     /* The product itself, -1 + 2i - 2k, has the same polar form. */
     assert_quat_near(mul(a, a), Q(-1, 2, 0, -2), 0.0);
     rast_quat_polar direct = polar_ok(mul(a, a));
     assert_near(direct.r, 3, EXACT);
-    assert_near(direct.theta_deg, p.theta_deg, 1e-12);
+    assert_near(direct.half_angle_deg, p.half_angle_deg, 1e-12);
     assert_vec3_near(direct.axis, p.axis, EXACT);
 }
 
@@ -474,7 +474,7 @@ static void ch5_tut4ii(void **state)
     rast_quat_polar p;
     assert_ok(rast_quat_pow_polar(a, 2, &p));
     assert_near(p.r, 1, EXACT);
-    assert_near(p.theta_deg, 180, EXACT);
+    assert_near(p.half_angle_deg, 180, EXACT);
     assert_vec3_near(p.axis, unit(1, -1, 1), EXACT);
     /* cos 180° + I sin 180° = -1: a unit pure quaternion squares to -1. */
     rast_quat sq;

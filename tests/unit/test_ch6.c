@@ -31,7 +31,7 @@ static rast_vec3 rotate(rast_quat q, rast_vec3 p)
 static rast_vec3 rotate_about(rast_quat q, rast_vec3 c, rast_vec3 p)
 {
     rast_vec3 r = {NAN, NAN, NAN};
-    assert_ok(rast_quat_rotate_point_about(q, c, p, &r));
+    assert_ok(rast_quat_rotate_point_through(q, p, c, &r));
     return r;
 }
 
@@ -193,9 +193,9 @@ static void ch6_rejects_degenerate(void **state)
                      RAST_EDEGENERATE);
     assert_int_equal(rast_quat_rotate_point(rast_quat_make(1, 0, 0, 0), V(1, NAN, 3), &p),
                      RAST_EDEGENERATE);
-    assert_int_equal(
-        rast_quat_rotate_point_about(rast_quat_make(1, 0, 0, 0), V(INFINITY, 0, 0), V(1, 2, 3), &p),
-        RAST_EDEGENERATE);
+    assert_int_equal(rast_quat_rotate_point_through(rast_quat_make(1, 0, 0, 0), V(1, 2, 3),
+                                                    V(INFINITY, 0, 0), &p),
+                     RAST_EDEGENERATE);
     assert_vec3_near(p, V(7, 7, 7), 0.0);
     /* A non-unit quaternion rotates like its unit multiple (q p q⁻¹). */
     rast_quat u = axis_angle(V(1, 0, 0), 90);

@@ -69,7 +69,7 @@ static void props_product_matrix_is_product(void **state)
     for (int n = 0; n < PROPERTY_CASES; n++) {
         rast_quat a = random_quat(&rng), b = random_quat(&rng);
         rast_quat by_m = rast_quat_from_row(
-            rast_vec4_mul_mat4(rast_quat_to_row(a), rast_quat_product_matrix(b)));
+            rast_quat_row_mul_mat4(rast_quat_to_row(a), rast_quat_product_matrix(b)));
         assert_quat_near(by_m, rast_quat_mul(a, b), 1e-14);
     }
 }
