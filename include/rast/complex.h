@@ -62,16 +62,16 @@ double rast_complex_modulus(rast_complex z);
 
 /* §4.9: the principal argument, in (-180°, 180°] (radians: (-π, π]).
  * RAST_EDEGENERATE for z = 0 (no argument) or non-finite z. */
-rast_status rast_complex_arg(rast_complex z, double *degrees);
-rast_status rast_complex_arg_rad(rast_complex z, double *radians);
+rast_status rast_complex_arg(rast_complex z, double *angle_deg);
+rast_status rast_complex_arg_rad(rast_complex z, double *angle_rad);
 
 /* §4.8: z = r[θ], with r = |z| and θ the principal argument. RAST_EDEGENERATE
  * for z = 0 or non-finite z. */
-rast_status rast_complex_to_polar(rast_complex z, double *r, double *degrees);
-rast_status rast_complex_to_polar_rad(rast_complex z, double *r, double *radians);
+rast_status rast_complex_to_polar(rast_complex z, double *r, double *angle_deg);
+rast_status rast_complex_to_polar_rad(rast_complex z, double *r, double *angle_rad);
 /* r(cos θ + i sin θ). */
-rast_complex rast_complex_from_polar(double r, double degrees);
-rast_complex rast_complex_from_polar_rad(double r, double radians);
+rast_complex rast_complex_from_polar(double r, double angle_deg);
+rast_complex rast_complex_from_polar_rad(double r, double angle_rad);
 
 /* §4.3 and tutorial 3: z^n for any integer n, by repeated squaring (so small
  * Gaussian integers stay exact: i^4 = 1, (-4i)^5 = -1024i). z^0 = 1, also for

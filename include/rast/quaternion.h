@@ -98,6 +98,7 @@ typedef struct rast_quat_row {
     double a[4];
 } rast_quat_row;
 
+rast_quat_row rast_quat_row_make(double a0, double a1, double a2, double a3);
 rast_quat_row rast_quat_to_row(rast_quat q);
 rast_quat rast_quat_from_row(rast_quat_row row);
 /* (a0 a1 a2 a3) . M, a row times a matrix:

@@ -43,33 +43,33 @@ rast_mat4 rast_mat4_scale(rast_vec3 s);
 rast_mat4 rast_mat4_scale_about(rast_vec3 s, rast_vec3 c);
 
 /* §2.4: rotation about the x, y and z axes. */
-rast_mat4 rast_mat4_rotate_x(double degrees);
-rast_mat4 rast_mat4_rotate_y(double degrees);
-rast_mat4 rast_mat4_rotate_z(double degrees);
-rast_mat4 rast_mat4_rotate_x_rad(double radians);
-rast_mat4 rast_mat4_rotate_y_rad(double radians);
-rast_mat4 rast_mat4_rotate_z_rad(double radians);
+rast_mat4 rast_mat4_rotate_x(double angle_deg);
+rast_mat4 rast_mat4_rotate_y(double angle_deg);
+rast_mat4 rast_mat4_rotate_z(double angle_deg);
+rast_mat4 rast_mat4_rotate_x_rad(double angle_rad);
+rast_mat4 rast_mat4_rotate_y_rad(double angle_rad);
+rast_mat4 rast_mat4_rotate_z_rad(double angle_rad);
 
 /* §2.5 example / chapter 2 tutorial 2: the tilt, R_x(θx) . R_y(θy), a turn
  * about x followed by one about y. The order matters: R_y . R_x differs. */
-rast_mat4 rast_mat4_tilt(double x_degrees, double y_degrees);
-rast_mat4 rast_mat4_tilt_rad(double x_radians, double y_radians);
+rast_mat4 rast_mat4_tilt(double x_angle_deg, double y_angle_deg);
+rast_mat4 rast_mat4_tilt_rad(double x_angle_rad, double y_angle_rad);
 
 /* §2.6 / A.1: R_{θ,v}, rotation by θ about the axis v through the origin (v
  * need not be unit; it is normalised to (α, β, γ) for the boxed matrix).
  * RAST_EDEGENERATE for a zero or non-finite axis, RAST_EINVAL for a
  * non-finite angle. */
-rast_status rast_mat4_rotate_axis(rast_vec3 axis, double degrees, rast_mat4 *out);
-rast_status rast_mat4_rotate_axis_rad(rast_vec3 axis, double radians, rast_mat4 *out);
+rast_status rast_mat4_rotate_axis(rast_vec3 axis, double angle_deg, rast_mat4 *out);
+rast_status rast_mat4_rotate_axis_rad(rast_vec3 axis, double angle_rad, rast_mat4 *out);
 /* The same R_{θ,v} as a 3x3 matrix acting on vectors, (x y z) . R. */
-rast_status rast_mat3_rotate_axis(rast_vec3 axis, double degrees, rast_mat3 *out);
-rast_status rast_mat3_rotate_axis_rad(rast_vec3 axis, double radians, rast_mat3 *out);
+rast_status rast_mat3_rotate_axis(rast_vec3 axis, double angle_deg, rast_mat3 *out);
+rast_status rast_mat3_rotate_axis_rad(rast_vec3 axis, double angle_rad, rast_mat3 *out);
 
 /* §2.6 example (ii): rotation about the axis v through the point p,
  * T_-p . R_{θ,v} . T_p. RAST_EINVAL for a non-finite point. */
-rast_status rast_mat4_rotate_axis_through(rast_vec3 axis, rast_vec3 point, double degrees,
+rast_status rast_mat4_rotate_axis_through(rast_vec3 axis, rast_vec3 point, double angle_deg,
                                           rast_mat4 *out);
-rast_status rast_mat4_rotate_axis_through_rad(rast_vec3 axis, rast_vec3 point, double radians,
+rast_status rast_mat4_rotate_axis_through_rad(rast_vec3 axis, rast_vec3 point, double angle_rad,
                                               rast_mat4 *out);
 
 /* A.2: the same rotation applied to one point p directly,

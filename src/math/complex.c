@@ -70,7 +70,7 @@ double rast_complex_modulus(rast_complex z)
     return hypot(z.re, z.im);
 }
 
-rast_status rast_complex_arg_rad(rast_complex z, double *radians)
+rast_status rast_complex_arg_rad(rast_complex z, double *angle_rad)
 {
     if (!rast_complex_is_finite(z) || (z.re == 0.0 && z.im == 0.0)) {
         return RAST_EDEGENERATE;
@@ -81,22 +81,22 @@ rast_status rast_complex_arg_rad(rast_complex z, double *radians)
     if (t <= -RAST_PI) {
         t = RAST_PI;
     }
-    *radians = t;
+    *angle_rad = t;
     return RAST_OK;
 }
 
-rast_status rast_complex_arg(rast_complex z, double *degrees)
+rast_status rast_complex_arg(rast_complex z, double *angle_deg)
 {
     double t = 0.0;
     rast_status s = rast_complex_arg_rad(z, &t);
     if (s != RAST_OK) {
         return s;
     }
-    *degrees = rast_rad_to_deg(t);
+    *angle_deg = rast_rad_to_deg(t);
     return RAST_OK;
 }
 
-rast_status rast_complex_to_polar_rad(rast_complex z, double *r, double *radians)
+rast_status rast_complex_to_polar_rad(rast_complex z, double *r, double *angle_rad)
 {
     double t = 0.0;
     rast_status s = rast_complex_arg_rad(z, &t);
@@ -104,28 +104,28 @@ rast_status rast_complex_to_polar_rad(rast_complex z, double *r, double *radians
         return s;
     }
     *r = rast_complex_modulus(z);
-    *radians = t;
+    *angle_rad = t;
     return RAST_OK;
 }
 
-rast_status rast_complex_to_polar(rast_complex z, double *r, double *degrees)
+rast_status rast_complex_to_polar(rast_complex z, double *r, double *angle_deg)
 {
     double t = 0.0;
     rast_status s = rast_complex_to_polar_rad(z, r, &t);
     if (s == RAST_OK) {
-        *degrees = rast_rad_to_deg(t);
+        *angle_deg = rast_rad_to_deg(t);
     }
     return s;
 }
 
-rast_complex rast_complex_from_polar_rad(double r, double radians)
+rast_complex rast_complex_from_polar_rad(double r, double angle_rad)
 {
-    return rast_complex_make(r * cos(radians), r * sin(radians));
+    return rast_complex_make(r * cos(angle_rad), r * sin(angle_rad));
 }
 
-rast_complex rast_complex_from_polar(double r, double degrees)
+rast_complex rast_complex_from_polar(double r, double angle_deg)
 {
-    return rast_complex_from_polar_rad(r, rast_deg_to_rad(degrees));
+    return rast_complex_from_polar_rad(r, rast_deg_to_rad(angle_deg));
 }
 
 /* z^m for m >= 0 by repeated squaring: exact while the parts stay small

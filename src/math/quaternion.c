@@ -119,10 +119,15 @@ rast_mat4 rast_quat_product_matrix(rast_quat b)
     return m;
 }
 
+rast_quat_row rast_quat_row_make(double a0, double a1, double a2, double a3)
+{
+    rast_quat_row row = {{a0, a1, a2, a3}};
+    return row;
+}
+
 rast_quat_row rast_quat_to_row(rast_quat q)
 {
-    rast_quat_row row = {{q.w, q.x, q.y, q.z}};
-    return row;
+    return rast_quat_row_make(q.w, q.x, q.y, q.z);
 }
 
 rast_quat rast_quat_from_row(rast_quat_row row)

@@ -7,9 +7,9 @@
 
 #include <math.h>
 
-void rast_sincos_deg_(double degrees, double *s, double *c)
+void rast_sincos_deg_(double angle_deg, double *s, double *c)
 {
-    double r = fmod(degrees, 360.0); /* exact, in (-360, 360) */
+    double r = fmod(angle_deg, 360.0); /* exact, in (-360, 360) */
     if (r < 0.0) {
         r += 360.0;
     }
@@ -21,7 +21,7 @@ void rast_sincos_deg_(double degrees, double *s, double *c)
         *c = exact_c[q];
         return;
     }
-    double rad = rast_deg_to_rad(degrees);
+    double rad = rast_deg_to_rad(angle_deg);
     *s = sin(rad);
     *c = cos(rad);
 }
@@ -58,52 +58,52 @@ static rast_mat4 rotate_z_sc(double s, double c)
     return m;
 }
 
-rast_mat4 rast_mat4_rotate_x(double degrees)
+rast_mat4 rast_mat4_rotate_x(double angle_deg)
 {
     double s, c;
-    rast_sincos_deg_(degrees, &s, &c);
+    rast_sincos_deg_(angle_deg, &s, &c);
     return rotate_x_sc(s, c);
 }
 
-rast_mat4 rast_mat4_rotate_y(double degrees)
+rast_mat4 rast_mat4_rotate_y(double angle_deg)
 {
     double s, c;
-    rast_sincos_deg_(degrees, &s, &c);
+    rast_sincos_deg_(angle_deg, &s, &c);
     return rotate_y_sc(s, c);
 }
 
-rast_mat4 rast_mat4_rotate_z(double degrees)
+rast_mat4 rast_mat4_rotate_z(double angle_deg)
 {
     double s, c;
-    rast_sincos_deg_(degrees, &s, &c);
+    rast_sincos_deg_(angle_deg, &s, &c);
     return rotate_z_sc(s, c);
 }
 
-rast_mat4 rast_mat4_rotate_x_rad(double radians)
+rast_mat4 rast_mat4_rotate_x_rad(double angle_rad)
 {
-    return rotate_x_sc(sin(radians), cos(radians));
+    return rotate_x_sc(sin(angle_rad), cos(angle_rad));
 }
 
-rast_mat4 rast_mat4_rotate_y_rad(double radians)
+rast_mat4 rast_mat4_rotate_y_rad(double angle_rad)
 {
-    return rotate_y_sc(sin(radians), cos(radians));
+    return rotate_y_sc(sin(angle_rad), cos(angle_rad));
 }
 
-rast_mat4 rast_mat4_rotate_z_rad(double radians)
+rast_mat4 rast_mat4_rotate_z_rad(double angle_rad)
 {
-    return rotate_z_sc(sin(radians), cos(radians));
+    return rotate_z_sc(sin(angle_rad), cos(angle_rad));
 }
 
 /* ---- §2.5: the tilt ---- */
 
-rast_mat4 rast_mat4_tilt(double x_degrees, double y_degrees)
+rast_mat4 rast_mat4_tilt(double x_angle_deg, double y_angle_deg)
 {
-    return rast_mat4_mul(rast_mat4_rotate_x(x_degrees), rast_mat4_rotate_y(y_degrees));
+    return rast_mat4_mul(rast_mat4_rotate_x(x_angle_deg), rast_mat4_rotate_y(y_angle_deg));
 }
 
-rast_mat4 rast_mat4_tilt_rad(double x_radians, double y_radians)
+rast_mat4 rast_mat4_tilt_rad(double x_angle_rad, double y_angle_rad)
 {
-    return rast_mat4_mul(rast_mat4_rotate_x_rad(x_radians), rast_mat4_rotate_y_rad(y_radians));
+    return rast_mat4_mul(rast_mat4_rotate_x_rad(x_angle_rad), rast_mat4_rotate_y_rad(y_angle_rad));
 }
 
 /* ---- §2.6 / A.1: R_{θ,v} ---- */
@@ -131,38 +131,38 @@ static rast_status rotation_sc(rast_vec3 axis, double s, double c, rast_mat3 *ou
     return RAST_OK;
 }
 
-rast_status rast_mat3_rotate_axis(rast_vec3 axis, double degrees, rast_mat3 *out)
+rast_status rast_mat3_rotate_axis(rast_vec3 axis, double angle_deg, rast_mat3 *out)
 {
     double s, c;
-    if (!isfinite(degrees)) {
+    if (!isfinite(angle_deg)) {
         return rast_vec3_is_finite(axis) ? RAST_EINVAL : RAST_EDEGENERATE;
     }
-    rast_sincos_deg_(degrees, &s, &c);
+    rast_sincos_deg_(angle_deg, &s, &c);
     return rotation_sc(axis, s, c, out);
 }
 
-rast_status rast_mat3_rotate_axis_rad(rast_vec3 axis, double radians, rast_mat3 *out)
+rast_status rast_mat3_rotate_axis_rad(rast_vec3 axis, double angle_rad, rast_mat3 *out)
 {
-    if (!isfinite(radians)) {
+    if (!isfinite(angle_rad)) {
         return rast_vec3_is_finite(axis) ? RAST_EINVAL : RAST_EDEGENERATE;
     }
-    return rotation_sc(axis, sin(radians), cos(radians), out);
+    return rotation_sc(axis, sin(angle_rad), cos(angle_rad), out);
 }
 
-rast_status rast_mat4_rotate_axis(rast_vec3 axis, double degrees, rast_mat4 *out)
+rast_status rast_mat4_rotate_axis(rast_vec3 axis, double angle_deg, rast_mat4 *out)
 {
     rast_mat3 r;
-    rast_status st = rast_mat3_rotate_axis(axis, degrees, &r);
+    rast_status st = rast_mat3_rotate_axis(axis, angle_deg, &r);
     if (st == RAST_OK) {
         *out = rast_mat4_from_mat3(r);
     }
     return st;
 }
 
-rast_status rast_mat4_rotate_axis_rad(rast_vec3 axis, double radians, rast_mat4 *out)
+rast_status rast_mat4_rotate_axis_rad(rast_vec3 axis, double angle_rad, rast_mat4 *out)
 {
     rast_mat3 r;
-    rast_status st = rast_mat3_rotate_axis_rad(axis, radians, &r);
+    rast_status st = rast_mat3_rotate_axis_rad(axis, angle_rad, &r);
     if (st == RAST_OK) {
         *out = rast_mat4_from_mat3(r);
     }
@@ -181,19 +181,19 @@ static rast_status conjugate_by_translation(rast_mat3 r, rast_vec3 point, rast_m
     return rast_store_finite_(rast_then_translate_(m, point), out);
 }
 
-rast_status rast_mat4_rotate_axis_through(rast_vec3 axis, rast_vec3 point, double degrees,
+rast_status rast_mat4_rotate_axis_through(rast_vec3 axis, rast_vec3 point, double angle_deg,
                                           rast_mat4 *out)
 {
     rast_mat3 r;
-    rast_status st = rast_mat3_rotate_axis(axis, degrees, &r);
+    rast_status st = rast_mat3_rotate_axis(axis, angle_deg, &r);
     return st != RAST_OK ? st : conjugate_by_translation(r, point, out);
 }
 
-rast_status rast_mat4_rotate_axis_through_rad(rast_vec3 axis, rast_vec3 point, double radians,
+rast_status rast_mat4_rotate_axis_through_rad(rast_vec3 axis, rast_vec3 point, double angle_rad,
                                               rast_mat4 *out)
 {
     rast_mat3 r;
-    rast_status st = rast_mat3_rotate_axis_rad(axis, radians, &r);
+    rast_status st = rast_mat3_rotate_axis_rad(axis, angle_rad, &r);
     return st != RAST_OK ? st : conjugate_by_translation(r, point, out);
 }
 

@@ -16,7 +16,7 @@
 
 /* sin and cos of an angle in degrees. Whole multiples of 90° give exact
  * 0 and ±1, so R_x(90) or a half turn has clean zeros instead of 6e-17. */
-void rast_sincos_deg_(double degrees, double *s, double *c);
+void rast_sincos_deg_(double angle_deg, double *s, double *c);
 
 /* R_{θ,v} of notes §2.6 as a 3x3 block, for a unit axis (α, β, γ) and the
  * sine and cosine of θ. */
