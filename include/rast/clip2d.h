@@ -6,7 +6,9 @@
  * complement and keeps the part outside. The window is a rast_rect2 (see
  * rast/viewing2d.h) and its boundary counts as inside: a segment that only
  * touches an edge or a corner is visible, as a segment or a single point.
- * Points are plain (x, y) pairs here; no matrix is involved.
+ * Points are plain (x, y) pairs here; no matrix is involved. As docs/api.md
+ * asks of functions named after an operation, the window that defines the
+ * clip comes first, then what is clipped, then the outputs.
  *
  * Lines use Liang-Barsky rather than Cohen-Sutherland: it finds the entry and
  * exit parameters t0 <= t1 of P(t) = P0 + t (P1 - P0) in one pass with no

@@ -6,7 +6,7 @@
  * by the conjugate of the denominator §4.7, and the polar form r[θ] =
  * r(cos θ + i sin θ) with modulus and argument §4.8-§4.9.
  *
- * Conventions:
+ * Conventions (docs/api.md gives the ones every maths header shares):
  * - Angles are degrees at the API; each function taking or giving an angle
  *   has a _rad twin.
  * - The principal argument lies in (-180°, 180°]: the negative real axis has

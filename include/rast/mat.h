@@ -8,6 +8,8 @@
  * the transpose of the column-vector (OpenGL) form.
  *
  * m[r][c] is row r, column c, both from 0, so the notes' entry R23 is m[1][2].
+ * Argument order, names and errors follow docs/api.md: the matrix first,
+ * outputs last.
  *
  * 3x3 matrices act on 2D homogeneous rows (x, y, 1) (the viewing
  * transformations of chapter 1) or on 3D vectors (rotations without

@@ -4,7 +4,8 @@
  * Convention: row vectors, P' = P . M; every matrix is the notes' own. Most of
  * these matrices leave w ≠ 1, so the image of a point is found by the
  * homogeneous divide (rast_mat4_apply_point does it). A plane is
- * a x + b y + c z = d (rast_plane).
+ * a x + b y + c z = d (rast_plane). Arguments follow docs/api.md: a centre
+ * of projection before its plane, then the point, outputs last.
  *
  * Implements: §3.1 Par_i, Par_j, Par_k; §3.1.1 T_orth onto any plane;
  * tutorial 3.13 T_par along any direction onto any plane; §3.2.1 Per_k(D)

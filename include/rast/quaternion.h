@@ -24,6 +24,8 @@
  * the row-vector convention: p' = p . M, so "first q1, then q2" is
  * M(q1) . M(q2), the matrix form of q2 q1.
  *
+ * Arguments follow docs/api.md: the quaternion first, then the point it
+ * moves, then the point its axis passes through; outputs last.
  * Angles are degrees at the API, and every function that takes or gives an
  * angle has a _rad twin. Two angles appear, named for what they are: the
  * whole turn (angle_deg, of the axis-angle functions) and the notes' θ of

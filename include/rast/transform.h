@@ -4,6 +4,8 @@
  * Convention: row vectors, P' = P . M (notes §2.5). Every matrix here is the
  * notes' own, so it is the transpose of the OpenGL (column-vector) matrix.
  * Compose in application order: "first A, then B" is rast_mat4_mul(A, B).
+ * Arguments follow docs/api.md: the object first, then the notes' order (an
+ * axis, then the point it passes through, then the angle), outputs last.
  * Angles are in degrees; each function that takes an angle has a _rad twin.
  * A positive angle turns by the right-hand rule about the axis (notes §2.4).
  * The degree forms give exact 0 and ±1 for whole multiples of 90°.

@@ -116,7 +116,8 @@ rast_vec4 rast_vec4_point(rast_vec3 p);
 /* (x/w, y/w, z/w): the homogeneous divide; RAST_EDEGENERATE when w = 0. */
 rast_status rast_vec4_divide(rast_vec4 h, rast_vec3 *out);
 
-/* ---- planes ---- */
+/* ---- planes ---- (the mirror plane of two points, chapter 2 tutorial 9, is
+ * rast_plane_mirror in rast/transform.h) */
 
 /* The plane a x + b y + c z = d, as the notes write it. */
 rast_plane rast_plane_make(double a, double b, double c, double d);

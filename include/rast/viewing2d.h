@@ -6,7 +6,9 @@
  * Convention: a 2D point is the homogeneous row (x, y, 1) and P' = P . M
  * (rast_mat3_apply_point). Matrices compose left to right in the order they
  * apply, so "T_w, then S, then T_v" is T_w . S . T_v, and a translation sits
- * in the bottom row.
+ * in the bottom row. Arguments follow docs/api.md: the value acted on first
+ * (a window before its viewport), outputs last, angles in degrees with _rad
+ * twins.
  *
  * Implements:
  *   §1.2  T_w, S_{sx,sy}, T_v one by one, their product, and the closed form
