@@ -39,10 +39,10 @@
 /* §2.2: T_v, the vector v in the bottom row. */
 rast_mat4 rast_mat4_translate(rast_vec3 v);
 
-/* §2.3: S_{sx,sy,sz} about the origin, and about a fixed point c
- * (T_-c . S . T_c). */
+/* §2.3: S_{sx,sy,sz} about the origin, and about a fixed point, the centre
+ * c (T_-c . S . T_c). */
 rast_mat4 rast_mat4_scale(rast_vec3 s);
-rast_mat4 rast_mat4_scale_about(rast_vec3 s, rast_vec3 c);
+rast_mat4 rast_mat4_scale_about(rast_vec3 s, rast_vec3 centre);
 
 /* §2.4: rotation about the x, y and z axes. */
 rast_mat4 rast_mat4_rotate_x(double angle_deg);
@@ -67,12 +67,12 @@ rast_status rast_mat4_rotate_axis_rad(rast_vec3 axis, double angle_rad, rast_mat
 rast_status rast_mat3_rotate_axis(rast_vec3 axis, double angle_deg, rast_mat3 *out);
 rast_status rast_mat3_rotate_axis_rad(rast_vec3 axis, double angle_rad, rast_mat3 *out);
 
-/* §2.6 example (ii): rotation about the axis v through the point p,
- * T_-p . R_{θ,v} . T_p. RAST_EINVAL for a non-finite point. */
-rast_status rast_mat4_rotate_axis_through(rast_vec3 axis, rast_vec3 point, double angle_deg,
+/* §2.6 example (ii): rotation about the axis v through the point
+ * p = axis_point, T_-p . R_{θ,v} . T_p. RAST_EINVAL for a non-finite point. */
+rast_status rast_mat4_rotate_axis_through(rast_vec3 axis, rast_vec3 axis_point, double angle_deg,
                                           rast_mat4 *out);
-rast_status rast_mat4_rotate_axis_through_rad(rast_vec3 axis, rast_vec3 point, double angle_rad,
-                                              rast_mat4 *out);
+rast_status rast_mat4_rotate_axis_through_rad(rast_vec3 axis, rast_vec3 axis_point,
+                                              double angle_rad, rast_mat4 *out);
 
 /* A.2: the same rotation applied to one point p directly,
  * p' = R3 (p - c) + c, with the 3x3 matrix and no homogeneous coordinates

@@ -181,20 +181,20 @@ static rast_status conjugate_by_translation(rast_mat3 r, rast_vec3 point, rast_m
     return rast_store_finite_(rast_then_translate_(m, point), out);
 }
 
-rast_status rast_mat4_rotate_axis_through(rast_vec3 axis, rast_vec3 point, double angle_deg,
+rast_status rast_mat4_rotate_axis_through(rast_vec3 axis, rast_vec3 axis_point, double angle_deg,
                                           rast_mat4 *out)
 {
     rast_mat3 r;
     rast_status st = rast_mat3_rotate_axis(axis, angle_deg, &r);
-    return st != RAST_OK ? st : conjugate_by_translation(r, point, out);
+    return st != RAST_OK ? st : conjugate_by_translation(r, axis_point, out);
 }
 
-rast_status rast_mat4_rotate_axis_through_rad(rast_vec3 axis, rast_vec3 point, double angle_rad,
-                                              rast_mat4 *out)
+rast_status rast_mat4_rotate_axis_through_rad(rast_vec3 axis, rast_vec3 axis_point,
+                                              double angle_rad, rast_mat4 *out)
 {
     rast_mat3 r;
     rast_status st = rast_mat3_rotate_axis_rad(axis, angle_rad, &r);
-    return st != RAST_OK ? st : conjugate_by_translation(r, point, out);
+    return st != RAST_OK ? st : conjugate_by_translation(r, axis_point, out);
 }
 
 /* ---- A.2: one point, no homogeneous coordinates ---- */

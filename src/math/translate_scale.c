@@ -34,9 +34,9 @@ rast_mat4 rast_mat4_scale(rast_vec3 s)
     return m;
 }
 
-rast_mat4 rast_mat4_scale_about(rast_vec3 s, rast_vec3 c)
+rast_mat4 rast_mat4_scale_about(rast_vec3 s, rast_vec3 centre)
 {
-    /* T_-c . S . T_c: move c to the origin, scale, move back. */
-    rast_mat4 m = rast_mat4_mul(rast_mat4_translate(rast_vec3_neg(c)), rast_mat4_scale(s));
-    return rast_then_translate_(m, c);
+    /* T_-c . S . T_c: move the centre c to the origin, scale, move back. */
+    rast_mat4 m = rast_mat4_mul(rast_mat4_translate(rast_vec3_neg(centre)), rast_mat4_scale(s));
+    return rast_then_translate_(m, centre);
 }
