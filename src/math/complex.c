@@ -72,17 +72,9 @@ double rast_complex_modulus(rast_complex z)
 
 rast_status rast_complex_arg_rad(rast_complex z, double *angle_rad)
 {
-    if (!rast_complex_is_finite(z) || (z.re == 0.0 && z.im == 0.0)) {
-        return RAST_EDEGENERATE;
-    }
-    double t = atan2(z.im, z.re);
-    /* atan2 gives -π for a negative real with im = -0 (or rounding to it);
-     * the principal range is half-open, (-π, π]. */
-    if (t <= -RAST_PI) {
-        t = RAST_PI;
-    }
-    *angle_rad = t;
-    return RAST_OK;
+    /* The argument of a + bi is the direction of the plane point (a, b),
+     * with the same principal range (-π, π]. */
+    return rast_vec2_arg_rad(rast_vec2_make(z.re, z.im), angle_rad);
 }
 
 rast_status rast_complex_arg(rast_complex z, double *angle_deg)

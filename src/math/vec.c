@@ -2,6 +2,8 @@
  * vec2.c, planes in plane.c. */
 #include "rast/vec.h"
 
+#include "math/angle_internal.h"
+
 #include <math.h>
 
 double rast_deg_to_rad(double angle_deg)
@@ -99,10 +101,7 @@ rast_status rast_vec3_angle(rast_vec3 a, rast_vec3 b, double *angle_deg)
 {
     double t = 0.0;
     rast_status st = rast_vec3_angle_rad(a, b, &t);
-    if (st == RAST_OK) {
-        *angle_deg = rast_rad_to_deg(t);
-    }
-    return st;
+    return rast_deg_result_(st, t, angle_deg);
 }
 
 rast_status rast_vec4_divide(rast_vec4 h, rast_vec3 *out)

@@ -1,6 +1,8 @@
 /* 2D vectors and plane points (see rast/vec.h). */
 #include "rast/vec.h"
 
+#include "math/angle_internal.h"
+
 #include <math.h>
 
 rast_vec2 rast_vec2_make(double x, double y)
@@ -78,10 +80,7 @@ rast_status rast_vec2_arg(rast_vec2 v, double *angle_deg)
 {
     double t = 0.0;
     rast_status st = rast_vec2_arg_rad(v, &t);
-    if (st == RAST_OK) {
-        *angle_deg = rast_rad_to_deg(t);
-    }
-    return st;
+    return rast_deg_result_(st, t, angle_deg);
 }
 
 rast_status rast_vec2_angle_rad(rast_vec2 a, rast_vec2 b, double *angle_rad)
@@ -99,10 +98,7 @@ rast_status rast_vec2_angle(rast_vec2 a, rast_vec2 b, double *angle_deg)
 {
     double t = 0.0;
     rast_status st = rast_vec2_angle_rad(a, b, &t);
-    if (st == RAST_OK) {
-        *angle_deg = rast_rad_to_deg(t);
-    }
-    return st;
+    return rast_deg_result_(st, t, angle_deg);
 }
 
 rast_status rast_vec2_rotate_rad(rast_vec2 p, double angle_rad, rast_vec2 *out)

@@ -5,7 +5,7 @@
  */
 #include "rast/viewing2d.h"
 
-#include "transform_internal.h"
+#include "rast/transform.h"
 
 #include <math.h>
 
@@ -43,22 +43,21 @@ rast_mat3 rast_mat3_scale2(double sx, double sy)
     return rast_mat3_make(sx, 0, 0, 0, sy, 0, 0, 0, 1);
 }
 
-/* The row-vector rotation: the notes' R_z block (cos, sin; -sin, cos). */
-static rast_mat3 rotate2_sc(double s, double c)
+/* The turn in the plane is R_z's x-y block (cos, sin; -sin, cos) with the
+ * homogeneous 1 (notes §2.4.1), so it inherits R_z's exact quarter turns. */
+static rast_mat3 plane_block(rast_mat4 rz)
 {
-    return rast_mat3_make(c, s, 0, -s, c, 0, 0, 0, 1);
+    return rast_mat3_make(rz.m[0][0], rz.m[0][1], 0, rz.m[1][0], rz.m[1][1], 0, 0, 0, 1);
 }
 
 rast_mat3 rast_mat3_rotate2(double angle_deg)
 {
-    double s, c;
-    rast_sincos_deg_(angle_deg, &s, &c);
-    return rotate2_sc(s, c);
+    return plane_block(rast_mat4_rotate_z(angle_deg));
 }
 
 rast_mat3 rast_mat3_rotate2_rad(double angle_rad)
 {
-    return rotate2_sc(sin(angle_rad), cos(angle_rad));
+    return plane_block(rast_mat4_rotate_z_rad(angle_rad));
 }
 
 rast_status rast_mat3_rotate2_onto_x(rast_vec2 d, rast_mat3 *out)

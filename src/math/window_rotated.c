@@ -6,6 +6,8 @@
  */
 #include "rast/viewing2d.h"
 
+#include "math/angle_internal.h"
+
 #include <math.h>
 
 /* The three corners that matter, as edge vectors from the lower-left one:
@@ -82,10 +84,7 @@ rast_status rast_rotated_window_angle(const rast_rotated_window *window, double 
 {
     double t = 0.0;
     rast_status st = rast_rotated_window_angle_rad(window, &t);
-    if (st == RAST_OK) {
-        *angle_deg = rast_rad_to_deg(t);
-    }
-    return st;
+    return rast_deg_result_(st, t, angle_deg);
 }
 
 rast_status rast_rotated_window_stages_make(const rast_rotated_window *window, rast_rect2 viewport,
