@@ -110,8 +110,8 @@ rast_quat_row rast_quat_row_mul_mat4(rast_quat_row row, rast_mat4 m);
 
 /* ---- §5.5: polar form, powers, square roots ---- */
 
-/* a = r(cos θ + I sin θ): r >= 0, I a unit vector, and θ, the fields in
- * the order of that formula. θ is named half_angle: a unit quaternion of
+/* a = r(cos θ + I sin θ), the fields in the order of that formula: r >= 0,
+ * θ, and I a unit vector. θ is named half_angle: a unit quaternion of
  * this form turns a point through 2θ (§6.1), so θ is half the turn that
  * rast_quat_from_axis_angle takes as angle_deg. rast_quat_polar_rad holds
  * the same with θ in radians. */
