@@ -6,13 +6,14 @@
  * by the conjugate of the denominator §4.7, and the polar form r[θ] =
  * r(cos θ + i sin θ) with modulus and argument §4.8-§4.9.
  *
- * Conventions:
+ * Conventions (docs/api.md gives the ones every maths header shares):
  * - Angles are degrees at the API; each function taking or giving an angle
  *   has a _rad twin.
  * - The principal argument lies in (-180°, 180°]: the negative real axis has
  *   argument +180°, never -180° (notes §4.9, and the tutorials' range).
  * - Plane points are the notes' row vectors (x, y) = x + yi; multiplying by
- *   cos θ + i sin θ turns a point through θ anticlockwise about the origin.
+ *   cos θ + i sin θ turns a point through θ anticlockwise about the origin:
+ *   that is rast_vec2_rotate and rast_vec2_rotate_about in rast/vec.h.
  * - Functions that cannot fail return the value. Functions that can fail
  *   return a rast_status: RAST_EDEGENERATE for a zero divisor, an argument of
  *   zero, a zero base raised to a negative power, or non-finite input; the
@@ -61,16 +62,16 @@ double rast_complex_modulus(rast_complex z);
 
 /* §4.9: the principal argument, in (-180°, 180°] (radians: (-π, π]).
  * RAST_EDEGENERATE for z = 0 (no argument) or non-finite z. */
-rast_status rast_complex_arg(rast_complex z, double *degrees);
-rast_status rast_complex_arg_rad(rast_complex z, double *radians);
+rast_status rast_complex_arg(rast_complex z, double *angle_deg);
+rast_status rast_complex_arg_rad(rast_complex z, double *angle_rad);
 
 /* §4.8: z = r[θ], with r = |z| and θ the principal argument. RAST_EDEGENERATE
  * for z = 0 or non-finite z. */
-rast_status rast_complex_to_polar(rast_complex z, double *r, double *degrees);
-rast_status rast_complex_to_polar_rad(rast_complex z, double *r, double *radians);
+rast_status rast_complex_to_polar(rast_complex z, double *r, double *angle_deg);
+rast_status rast_complex_to_polar_rad(rast_complex z, double *r, double *angle_rad);
 /* r(cos θ + i sin θ). */
-rast_complex rast_complex_from_polar(double r, double degrees);
-rast_complex rast_complex_from_polar_rad(double r, double radians);
+rast_complex rast_complex_from_polar(double r, double angle_deg);
+rast_complex rast_complex_from_polar_rad(double r, double angle_rad);
 
 /* §4.3 and tutorial 3: z^n for any integer n, by repeated squaring (so small
  * Gaussian integers stay exact: i^4 = 1, (-4i)^5 = -1024i). z^0 = 1, also for
@@ -83,13 +84,5 @@ rast_status rast_complex_pow(rast_complex z, int n, rast_complex *out);
  * RAST_EDEGENERATE when a = 0 (not a quadratic) or a coefficient is not
  * finite. */
 rast_status rast_complex_quadratic(double a, double b, double c, rast_complex roots[2]);
-
-/* Rotation of the plane point p = x + yi through θ anticlockwise about the
- * origin: p (cos θ + i sin θ); and about the centre c: (p - c)(cos θ + i sin θ) + c.
- * RAST_EDEGENERATE for non-finite input. */
-rast_status rast_complex_rotate(rast_vec2 p, double degrees, rast_vec2 *out);
-rast_status rast_complex_rotate_rad(rast_vec2 p, double radians, rast_vec2 *out);
-rast_status rast_complex_rotate_about(rast_vec2 p, rast_vec2 centre, double degrees,
-                                      rast_vec2 *out);
 
 #endif

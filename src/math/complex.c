@@ -70,33 +70,25 @@ double rast_complex_modulus(rast_complex z)
     return hypot(z.re, z.im);
 }
 
-rast_status rast_complex_arg_rad(rast_complex z, double *radians)
+rast_status rast_complex_arg_rad(rast_complex z, double *angle_rad)
 {
-    if (!rast_complex_is_finite(z) || (z.re == 0.0 && z.im == 0.0)) {
-        return RAST_EDEGENERATE;
-    }
-    double t = atan2(z.im, z.re);
-    /* atan2 gives -π for a negative real with im = -0 (or rounding to it);
-     * the principal range is half-open, (-π, π]. */
-    if (t <= -RAST_PI) {
-        t = RAST_PI;
-    }
-    *radians = t;
-    return RAST_OK;
+    /* The argument of a + bi is the direction of the plane point (a, b),
+     * with the same principal range (-π, π]. */
+    return rast_vec2_arg_rad(rast_vec2_make(z.re, z.im), angle_rad);
 }
 
-rast_status rast_complex_arg(rast_complex z, double *degrees)
+rast_status rast_complex_arg(rast_complex z, double *angle_deg)
 {
     double t = 0.0;
     rast_status s = rast_complex_arg_rad(z, &t);
     if (s != RAST_OK) {
         return s;
     }
-    *degrees = rast_rad_to_deg(t);
+    *angle_deg = rast_rad_to_deg(t);
     return RAST_OK;
 }
 
-rast_status rast_complex_to_polar_rad(rast_complex z, double *r, double *radians)
+rast_status rast_complex_to_polar_rad(rast_complex z, double *r, double *angle_rad)
 {
     double t = 0.0;
     rast_status s = rast_complex_arg_rad(z, &t);
@@ -104,28 +96,28 @@ rast_status rast_complex_to_polar_rad(rast_complex z, double *r, double *radians
         return s;
     }
     *r = rast_complex_modulus(z);
-    *radians = t;
+    *angle_rad = t;
     return RAST_OK;
 }
 
-rast_status rast_complex_to_polar(rast_complex z, double *r, double *degrees)
+rast_status rast_complex_to_polar(rast_complex z, double *r, double *angle_deg)
 {
     double t = 0.0;
     rast_status s = rast_complex_to_polar_rad(z, r, &t);
     if (s == RAST_OK) {
-        *degrees = rast_rad_to_deg(t);
+        *angle_deg = rast_rad_to_deg(t);
     }
     return s;
 }
 
-rast_complex rast_complex_from_polar_rad(double r, double radians)
+rast_complex rast_complex_from_polar_rad(double r, double angle_rad)
 {
-    return rast_complex_make(r * cos(radians), r * sin(radians));
+    return rast_complex_make(r * cos(angle_rad), r * sin(angle_rad));
 }
 
-rast_complex rast_complex_from_polar(double r, double degrees)
+rast_complex rast_complex_from_polar(double r, double angle_deg)
 {
-    return rast_complex_from_polar_rad(r, rast_deg_to_rad(degrees));
+    return rast_complex_from_polar_rad(r, rast_deg_to_rad(angle_deg));
 }
 
 /* z^m for m >= 0 by repeated squaring: exact while the parts stay small
@@ -180,39 +172,5 @@ rast_status rast_complex_quadratic(double a, double b, double c, rast_complex ro
         roots[0] = rast_complex_make(centre, half);
         roots[1] = rast_complex_make(centre, -half);
     }
-    return RAST_OK;
-}
-
-rast_status rast_complex_rotate_rad(rast_vec2 p, double radians, rast_vec2 *out)
-{
-    if (!isfinite(p.x) || !isfinite(p.y) || !isfinite(radians)) {
-        return RAST_EDEGENERATE;
-    }
-    /* Multiplying by cos θ + i sin θ adds θ to the argument and keeps the
-     * modulus: a turn about the origin. */
-    rast_complex z =
-        rast_complex_mul(rast_complex_make(p.x, p.y), rast_complex_from_polar_rad(1.0, radians));
-    *out = rast_vec2_make(z.re, z.im);
-    return RAST_OK;
-}
-
-rast_status rast_complex_rotate(rast_vec2 p, double degrees, rast_vec2 *out)
-{
-    return rast_complex_rotate_rad(p, rast_deg_to_rad(degrees), out);
-}
-
-rast_status rast_complex_rotate_about(rast_vec2 p, rast_vec2 centre, double degrees, rast_vec2 *out)
-{
-    if (!isfinite(centre.x) || !isfinite(centre.y)) {
-        return RAST_EDEGENERATE;
-    }
-    /* Move the centre to the origin, turn, move back. */
-    rast_vec2 turned;
-    rast_status s =
-        rast_complex_rotate(rast_vec2_make(p.x - centre.x, p.y - centre.y), degrees, &turned);
-    if (s != RAST_OK) {
-        return s;
-    }
-    *out = rast_vec2_make(turned.x + centre.x, turned.y + centre.y);
     return RAST_OK;
 }
