@@ -71,6 +71,11 @@ double rast_mat4_det(rast_mat4 a);
 /* RAST_EDEGENERATE when the determinant is zero (relative to the entries). */
 rast_status rast_mat4_inverse(rast_mat4 a, rast_mat4 *out);
 bool rast_mat4_is_finite(rast_mat4 a);
+bool rast_mat3_is_finite(rast_mat3 a);
+/* Whether a is finite with a . a^T within `tolerance` of I in every entry:
+ * its rows are unit vectors at right angles (a rotation, or a rotation and
+ * a reflection when det a = -1). */
+bool rast_mat3_is_orthonormal(rast_mat3 a, double tolerance);
 /* Largest |a - b| over the sixteen entries. */
 double rast_mat4_max_diff(rast_mat4 a, rast_mat4 b);
 

@@ -286,6 +286,35 @@ rast_status rast_mat4_inverse(rast_mat4 a, rast_mat4 *out)
     return st;
 }
 
+bool rast_mat3_is_finite(rast_mat3 a)
+{
+    for (int i = 0; i < 3; i++) {
+        for (int j = 0; j < 3; j++) {
+            if (!isfinite(a.m[i][j])) {
+                return false;
+            }
+        }
+    }
+    return true;
+}
+
+bool rast_mat3_is_orthonormal(rast_mat3 a, double tolerance)
+{
+    if (!rast_mat3_is_finite(a)) {
+        return false;
+    }
+    rast_mat3 aat = rast_mat3_mul(a, rast_mat3_transpose(a));
+    for (int i = 0; i < 3; i++) {
+        for (int j = 0; j < 3; j++) {
+            double want = i == j ? 1.0 : 0.0;
+            if (fabs(aat.m[i][j] - want) > tolerance) {
+                return false;
+            }
+        }
+    }
+    return true;
+}
+
 bool rast_mat4_is_finite(rast_mat4 a)
 {
     for (int i = 0; i < 4; i++) {

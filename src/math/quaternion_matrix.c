@@ -37,24 +37,8 @@ rast_status rast_quat_to_mat4(rast_quat q, rast_mat4 *out)
 
 static bool is_rotation(rast_mat3 m)
 {
-    for (int r = 0; r < 3; r++) {
-        for (int c = 0; c < 3; c++) {
-            if (!isfinite(m.m[r][c])) {
-                return false;
-            }
-        }
-    }
-    rast_mat3 mmt = rast_mat3_mul(m, rast_mat3_transpose(m));
-    for (int r = 0; r < 3; r++) {
-        for (int c = 0; c < 3; c++) {
-            double want = r == c ? 1.0 : 0.0;
-            if (fabs(mmt.m[r][c] - want) > ROTATION_TOL) {
-                return false;
-            }
-        }
-    }
     /* Orthonormal with determinant -1 is a reflection. */
-    return rast_mat3_det(m) > 0.0;
+    return rast_mat3_is_orthonormal(m, ROTATION_TOL) && rast_mat3_det(m) > 0.0;
 }
 
 rast_status rast_quat_from_mat3(rast_mat3 m, rast_quat *out)

@@ -17,23 +17,8 @@
 
 static bool is_rotation(rast_mat3 r)
 {
-    for (int i = 0; i < 3; i++) {
-        for (int j = 0; j < 3; j++) {
-            if (!isfinite(r.m[i][j])) {
-                return false;
-            }
-        }
-    }
-    rast_mat3 rrt = rast_mat3_mul(r, rast_mat3_transpose(r));
-    for (int i = 0; i < 3; i++) {
-        for (int j = 0; j < 3; j++) {
-            double want = i == j ? 1.0 : 0.0;
-            if (fabs(rrt.m[i][j] - want) > ROTATION_TOLERANCE) {
-                return false;
-            }
-        }
-    }
-    return fabs(rast_mat3_det(r) - 1.0) <= ROTATION_TOLERANCE;
+    return rast_mat3_is_orthonormal(r, ROTATION_TOLERANCE) &&
+           fabs(rast_mat3_det(r) - 1.0) <= ROTATION_TOLERANCE;
 }
 
 /* For θ past 90° the off-diagonal differences shrink with sin θ, so the

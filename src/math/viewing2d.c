@@ -117,18 +117,6 @@ rast_status rast_mat3_viewport_tv(rast_rect2 viewport, rast_mat3 *out)
     return RAST_OK;
 }
 
-static bool mat3_is_finite(rast_mat3 m)
-{
-    for (int i = 0; i < 3; i++) {
-        for (int j = 0; j < 3; j++) {
-            if (!isfinite(m.m[i][j])) {
-                return false;
-            }
-        }
-    }
-    return true;
-}
-
 rast_status rast_mat3_window_to_viewport(rast_rect2 window, rast_rect2 viewport, rast_mat3 *out)
 {
     rast_mat3 tw, s, tv;
@@ -143,7 +131,7 @@ rast_status rast_mat3_window_to_viewport(rast_rect2 window, rast_rect2 viewport,
         return st;
     }
     rast_mat3 m = rast_mat3_mul(rast_mat3_mul(tw, s), tv);
-    if (!mat3_is_finite(m)) {
+    if (!rast_mat3_is_finite(m)) {
         return RAST_EINVAL; /* finite corners whose products overflow */
     }
     *out = m;
@@ -169,7 +157,7 @@ rast_status rast_mat3_window_to_viewport_closed(rast_rect2 window, rast_rect2 vi
     double y =
         det2(window.ymax, window.ymin, viewport.ymax, viewport.ymin) / (window.ymax - window.ymin);
     rast_mat3 m = rast_mat3_make(sx, 0, 0, 0, sy, 0, x, y, 1);
-    if (!mat3_is_finite(m)) {
+    if (!rast_mat3_is_finite(m)) {
         return RAST_EINVAL;
     }
     *out = m;

@@ -162,16 +162,7 @@ _Static_assert(sizeof camera_rows / sizeof camera_rows[0] == CAM_ROWS, "a row fo
 static rast_status scene_camera_before(scene_parser *p, const scene_call *call)
 {
     scene_camera_ctx *c = call->ctx;
-    if (!call->row->once) {
-        return RAST_OK; /* also the rows of other tables, which have no slot */
-    }
-    scene_token *seen = &c->seen[scene_row_index(&scene_camera_table, call->row)];
-    int first = seen->line;
-    rast_status s = scene_given_once(p, call, &first, "");
-    if (s == RAST_OK) {
-        *seen = call->st->tok[0]; /* kept whole: later errors point at it */
-    }
-    return s;
+    return scene_given_once(p, call, &scene_camera_table, c->seen, "");
 }
 
 /* A transform directly in the camera block: say which block it needs. */

@@ -243,7 +243,7 @@ static void scene_kind_list(char *buf, size_t size, const char *const *kinds)
  * given at most once. */
 static rast_status scene_object_before(scene_parser *p, const scene_call *call)
 {
-    const scene_object_ctx *c = call->ctx;
+    scene_object_ctx *c = call->ctx;
     const scene_statement *row = call->row;
     const scene_token *w = &call->st->tok[0];
     if (row->kinds != NULL && !scene_word_is_one_of(c->kind->word, row->kinds)) {
@@ -252,11 +252,7 @@ static rast_status scene_object_before(scene_parser *p, const scene_call *call)
         return scene_fail_tok(p, w, RAST_EPARSE, "'%.*s' is only for %s objects (this is a %s)",
                               SCENE_TOK_ARGS(w), kinds, c->kind->word);
     }
-    if (!row->once) {
-        return RAST_OK; /* also the rows of other tables, which have no slot */
-    }
-    int *seen = &((scene_object_ctx *)call->ctx)->seen[scene_row_index(&scene_object_table, row)];
-    return scene_given_once(p, call, seen, " in this object");
+    return scene_given_once(p, call, &scene_object_table, c->seen, " in this object");
 }
 
 static rast_status scene_object_xform(scene_parser *p, const scene_call *call)

@@ -48,7 +48,7 @@ struct scene_object_ctx {
     struct scene_obj *extra;
     rast_xform *xforms;
     size_t xform_count, xform_cap;
-    int seen[SCENE_OBJECT_ROWS_MAX]; /* line where each statement was given (0: not), by row */
+    scene_token seen[SCENE_OBJECT_ROWS_MAX]; /* where each statement was given (line 0: not) */
     scene_color_mode mode;
     rast_color color;
     rast_color *colors; /* `colors` */

@@ -29,16 +29,7 @@ typedef struct scene_members {
 /* Each setting at most once. */
 static rast_status scene_settings_before(scene_parser *p, const scene_call *c)
 {
-    if (!c->row->once) {
-        return RAST_OK; /* also the rows of other tables, which have no slot */
-    }
-    rast_source_loc *at = &p->setting_at[scene_row_index(&scene_settings_table, c->row)];
-    int first = at->line;
-    rast_status s = scene_given_once(p, c, &first, "");
-    if (s == RAST_OK) {
-        *at = scene_loc_of(p, &c->st->tok[0]);
-    }
-    return s;
+    return scene_given_once(p, c, &scene_settings_table, p->setting_at, "");
 }
 
 static rast_status scene_parse_size(scene_parser *p, const scene_call *c)

@@ -34,7 +34,7 @@ typedef struct scene_parser {
     int depth; /* blocks open, across includes */
     /* Where each scene setting was given (line 0: not yet), by its row in
      * scene_settings_table. */
-    rast_source_loc setting_at[SCENE_SETTINGS_MAX];
+    scene_token setting_at[SCENE_SETTINGS_MAX]; /* where each setting was given */
 } scene_parser;
 
 /* ---- errors ---- */

@@ -28,18 +28,23 @@ size_t scene_row_index(const scene_table *table, const scene_statement *row)
     return (size_t)(row - table->rows);
 }
 
-rast_status scene_given_once(scene_parser *p, const scene_call *call, int *first_line,
-                             const char *where)
+rast_status scene_given_once(scene_parser *p, const scene_call *call, const scene_table *table,
+                             scene_token *seen_by_row, const char *where)
 {
     const scene_token *w = &call->st->tok[0];
-    if (!call->row->once) {
+    size_t i = 0;
+    while (i < table->count && &table->rows[i] != call->row) {
+        i++; /* by equality: the row may belong to another of the block's tables */
+    }
+    if (i == table->count || !call->row->once) {
         return RAST_OK;
     }
-    if (*first_line != 0) {
+    scene_token *seen = &seen_by_row[i];
+    if (seen->line != 0) {
         return scene_fail_tok(p, w, RAST_EPARSE, "'%.*s' is given twice%s (first at line %d)",
-                              SCENE_TOK_ARGS(w), where, *first_line);
+                              SCENE_TOK_ARGS(w), where, seen->line);
     }
-    *first_line = w->line;
+    *seen = *w;
     return RAST_OK;
 }
 

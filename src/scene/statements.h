@@ -109,11 +109,12 @@ typedef struct scene_block {
 size_t scene_row_index(const scene_table *table, const scene_statement *row);
 
 /* The rule of a row marked `once`: given a second time, the statement is
- * an error naming the line of the first (*first_line, 0 when not given
- * yet, which becomes this statement's line); `where` ends "is given twice"
- * (" in this object", or ""). Rows not marked once pass. */
-rast_status scene_given_once(scene_parser *p, const scene_call *call, int *first_line,
-                             const char *where);
+ * an error naming the line of the first. seen_by_row holds, for each row
+ * of `table`, the word where it was given (line 0: not yet); `where` ends
+ * "is given twice" (" in this object", or ""). Rows not marked once, and
+ * rows of the block's other tables, pass. */
+rast_status scene_given_once(scene_parser *p, const scene_call *call, const scene_table *table,
+                             scene_token *seen_by_row, const char *where);
 
 /* Run one statement of a block: find its row (a misplaced or unknown word
  * is a located error with a suggestion), check that it opens a block or
