@@ -24,6 +24,7 @@
 #ifndef RAST_SCENE_H
 #define RAST_SCENE_H
 
+#include "rast/image.h"
 #include "rast/mat.h"
 #include "rast/quaternion.h"
 #include "rast/status.h"
@@ -34,8 +35,8 @@
 #include <stdint.h>
 #include <stdio.h>
 
-/* The largest image rast renders, in either direction. */
-#define RAST_MAX_IMAGE_SIZE 16384
+/* The largest image rast renders, in either direction, is
+ * RAST_IMAGE_MAX_SIZE (rast/image.h). */
 
 /* Limits that keep the memory and the time a scene takes to read bounded,
  * whatever the input (docs/scene-format.md, "Limits"). Going past one is an

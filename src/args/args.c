@@ -55,6 +55,6 @@ bool rast_args_png_level(const char *s, int *level)
 bool rast_args_size(const char *s, int *width, int *height)
 {
     const char *x = strchr(s, 'x');
-    return x != NULL && digits(s, (size_t)(x - s), 1, RAST_MAX_IMAGE_SIZE, width) &&
-           digits(x + 1, strlen(x + 1), 1, RAST_MAX_IMAGE_SIZE, height);
+    return x != NULL && digits(s, (size_t)(x - s), 1, RAST_IMAGE_MAX_SIZE, width) &&
+           digits(x + 1, strlen(x + 1), 1, RAST_IMAGE_MAX_SIZE, height);
 }

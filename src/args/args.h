@@ -16,7 +16,7 @@ bool rast_args_option(int argc, char **argv, int *i, const char *name, const cha
 /* The whole of s as a decimal number from lo to hi (no sign, no spaces). */
 bool rast_args_int(const char *s, long lo, long hi, int *out);
 
-/* "WxH" with each a whole number from 1 to RAST_MAX_IMAGE_SIZE. */
+/* "WxH" with each a whole number from 1 to RAST_IMAGE_MAX_SIZE. */
 bool rast_args_size(const char *s, int *width, int *height);
 
 /* --png-level N: the whole of s as a PNG compression level (rast/image.h),

@@ -35,9 +35,9 @@ static rast_status scene_settings_before(scene_parser *p, const scene_call *c)
 static rast_status scene_parse_size(scene_parser *p, const scene_call *c)
 {
     long w = 0, h = 0;
-    rast_status s = scene_arg_int(p, &c->st->tok[1], 1, RAST_MAX_IMAGE_SIZE, "the image width", &w);
+    rast_status s = scene_arg_int(p, &c->st->tok[1], 1, RAST_IMAGE_MAX_SIZE, "the image width", &w);
     if (s == RAST_OK) {
-        s = scene_arg_int(p, &c->st->tok[2], 1, RAST_MAX_IMAGE_SIZE, "the image height", &h);
+        s = scene_arg_int(p, &c->st->tok[2], 1, RAST_IMAGE_MAX_SIZE, "the image height", &h);
     }
     if (s == RAST_OK) {
         p->scene->width = (int)w;
