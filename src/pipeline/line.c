@@ -30,36 +30,43 @@
 
 #include <math.h>
 
-/* llvmpipe's subpixel_snap(v) in lp_setup_line.c: util_iround(256 v), which
- * on x86-64 is (int)(v + 0.5) for v >= 0 and (int)(v - 0.5) below. */
-static int64_t snap_away(double v)
+/* llvmpipe's subpixel_snap(v) in lp_setup_line.c: util_iround(256 v) on a
+ * float, which on x86-64 is (int)(f + 0.5f) for f >= 0 and (int)(f - 0.5f)
+ * below, the half added in float (so it rounds halves away from zero, and
+ * rounds again where float steps are coarser than 1/2). */
+static int64_t snap_away(float v)
 {
-    return (int64_t)round(v * RAST_SUBPIXEL_ONE);
+    float f = (float)RAST_SUBPIXEL_ONE * v;
+    float r = f >= 0.0f ? f + 0.5f : f - 0.5f;
+    return (int64_t)r;
 }
 
-/* sign() in lp_setup_line.c: true for +0 and positive. */
-static bool nonneg(double v)
+/* sign() in lp_setup_line.c: true for +0, -0 and positive. */
+static bool nonneg(float v)
 {
-    return v >= 0.0;
+    return v >= 0.0f;
 }
 
-static double fracf_pos(double v)
+static float fracf_pos(float v)
 {
-    return v - floor(v);
+    return v - floorf(v);
 }
 
 /* An end as llvmpipe sees it, along the line's major axis m and its minor
  * axis n (x and y of the y-down window for an x-major line, y and x for a
  * y-major one): its coordinates, and their offsets from the centre of its
- * pixel. */
+ * pixel. Everything from here to the snapped corners is float, one
+ * rounding per operation in llvmpipe's order (the build turns off fused
+ * multiply-adds): on segments whose corners fall within float rounding of
+ * a 1/512 step, double arithmetic moves a corner by 1/256. */
 typedef struct line_end {
-    double m, n;
-    double mdiff, ndiff;
+    float m, n;
+    float mdiff, ndiff;
 } line_end;
 
-static line_end make_end(double m, double n)
+static line_end make_end(float m, float n)
 {
-    line_end e = {m, n, m - floor(m) - 0.5, n - floor(n) - 0.5};
+    line_end e = {m, n, m - floorf(m) - 0.5f, n - floorf(n) - 0.5f};
     return e;
 }
 
@@ -71,12 +78,12 @@ static line_end make_end(double m, double n)
  *   end_at_zero   whether the last pixel's minor-axis crossing may lie at
  *                 exactly 0 (y-major writes ">= 0" there, x-major "> 0"). */
 typedef struct major_rules {
-    double sense;
+    float sense;
     bool end_at_zero;
 } major_rules;
 
-static const major_rules X_MAJOR = {1.0, false};
-static const major_rules Y_MAJOR = {-1.0, true};
+static const major_rules X_MAJOR = {1.0f, false};
+static const major_rules Y_MAJOR = {-1.0f, true};
 
 /* A line's quad in (m, n): corners m[i], n[i] in 1/256 pixel, and the
  * attribute gradient's direction along each axis. */
@@ -86,9 +93,9 @@ typedef struct axis_quad {
 } axis_quad;
 
 /* Whether the first end's pixel is drawn (diamond exit). */
-static bool draws_start(const line_end *v1, double dm, double dn, double dndm, double s)
+static bool draws_start(const line_end *v1, float dm, float dn, float dndm, float s)
 {
-    if (fabs(v1->mdiff) + fabs(v1->ndiff) < 0.5) {
+    if (fabsf(v1->mdiff) + fabsf(v1->ndiff) < 0.5f) {
         return true; /* starts inside its pixel's diamond */
     }
     if (nonneg(s * v1->mdiff) == nonneg(-s * dm)) {
@@ -97,17 +104,17 @@ static bool draws_start(const line_end *v1, double dm, double dn, double dndm, d
     if (nonneg(-s * v1->ndiff) != nonneg(s * dn)) {
         return true;
     }
-    double cross = fracf_pos(v1->n) + v1->mdiff * dndm;
-    return cross < 1.0 && cross > 0.0;
+    float cross = fracf_pos(v1->n) + v1->mdiff * dndm;
+    return cross < 1.0f && cross > 0.0f;
 }
 
 /* Whether the last end's pixel is drawn; ndiff is the end's (adjusted)
  * minor offset. */
-static bool draws_end(const line_end *v2, double ndiff, double dm, double dn, double dndm,
+static bool draws_end(const line_end *v2, float ndiff, float dm, float dn, float dndm,
                       const major_rules *r)
 {
-    double s = r->sense;
-    if (fabs(v2->mdiff) + fabs(ndiff) < 0.5) {
+    float s = r->sense;
+    if (fabsf(v2->mdiff) + fabsf(ndiff) < 0.5f) {
         return false; /* ends inside a diamond: that pixel is not left */
     }
     if (nonneg(s * v2->mdiff) != nonneg(-s * dm)) {
@@ -116,53 +123,61 @@ static bool draws_end(const line_end *v2, double ndiff, double dm, double dn, do
     if (nonneg(-s * ndiff) == nonneg(s * dn)) {
         return true;
     }
-    double cross = fracf_pos(v2->n) + v2->mdiff * dndm;
-    return cross < 1.0 && (r->end_at_zero ? cross >= 0.0 : cross > 0.0);
+    float cross = fracf_pos(v2->n) + v2->mdiff * dndm;
+    return cross < 1.0f && (r->end_at_zero ? cross >= 0.0f : cross > 0.0f);
+}
+
+/* A corner's coordinate: subpixel_snap(v + offset - pixel_offset), the
+ * sums rounded to float one at a time as llvmpipe writes them. */
+static int64_t snap_corner(float v, float offset)
+{
+    float moved = v + offset;
+    return snap_away(moved - 0.5f);
 }
 
 /* The quad of a line from v1 to v2 (dm = v1.m - v2.m, |dm| >= |dn|): one
  * pixel across the minor axis, its ends on the major axis moved so that
  * the diamond rule decides the first and last pixels. */
-static void major_quad(line_end v1, line_end v2, double dm, double dn, const major_rules *r,
+static void major_quad(line_end v1, line_end v2, float dm, float dn, const major_rules *r,
                        axis_quad *q)
 {
-    double s = r->sense, dndm = dn / dm;
-    double n2diff = (v2.ndiff == -0.5 && dn < 0) ? 0.5 : v2.ndiff;
+    float s = r->sense, dndm = dn / dm;
+    float n2diff = (v2.ndiff == -0.5f && dn < 0.0f) ? 0.5f : v2.ndiff;
     bool draw_start = draws_start(&v1, dm, dn, dndm, s);
     bool draw_end = draws_end(&v2, n2diff, dm, dn, dndm, r);
     bool will_draw_start = nonneg(-s * v1.mdiff) != nonneg(s * dm);
-    bool will_draw_end = (nonneg(s * v2.mdiff) == nonneg(-s * dm)) || v2.mdiff == 0;
+    bool will_draw_end = (nonneg(s * v2.mdiff) == nonneg(-s * dm)) || v2.mdiff == 0.0f;
 
-    q->info_m *= 1 + dndm * dndm;
+    q->info_m *= 1.0 + (double)dndm * (double)dndm;
     q->info_n = 0;
 
-    double mo = 0, mo_end = 0;
+    float mo = 0.0f, mo_end = 0.0f;
     line_end s1 = v1, s2 = v2;
-    if (s * dm < 0) {
+    if (s * dm < 0.0f) {
         /* v2 comes first along the major axis: walk from v2, and shift
          * the ends. */
         s1 = v2;
         s2 = v1;
         if (will_draw_start != draw_start) {
-            mo_end = -v1.mdiff - 0.5 * s;
+            mo_end = -v1.mdiff - 0.5f * s;
         }
         if (will_draw_end != draw_end) {
-            mo = -v2.mdiff - 0.5 * s;
+            mo = -v2.mdiff - 0.5f * s;
         }
     } else {
         if (will_draw_start != draw_start) {
-            mo = -v1.mdiff + 0.5 * s;
+            mo = -v1.mdiff + 0.5f * s;
         }
         if (will_draw_end != draw_end) {
-            mo_end = -v2.mdiff + 0.5 * s;
+            mo_end = -v2.mdiff + 0.5f * s;
         }
     }
     const int64_t half = RAST_SUBPIXEL_ONE / 2; /* width 1 */
-    q->m[0] = snap_away(s1.m + mo - 0.5);
-    q->m[1] = snap_away(s2.m + mo_end - 0.5);
+    q->m[0] = snap_corner(s1.m, mo);
+    q->m[1] = snap_corner(s2.m, mo_end);
     q->m[2] = q->m[1];
     q->m[3] = q->m[0];
-    int64_t n1 = snap_away(s1.n + mo * dndm - 0.5), n2 = snap_away(s2.n + mo_end * dndm - 0.5);
+    int64_t n1 = snap_corner(s1.n, mo * dndm), n2 = snap_corner(s2.n, mo_end * dndm);
     q->n[0] = n1 - half;
     q->n[1] = n2 - half;
     q->n[2] = n2 + half;
@@ -174,11 +189,12 @@ typedef struct line_quad {
     double info_dx, info_dy; /* the attribute gradient's direction */
 } line_quad;
 
-/* The quad in window coordinates (y down), from the major axis's quad. */
-static line_quad line_quad_of(double x1, double y1, double x2, double y2)
+/* The quad in window coordinates (y down), from the major axis's quad; the
+ * ends are llvmpipe's float window coordinates. */
+static line_quad line_quad_of(float x1, float y1, float x2, float y2)
 {
-    double dx = x1 - x2, dy = y1 - y2;
-    bool x_major = fabs(dx) >= fabs(dy);
+    float dx = x1 - x2, dy = y1 - y2;
+    bool x_major = fabsf(dx) >= fabsf(dy);
     axis_quad a;
     line_quad q;
     if (x_major) {
@@ -224,14 +240,16 @@ rast_setup_result rast_setup_line(const rast_window_vertex *a, const rast_window
         !rast_window_coord_ok(b->y)) {
         return RAST_SETUP_OUT_OF_RANGE;
     }
+    /* llvmpipe's vertices are floats, y down: each coordinate rounded once. */
     const double h = (double)fb_height;
-    double x1 = a->x, y1 = h - a->y, x2 = b->x, y2 = h - b->y; /* y down */
-    double dx = x1 - x2, dy = y1 - y2;
-    double area = dx * dx + dy * dy;
-    if (area == 0.0) {
+    float fx1 = (float)a->x, fy1 = (float)(h - a->y), fx2 = (float)b->x, fy2 = (float)(h - b->y);
+    float fdx = fx1 - fx2, fdy = fy1 - fy2;
+    if (fdx * fdx + fdy * fdy == 0.0f) {
         return RAST_SETUP_EMPTY;
     }
-    line_quad q = line_quad_of(x1, y1, x2, y2);
+    double x1 = fx1, y1 = fy1, dx = fdx, dy = fdy;
+    double area = dx * dx + dy * dy;
+    line_quad q = line_quad_of(fx1, fy1, fx2, fy2);
     /* Corners back to y up: the sample of row py (256 py, y down) is the
      * sample of row H - 1 - py. */
     int64_t yup[4];
