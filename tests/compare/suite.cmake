@@ -49,11 +49,16 @@ file(MAKE_DIRECTORY ${CMP_OUT})
 # LeakSanitizer suppressions as tests/osmesa (Mesa's libraries only).
 set(CMP_ENV "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/osmesa/lsan.supp:print_suppressions=0")
 
-# The scenes: scenes/*.scene only. scenes/parts/ holds include fragments
+# The scenes: scenes/*.scene and tests/compare/scenes/*.scene. scenes/parts/ holds include fragments
 # (objects without an image or camera, read through `include`), scenes/bench/
 # the benchmark's scenes; neither is a picture to compare. The glob is redone
 # whenever the build runs, so a new scene gets its test on the next build.
 file(GLOB CMP_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.scene)
+# tests/compare/scenes/ adds scenes that exist only to be compared: the ties
+# of llvmpipe's rules that no shipped picture needs to show. Their names must
+# not repeat one of scenes/.
+file(GLOB CMP_TEST_SCENES CONFIGURE_DEPENDS ${CMP_DIR}/scenes/*.scene)
+list(APPEND CMP_SCENES ${CMP_TEST_SCENES})
 list(SORT CMP_SCENES)
 
 add_test(NAME compare_prepare
