@@ -83,6 +83,27 @@ static void diagonal_line(void **state)
     canvas_free(&c);
 }
 
+/* llvmpipe computes its line set-up in float. On these two segments (as
+ * OSMesa drew them) one corner of the quad, v + offset - 1/2, lies within
+ * float rounding of a 1/512 step: the float sum snaps to the step above, the
+ * exact one to the step below, and a pixel moves to its neighbour. */
+static void line_setup_is_float(void **state)
+{
+    (void)state;
+    canvas c;
+    canvas_init(&c, 512, 512);
+    line(&c, wv(424.4765625, 212.7421875), wv(427.62890625, 213.53515625), RAST_SHADE_SMOOTH);
+    const int a[3][2] = {{424, 212}, {425, 212}, {426, 213}};
+    expect_pixels(&c, a, 3);
+    canvas_free(&c);
+    canvas_init(&c, 512, 512);
+    line(&c, wv(297.1904296875, 186.662109375), wv(299.6572265625, 182.353515625),
+         RAST_SHADE_SMOOTH);
+    const int b[4][2] = {{297, 185}, {297, 186}, {298, 184}, {299, 183}};
+    expect_pixels(&c, b, 4);
+    canvas_free(&c);
+}
+
 static void joined_lines_share_no_pixel(void **state)
 {
     (void)state;
@@ -205,6 +226,7 @@ int main(void)
         cmocka_unit_test(horizontal_line_drops_its_last_pixel),
         cmocka_unit_test(vertical_line),
         cmocka_unit_test(diagonal_line),
+        cmocka_unit_test(line_setup_is_float),
         cmocka_unit_test(joined_lines_share_no_pixel),
         cmocka_unit_test(zero_length_line_draws_nothing),
         cmocka_unit_test(line_colour_along_the_major_axis),
