@@ -10,7 +10,9 @@
  * the -1 being its bottom_edge_rule adjustment, so that a point exactly on
  * a row boundary goes to the row above it in y-down terms, i.e. the row
  * whose bottom edge it is on with y up. util_iround rounds halves away from
- * zero. The rectangle is the single pixel; depth and colour are the
+ * zero. llvmpipe's window coordinates are floats: the position is rounded
+ * to float first, so a tie written with more digits than a float holds is
+ * the tie. The rectangle is the single pixel; depth and colour are the
  * vertex's.
  *
  * Points are not clipped, only rejected: one outside any of the six planes
@@ -22,11 +24,13 @@
 #include "pipeline/color.h"
 #include "pipeline/fixed.h"
 
-#include <math.h>
-
-static int64_t iround_away(double v)
+/* util_iround(256 v) on llvmpipe's float v: (int)(f + 0.5f) for f >= 0,
+ * (int)(f - 0.5f) below, with f = 256 v and the half added in float. */
+static int64_t snap_away(float v)
 {
-    return (int64_t)round(v);
+    float f = (float)RAST_SUBPIXEL_ONE * v;
+    float r = f >= 0.0f ? f + 0.5f : f - 0.5f;
+    return (int64_t)r;
 }
 
 rast_setup_result rast_setup_point(const rast_window_vertex *v, int fb_height, rast_setup_prim *out)
@@ -34,9 +38,10 @@ rast_setup_result rast_setup_point(const rast_window_vertex *v, int fb_height, r
     if (!rast_window_coord_ok(v->x) || !rast_window_coord_ok(v->y)) {
         return RAST_SETUP_OUT_OF_RANGE;
     }
-    double y_down = (double)fb_height - v->y;
-    int64_t px = rast_floor_div_subpixel(iround_away(v->x * RAST_SUBPIXEL_ONE));
-    int64_t py_down = rast_floor_div_subpixel(iround_away(y_down * RAST_SUBPIXEL_ONE) - 1);
+    /* llvmpipe's vertex is floats, y down: each coordinate rounded once. */
+    float x = (float)v->x, y_down = (float)((double)fb_height - v->y);
+    int64_t px = rast_floor_div_subpixel(snap_away(x));
+    int64_t py_down = rast_floor_div_subpixel(snap_away(y_down) - 1);
     int64_t row = (int64_t)fb_height - 1 - py_down;
 
     out->edge_count = 0; /* the box is the whole point */

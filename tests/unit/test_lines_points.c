@@ -104,6 +104,28 @@ static void line_setup_is_float(void **state)
     canvas_free(&c);
 }
 
+/* llvmpipe's window coordinates are floats: a tie written with more digits
+ * than a float holds is the tie. The line's last end, 1e-12 right of a
+ * pixel centre, is that centre (the pixel is not drawn); the point, 1e-12
+ * inside two 1/512 snapping ties, sits on both (and they go up in x and
+ * down in y). In double the line would draw pixel 1 and the point would be
+ * pixel (2, 2). */
+static void ties_finer_than_a_float_are_ties(void **state)
+{
+    (void)state;
+    canvas c;
+    canvas_init(&c, 8, 8);
+    line(&c, wv(5.5, 3.5), wv(1.5 + 1e-12, 3.5), RAST_SHADE_SMOOTH);
+    const int want[4][2] = {{2, 3}, {3, 3}, {4, 3}, {5, 3}};
+    expect_pixels(&c, want, 4);
+    canvas_free(&c);
+    canvas_init(&c, 8, 8);
+    point(&c, 3.0 - 1.0 / 512 - 1e-12, 2.0 - 1.0 / 512 + 1e-12);
+    const int one[1][2] = {{3, 1}};
+    expect_pixels(&c, one, 1);
+    canvas_free(&c);
+}
+
 static void joined_lines_share_no_pixel(void **state)
 {
     (void)state;
@@ -227,6 +249,7 @@ int main(void)
         cmocka_unit_test(vertical_line),
         cmocka_unit_test(diagonal_line),
         cmocka_unit_test(line_setup_is_float),
+        cmocka_unit_test(ties_finer_than_a_float_are_ties),
         cmocka_unit_test(joined_lines_share_no_pixel),
         cmocka_unit_test(zero_length_line_draws_nothing),
         cmocka_unit_test(line_colour_along_the_major_axis),
