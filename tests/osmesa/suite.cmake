@@ -147,6 +147,8 @@ osm_probe(color color "765 of 765 tie floats; 2000 random c: 2000 round\\(255c e
 osm_probe(depth depth "2000 random z in \\[0,1\\]: [0-9]+ stored round\\(z_w\\*\\(2\\^24-1\\)\\), 2000 the model")
 osm_probe(points points "fact: points light pixel \\(floor\\(x\\), floor\\(y\\)\\) of x rounded half up, y rounded half down, to 1/256")
 osm_probe(lines lines "2000 random segments in 16x16 .*: 1998 light exactly the diamond-exit pixels")
+osm_probe(lines_float lines "float set-up \\(424[^\n]*: \\(424,212\\) \\(425,212\\) \\(426,213\\);.*float set-up \\(297[^\n]*: \\(299,183\\) \\(298,184\\) \\(297,185\\) \\(297,186\\);")
+osm_probe(window window "fact: 2160 of 2160 points light the row of y_c = fl\\(fl\\(s y\\) - 1\\), y_down = fma\\(y_c, -h/2, fb_h - h/2\\)")
 osm_probe(persp persp "91 pixels: colour = round\\(255 \\* perspective-correct\\) at 91.*127048 pixels: colour = round\\(255 c\\) \\(c perspective-correct\\) at 127039.*exact ties .* up 2 0 159, down 22 0 0")
 osm_probe(viewport viewport "glViewportIndexedf\\(0, 1\\.5, 1\\.5, 5, 5\\) = window x 1\\.5\\.\\.6\\.5, quad over NDC \\+-4: pixels x 1\\.\\.5")
 # The same picture whatever the number of llvmpipe threads.

@@ -5,7 +5,7 @@
  *     rast-osmesa-probe [SECTION...]
  *
  * SECTION is one of: info order fill snap color depth points lines persp
- * viewport hash, or all (the default). Each section renders a few tiny
+ * viewport window hash, or all (the default). Each section renders a few tiny
  * scenes whose geometry sits exactly on the edges of a rule (edges through
  * pixel centres, vertices on 1/512-pixel ties, colours and depths on
  * rounding ties) and prints what the framebuffer holds. docs/llvmpipe-facts.md
@@ -1021,6 +1021,33 @@ static void lines_random(void)
     ctx_close(&pc);
 }
 
+/* Two segments on which llvmpipe's line set-up, computed in float, snaps a
+ * corner of the line's quad (v + offset - 1/2, within float rounding of a
+ * 1/512 step) to the other 1/256 step than the same set-up in exact
+ * arithmetic would: the pixels it lights, and the pixel the exact set-up
+ * would light instead. */
+static void lines_float(void)
+{
+    probe_ctx pc = {0};
+    if (!ctx_open(&pc, 512, 512)) {
+        ctx_close(&pc);
+        return;
+    }
+    const pt2 seg[][2] = {
+        {{424.4765625, 212.7421875}, {427.62890625, 213.53515625}},
+        {{297.1904296875, 186.662109375}, {299.6572265625, 182.353515625}},
+    };
+    const char *exact[] = {"(425,213) instead of (425,212)", "(298,183) instead of (299,183)"};
+    for (size_t i = 0; i < sizeof seg / sizeof seg[0]; i++) {
+        draw_line(&pc, seg[i][0], seg[i][1]);
+        printf("   float set-up (%.10g,%.10g)->(%.10g,%.10g) in 512x512:", seg[i][0].x, seg[i][0].y,
+               seg[i][1].x, seg[i][1].y);
+        print_lit_list(&pc);
+        printf("; exact arithmetic would light %s\n", exact[i]);
+    }
+    ctx_close(&pc);
+}
+
 static void section_lines(void)
 {
     probe_ctx pc = {0};
@@ -1048,6 +1075,122 @@ static void section_lines(void)
     }
     ctx_close(&pc);
     lines_random();
+    lines_float();
+}
+
+/* ---- window coordinates -------------------------------------------------------- */
+
+/* Mesa computes window coordinates in float. The model measured here, for
+ * a modelview y' = s y - 1 (s = fl(2/h) for a viewport h rows high at the
+ * bottom of a framebuffer fb_h rows high) and an identity projection:
+ * y_c = fl(fl(s y) - 1), each step rounded (the vertex program's multiply,
+ * then its add), then y_down = fma(y_c, -h/2, fb_h - h/2) rounded once (the
+ * viewport mapping, in llvmpipe's y-down frame). volatile keeps each
+ * rounding where it is written. */
+static float window_y_down_model(float y, float s, float h, float fb_h)
+{
+    volatile float p = y * s;
+    volatile float yc = p - 1.0f;
+    return fmaf(yc, -h / 2.0f, fb_h - h / 2.0f);
+}
+
+/* Two other models, which the measurement rules out: the vertex program's
+ * multiply-add fused, or the viewport's multiply and add rounded apart. */
+static float window_y_down_fused_vertex(float y, float s, float h, float fb_h)
+{
+    volatile float yc = fmaf(y, s, -1.0f);
+    return fmaf(yc, -h / 2.0f, fb_h - h / 2.0f);
+}
+
+static float window_y_down_split_viewport(float y, float s, float h, float fb_h)
+{
+    volatile float p = y * s;
+    volatile float yc = p - 1.0f;
+    volatile float q = yc * (-h / 2.0f);
+    return q + (fb_h - h / 2.0f);
+}
+
+/* The row (y up) a size-1 point at y_down lights: util_iround(256 y_down),
+ * minus 1, to pixels (the points section's rule in the y-down frame). */
+static int point_row(float y_down, int fb_h)
+{
+    float f = 256.0f * y_down;
+    int snapped = (int)(f >= 0.0f ? f + 0.5f : f - 0.5f);
+    int py_down = (snapped - 1) >> 8;
+    return fb_h - 1 - py_down;
+}
+
+/* The lit row of column col, or -1. */
+static int lit_row(const probe_ctx *pc, int col)
+{
+    for (int y = 0; y < pc->h; y++) {
+        if (lit(pc, col, y)) {
+            return y;
+        }
+    }
+    return -1;
+}
+
+/* Points at y = m - 1/512, m = 1 .. h - 1, for viewports of heights that
+ * are not powers of two: exactly on a snapping tie that decides between
+ * rows m - 1 and m, so the float error of the window y shows as the row. */
+static void section_window(void)
+{
+    probe_ctx pc = {0};
+    const int fb_w = 64, fb_h = 512;
+    if (!ctx_open(&pc, fb_w, fb_h)) {
+        ctx_close(&pc);
+        return;
+    }
+    printf("== window coordinates: float arithmetic, measured with points on 1/512 ties\n");
+    const int heights[] = {40, 48, 60, 80, 100, 120, 144, 200, 240, 300, 360, 480};
+    int n = 0, model_ok = 0, exact_ok = 0, apart = 0, fused_ok = 0, split_ok = 0;
+    for (size_t hi = 0; hi < sizeof heights / sizeof heights[0]; hi++) {
+        int h = heights[hi];
+        const float sx = 2.0f / (float)fb_w, sy = 2.0f / (float)h;
+        /* Column-major: x' = sx x - 1, y' = sy y - 1. */
+        const GLfloat mv[16] = {sx, 0, 0, 0, 0, sy, 0, 0, 0, 0, 1, 0, -1, -1, 0, 1};
+        for (int m0 = 1; m0 < h; m0 += fb_w - 2) {
+            /* One frame: a point per column, each at its own tie. */
+            ctx_reset(&pc);
+            glViewport(0, 0, fb_w, h);
+            glMatrixMode(GL_MODELVIEW);
+            glLoadMatrixf(mv);
+            glColor4f(1.0f, 1.0f, 1.0f, 1.0f);
+            glBegin(GL_POINTS);
+            for (int col = 1; col < fb_w - 1 && m0 + col - 1 < h; col++) {
+                glVertex3d(col + 0.5, (m0 + col - 1) - 1.0 / 512.0, 0.0);
+            }
+            glEnd();
+            glFinish();
+            for (int col = 1; col < fb_w - 1 && m0 + col - 1 < h; col++) {
+                double y = (m0 + col - 1) - 1.0 / 512.0;
+                int model =
+                    point_row(window_y_down_model((float)y, sy, (float)h, (float)fb_h), fb_h);
+                int exact = point_row((float)(fb_h - y), fb_h);
+                float fy = (float)y, fh = (float)h, ffb = (float)fb_h;
+                int fused = point_row(window_y_down_fused_vertex(fy, sy, fh, ffb), fb_h);
+                int split = point_row(window_y_down_split_viewport(fy, sy, fh, ffb), fb_h);
+                int got = lit_row(&pc, col);
+                n++;
+                model_ok += got == model;
+                exact_ok += got == exact;
+                fused_ok += got == fused;
+                split_ok += got == split;
+                apart += model != exact;
+            }
+        }
+    }
+    printf("   %d ties at y = m - 1/512 in viewports 40 .. 480 rows high (scale fl(2/h)); "
+           "the model and the exact y differ on %d\n",
+           n, apart);
+    printf("   fact: %d of %d points light the row of y_c = fl(fl(s y) - 1), "
+           "y_down = fma(y_c, -h/2, fb_h - h/2); %d the row of the exact y\n",
+           model_ok, n, exact_ok);
+    printf("   with the vertex multiply-add fused: %d; with the viewport's multiply and add "
+           "rounded apart: %d\n",
+           fused_ok, split_ok);
+    ctx_close(&pc);
 }
 
 /* ---- perspective-correct interpolation ------------------------------------------ */
@@ -1464,10 +1607,10 @@ typedef struct section {
 } section;
 
 static const section sections[] = {
-    {"info", section_info},         {"order", section_order}, {"fill", section_fill},
-    {"snap", section_snap},         {"color", section_color}, {"depth", section_depth},
-    {"points", section_points},     {"lines", section_lines}, {"persp", section_persp},
-    {"viewport", section_viewport}, {"hash", section_hash},
+    {"info", section_info},         {"order", section_order},   {"fill", section_fill},
+    {"snap", section_snap},         {"color", section_color},   {"depth", section_depth},
+    {"points", section_points},     {"lines", section_lines},   {"persp", section_persp},
+    {"viewport", section_viewport}, {"window", section_window}, {"hash", section_hash},
 };
 
 int main(int argc, char **argv)
