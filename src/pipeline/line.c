@@ -19,6 +19,18 @@
  * Its coordinates are snapped with util_iround, which rounds halves away
  * from zero, unlike the triangle path.
  *
+ * Everything up to the snapped corners is float, as in llvmpipe: the window
+ * coordinates are rounded to float on entry (a tie written with more digits
+ * than a float holds is then the tie, as GL sees it) and every operation of
+ * the set-up rounds to float in llvmpipe's order. Ties are what these rules
+ * are about (ends on pixel centres and edges, |dx| = |dy|, crossings at 0 or
+ * 1), so the arithmetic has to be llvmpipe's, not merely close to it. What
+ * rast cannot reproduce here is the float error in the window coordinates
+ * themselves: when a scene's transform is not exact in float (a viewport
+ * whose sides are not powers of two, say), GL's coordinate can sit one float
+ * step off a tie that rast's double value is on (docs/llvmpipe-facts.md,
+ * window coordinates).
+ *
  * Attributes follow llvmpipe's "preferred wide-lines formula": they vary
  * only along the major axis, at the rate (a1 - a2) / (x1 - x2) of an x-major
  * line (or y for a y-major one).
