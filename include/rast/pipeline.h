@@ -75,6 +75,12 @@ typedef struct rast_render_stats {
 /* The most worker threads a renderer takes. */
 #define RAST_MAX_THREADS 256
 
+/* A pixel in window coordinates: column x from the left, row y from the
+ * bottom of the image, as the trace prints them. */
+typedef struct rast_pixel {
+    int x, y;
+} rast_pixel;
+
 typedef struct rast_render_options {
     /* Print every vertex's journey through the stages, in the notes'
      * notation, to trace (NULL: no trace). */
@@ -83,6 +89,15 @@ typedef struct rast_render_options {
      * trace_all is set. 0 means 300. */
     size_t trace_limit;
     bool trace_all;
+    /* Pixel history: for each of the history_count pixels, every primitive
+     * that covered it in draw order (its depth and colour before and after
+     * rounding, the depth test against the value then in the buffer) and
+     * the pixel's final colour, printed to history_out after the frame.
+     * Each pixel must lie in the image. The blocks that hold one are drawn
+     * by the plain C kernel, which gives the same bytes as the others. */
+    const rast_pixel *history;
+    size_t history_count;
+    FILE *history_out;
     /* Called now and then with the work done so far (objects finished out of
      * objects in the scene), for a progress display; NULL for none. */
     void (*progress)(void *context, size_t done, size_t total);

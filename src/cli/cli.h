@@ -19,10 +19,15 @@
 /* Exit codes shared by every command. */
 enum { EXIT_OK = 0, EXIT_RENDER = 1, EXIT_USAGE = 2 };
 
+/* The most --pixel options one render takes. */
+#define CLI_MAX_PIXELS 64
+
 typedef struct render_args {
     rast_picture_args pic; /* scene, -o, --size, ... (args/picture.h); "-": standard output */
     int threads;           /* --threads, 0 when not given */
     bool stats, trace, trace_all, quiet;
+    rast_pixel pixels[CLI_MAX_PIXELS]; /* --pixel X,Y, in the order given */
+    size_t pixel_count;
 } render_args;
 
 void cli_usage(FILE *out);

@@ -30,6 +30,11 @@ static const char render_usage_text[] =
     "  --trace                print every vertex's way through the pipeline (stdout,\n"
     "                         or stderr when a PNG goes to standard output)\n"
     "  --trace-all            the same, however many vertices there are\n"
+    "  --pixel X,Y            pixel history: every primitive that covered pixel (X, Y)\n"
+    "                         in window coordinates (x from the left, y up from the\n"
+    "                         bottom row, as --trace prints them), its depth and\n"
+    "                         colour before and after rounding and the depth test;\n"
+    "                         repeatable (up to 64); printed where --trace prints\n"
     "  -q, --quiet            print nothing but errors\n"
     "  -h, --help             show this help and exit\n"
     "\n"
@@ -44,7 +49,27 @@ void cli_render_usage(FILE *out)
     fputs(render_usage_text, out);
 }
 
-/* rast render's own options: the flags, and --threads N. */
+/* --pixel X,Y: whole numbers inside the image (checked once the size is
+ * known, by the renderer). */
+static rast_option_result pixel_option(const rast_picture_program *prog, render_args *out,
+                                       const char *v)
+{
+    int x = 0, y = 0;
+    char tail = '\0';
+    if (v == NULL || sscanf(v, "%d,%d%c", &x, &y, &tail) != 2 || x < 0 || y < 0) {
+        rast_args_usage_error(prog, "--pixel wants X,Y, two whole numbers from 0, not '%s'",
+                              v != NULL ? v : "");
+        return RAST_OPTION_BAD;
+    }
+    if (out->pixel_count == CLI_MAX_PIXELS) {
+        rast_args_usage_error(prog, "at most %d --pixel options", CLI_MAX_PIXELS);
+        return RAST_OPTION_BAD;
+    }
+    out->pixels[out->pixel_count++] = (rast_pixel){x, y};
+    return RAST_OPTION_TAKEN;
+}
+
+/* rast render's own options: the flags, --threads N and --pixel X,Y. */
 static rast_option_result render_option(const rast_picture_program *prog, int argc, char **argv,
                                         int *i)
 {
@@ -66,6 +91,9 @@ static rast_option_result render_option(const rast_picture_program *prog, int ar
         return RAST_OPTION_TAKEN;
     }
     const char *v = NULL;
+    if (rast_args_option(argc, argv, i, "--pixel", &v)) {
+        return pixel_option(prog, out, v);
+    }
     if (!rast_args_option(argc, argv, i, "--threads", &v)) {
         return RAST_OPTION_NOT_MINE;
     }

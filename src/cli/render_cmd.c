@@ -90,6 +90,9 @@ static rast_status render_scene(const render_args *a, rast_scene *scene, rast_er
     rast_render_options opt = {0};
     opt.trace = !a->trace ? NULL : cli_writes_stdout(a) ? stderr : stdout;
     opt.trace_all = a->trace_all;
+    opt.history = a->pixels;
+    opt.history_count = a->pixel_count;
+    opt.history_out = cli_writes_stdout(a) ? stderr : stdout;
     opt.progress = progress_update;
     opt.progress_context = &prog;
     opt.threads = a->threads; /* 0: RAST_THREADS or the online CPUs */

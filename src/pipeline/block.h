@@ -51,6 +51,7 @@ typedef struct rast_prim {
     rast_setup_prim s;
     int32_t x0, y0, x1, y1; /* s's box inside the framebuffer, [x0, x1) x [y0, y1) */
     uint32_t flags;
+    uint32_t object, source; /* the scene's object and its mesh primitive (pixel history) */
 } rast_prim;
 
 /* Finish p, whose s is set up, for a framebuffer of width x height. false
@@ -59,13 +60,14 @@ bool rast_prim_finish(rast_prim *p, bool depth_test, int width, int height);
 
 /* Where a block's pixels go, and what they met. */
 typedef struct rast_block_target {
-    uint8_t *rgba;      /* the framebuffer, row 0 at the bottom */
-    uint32_t *depth;    /* the same, one value per pixel */
-    int width;          /* pixels per row */
-    double zr;          /* the depth range ZR */
-    float zmax;         /* GL's window depth is clamped to ZR / (2^24 - 1) */
-    bool depth_double;  /* ZR past 2^24 - 1: depth in double, plain kernel only */
-    uint32_t *coverage; /* test hook (stages.h); plain kernel only */
+    uint8_t *rgba;              /* the framebuffer, row 0 at the bottom */
+    uint32_t *depth;            /* the same, one value per pixel */
+    int width;                  /* pixels per row */
+    double zr;                  /* the depth range ZR */
+    float zmax;                 /* GL's window depth is clamped to ZR / (2^24 - 1) */
+    bool depth_double;          /* ZR past 2^24 - 1: depth in double, plain kernel only */
+    uint32_t *coverage;         /* test hook (stages.h); plain kernel only */
+    struct rast_probes *probes; /* pixel history (history.h): its blocks go to the plain kernel */
     uint64_t tested, written;
 } rast_block_target;
 

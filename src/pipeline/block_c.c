@@ -9,6 +9,7 @@
 
 #include "pipeline/color.h"
 #include "pipeline/depth.h"
+#include "pipeline/history.h"
 
 #include <string.h>
 
@@ -23,16 +24,20 @@ static bool inside(const rast_prim *p, int px, int py)
     return true;
 }
 
-/* GL's window depth (float) to the 24-bit value: clamp, scale, round. */
-static uint32_t depth_of(const rast_prim *p, const rast_block_target *t, float zw, int px, int py)
+/* GL's window depth (float) to the 24-bit value: clamp, scale, round;
+ * *before is the value rounded, in T's units. */
+static uint32_t depth_of(const rast_prim *p, const rast_block_target *t, float zw, int px, int py,
+                         double *before)
 {
     if (t->depth_double) {
         const rast_attr_plane *z = &p->s.shade.z;
-        return rast_depth_quantize(z->a0 + z->dadx * (double)px + z->dady * (double)py, t->zr);
+        *before = z->a0 + z->dadx * (double)px + z->dady * (double)py;
+        return rast_depth_quantize(*before, t->zr);
     }
     float c = zw > 0.0f ? zw : 0.0f; /* NaN lands on 0 */
     c = c < t->zmax ? c : t->zmax;
-    return (uint32_t)rast_round_half_even((double)(c * 16777215.0f));
+    *before = (double)(c * 16777215.0f);
+    return (uint32_t)rast_round_half_even(*before);
 }
 
 /* One channel in float to 0..255: rast_unorm8's rule, in float. */
@@ -63,35 +68,56 @@ static row_values row_start(const rast_block_job *j, int r)
     return v;
 }
 
+/* The pixel's colour: the constant channels as set up, the others
+ * (c / w) / (1 / w) in float, the perspective divide; before rounding in
+ * f, after it in out. */
+static void colour_of(const rast_block_job *j, const row_values *v, float fk, float f[4],
+                      uint8_t out[4])
+{
+    const rast_shade_setup *sh = &j->prim->s.shade;
+    if (sh->constant_mask == 0xfu) {
+        memcpy(out, sh->constant, 4);
+        for (int i = 0; i < 4; i++) {
+            f[i] = (float)sh->cw[i].a0;
+        }
+        return;
+    }
+    float ow = 1.0f / (v->w + j->dwdx * fk);
+    for (int i = 0; i < 4; i++) {
+        bool constant = (sh->constant_mask & (1u << i)) != 0;
+        f[i] = constant ? (float)sh->cw[i].a0 : (v->c[i] + j->dcdx[i] * fk) * ow;
+        out[i] = constant ? sh->constant[i] : unorm8_f(f[i]);
+    }
+}
+
 static void shade(const rast_block_job *j, const row_values *v, int k, rast_block_target *t, int px,
                   int py)
 {
     const rast_prim *p = j->prim;
-    const rast_shade_setup *sh = &p->s.shade;
     size_t idx = (size_t)py * (size_t)t->width + (size_t)px;
     float fk = (float)k;
     if (t->coverage != NULL) {
         t->coverage[idx]++;
     }
     t->tested++;
+    rast_probe *probe = t->probes != NULL ? rast_probes_at(t->probes, px, py) : NULL;
+    rast_pixel_event e = {p->object, p->source, false, true, 0.0, 0, t->depth[idx], {0}, {0}};
+    e.depth = depth_of(p, t, v->z + j->dzdx * fk, px, py, &e.z);
     if ((p->flags & RAST_PRIM_DEPTH_TEST) != 0) {
-        uint32_t z = depth_of(p, t, v->z + j->dzdx * fk, px, py);
-        if (!rast_depth_test(z, t->depth[idx])) {
-            return;
-        }
-        t->depth[idx] = z; /* with the test off GL writes no depth either */
-    }
-    uint8_t *dst = t->rgba + 4 * idx;
-    if (sh->constant_mask == 0xfu) {
-        memcpy(dst, sh->constant, 4);
-    } else {
-        float ow = 1.0f / (v->w + j->dwdx * fk); /* the perspective divide */
-        for (int i = 0; i < 4; i++) {
-            dst[i] = (sh->constant_mask & (1u << i)) ? sh->constant[i]
-                                                     : unorm8_f((v->c[i] + j->dcdx[i] * fk) * ow);
+        e.depth_test = true;
+        e.passed = rast_depth_test(e.depth, e.stored);
+        if (e.passed) {
+            t->depth[idx] = e.depth; /* with the test off GL writes no depth either */
         }
     }
-    t->written++;
+    if (e.passed) {
+        colour_of(j, v, fk, e.colour, e.rgba);
+        memcpy(t->rgba + 4 * idx, e.rgba, 4);
+        t->written++;
+    }
+    if (probe != NULL) {
+        rast_probe_record(probe, &e);
+    }
 }
 
 void rast_block_c(rast_block_job *j, rast_block_target *t)

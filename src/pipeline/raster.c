@@ -22,6 +22,7 @@
 #include "pipeline/block.h"
 
 #include "pipeline/depth.h"
+#include "pipeline/history.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -63,7 +64,7 @@ bool rast_prim_finish(rast_prim *p, bool depth_test, int width, int height)
 
 rast_block_target rast_block_target_of(rast_framebuffer *fb, double zr)
 {
-    rast_block_target t = {fb->rgba, fb->depth, fb->width, zr, 1.0f, false, NULL, 0, 0};
+    rast_block_target t = {fb->rgba, fb->depth, fb->width, zr, 1.0f, false, NULL, NULL, 0, 0};
     if (zr <= RAST_DEPTH_GL_RANGE) {
         t.zmax = (float)(zr / RAST_DEPTH_GL_RANGE);
     } else {
@@ -197,6 +198,17 @@ static void band_columns(const rast_prim *p, const edge_line *l, int y0, int y1,
  * the band costs more than it saves. */
 #define BAND_MIN_BLOCKS 4
 
+/* Run the kernel on one block, or the plain kernel when the block holds a
+ * pixel whose history is being kept (it records what it does there). */
+static void run_kernel(rast_block_kernel k, rast_block_job *job, rast_block_target *t)
+{
+    if (t->probes != NULL && rast_probes_in(t->probes, job->x, job->y + job->row0,
+                                            job->x + RAST_BLOCK_SIZE, job->y + job->row1)) {
+        k = rast_block_c;
+    }
+    k(job, t);
+}
+
 /* A box inside one block (most primitives of a dense mesh): the block is
  * the whole walk, with none of the stepping below. */
 static void raster_one_block(const rast_prim *p, int x0, int y0, int x1, int y1,
@@ -220,7 +232,7 @@ static void raster_one_block(const rast_prim *p, int x0, int y0, int x1, int y1,
     job.row1 = y1 - by;
     job.col_mask = ((1u << (x1 - bx)) - 1u) & ~((1u << (x0 - bx)) - 1u);
     depth_corner(&p->s.shade, bx, by, &job);
-    k(&job, t);
+    run_kernel(k, &job, t);
 }
 
 void rast_prim_raster(const rast_prim *p, rast_rect rect, rast_block_kernel k, rast_block_target *t)
@@ -280,7 +292,7 @@ void rast_prim_raster(const rast_prim *p, rast_rect rect, rast_block_kernel k, r
             job.x = bx;
             job.col_mask = ((1u << c1) - 1u) & ~((1u << c0) - 1u);
             depth_corner(&p->s.shade, bx, by, &job);
-            k(&job, t);
+            run_kernel(k, &job, t);
         }
         for (int i = 0; i < p->s.edge_count; i++) {
             rows[i].e += rows[i].step_y;

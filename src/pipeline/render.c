@@ -18,6 +18,7 @@
 #include "pipeline/block.h"
 #include "pipeline/color.h"
 #include "pipeline/depth.h"
+#include "pipeline/history.h"
 #include "pipeline/tiler.h"
 
 #include <math.h>
@@ -57,6 +58,7 @@ typedef struct render_ctx {
     rast_trace_state trace;
     bool tracing;
     work *w;
+    uint32_t object; /* the object being drawn */
 } render_ctx;
 
 static double now_ms(void)
@@ -376,6 +378,8 @@ static rast_status raster_triangles(render_ctx *c, const rast_object *obj, rast_
         if (r == RAST_SETUP_OK) {
             r = rast_setup_triangle_snapped(v, snapped, obj->cull, obj->shading, &slot->s);
         }
+        slot->object = c->object;
+        slot->source = w->source[p / 3];
         if (r == RAST_SETUP_OK) {
             st = emit(c, slot, obj->depth_test, err);
             fate = FATE_DRAWN;
@@ -405,6 +409,8 @@ static rast_status raster_pass(render_ctx *c, const rast_object *obj, rast_error
         if (slot == NULL) {
             return out_of_memory(err);
         }
+        slot->object = c->object;
+        slot->source = w->source[p / per];
         rast_setup_result r = (m->primitive == RAST_LINES)
                                   ? rast_setup_line(&w->win[idx[0]], &w->win[idx[1]], obj->shading,
                                                     c->fb->height, &slot->s)
@@ -466,6 +472,7 @@ static void vertex_task(void *ctx, size_t task)
 static rast_status render_object(render_ctx *c, size_t index, rast_error *err)
 {
     const rast_object *obj = &c->scene->objects[index];
+    c->object = (uint32_t)index;
     rast_object_matrices mats;
     rast_status st = rast_object_matrices_of(c->scene, index, &mats, err);
     if (st == RAST_OK) {
@@ -645,11 +652,18 @@ rast_status rast_renderer_render(rast_renderer *r, const rast_scene *scene, rast
     c.w = &r->w;
     trace_begin(&c, options);
 
+    rast_probes probes;
+    st = rast_probes_init(&probes, options, fb->width, fb->height, err);
+    if (st != RAST_OK) {
+        return st;
+    }
+    rast_tiler_set_probes(r->tiler, probes.count > 0 ? &probes : NULL);
     uint8_t background[4];
     rast_color_to_rgba8(scene->background, background);
     st = rast_tiler_begin(r->tiler, fb, scene->viewport.zr, background, RAST_DEPTH_CLEAR,
                           rast_simd_kernel(simd), err);
     if (st != RAST_OK) {
+        rast_probes_free(&probes);
         return st;
     }
     for (size_t i = 0; st == RAST_OK && i < scene->object_count; i++) {
@@ -661,6 +675,11 @@ rast_status rast_renderer_render(rast_renderer *r, const rast_scene *scene, rast
     /* Also after an error: the workers finish what was queued. */
     rast_tiler_finish(r->tiler, &stats->pixels_tested, &stats->pixels_written);
     stats->ms_total = now_ms() - start;
+    if (st == RAST_OK && probes.count > 0 && options->history_out != NULL) {
+        rast_probes_print(&probes, scene, fb, options->history_out);
+    }
+    rast_tiler_set_probes(r->tiler, NULL);
+    rast_probes_free(&probes);
     return st;
 }
 

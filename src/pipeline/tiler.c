@@ -70,6 +70,7 @@ struct rast_tiler {
     uint32_t depth_clear;
     double zr;
     rast_block_kernel kernel;
+    struct rast_probes *probes;
 };
 
 static rast_rect tile_rect(const rast_tiler *t, uint32_t tile)
@@ -104,6 +105,7 @@ static void draw_tile(rast_tiler *t, chunk *c, uint32_t tile, worker_slot *w)
     }
     bin *b = &c->bins[tile];
     rast_block_target bt = rast_block_target_of(t->fb, t->zr);
+    bt.probes = t->probes;
     for (uint32_t k = 0; k < b->count; k++) {
         rast_prim_raster(&c->prims[b->idx[k]], r, t->kernel, &bt);
     }
@@ -311,6 +313,11 @@ static rast_status grow_tiles(rast_tiler *t, size_t tiles, rast_error *err)
     t->cleared = cleared;
     t->tile_cap = tiles;
     return RAST_OK;
+}
+
+void rast_tiler_set_probes(rast_tiler *t, struct rast_probes *probes)
+{
+    t->probes = probes;
 }
 
 rast_status rast_tiler_begin(rast_tiler *t, rast_framebuffer *fb, double zr,

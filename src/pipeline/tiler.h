@@ -42,6 +42,11 @@ void rast_tiler_destroy(rast_tiler *t);
 rast_status rast_tiler_begin(rast_tiler *t, rast_framebuffer *fb, double zr,
                              const uint8_t background[4], uint32_t depth_clear, rast_block_kernel k,
                              rast_error *err);
+/* Keep the pixel history of probes in the frame begun next (NULL: none);
+ * the probes must outlive rast_tiler_finish. */
+struct rast_probes;
+void rast_tiler_set_probes(rast_tiler *t, struct rast_probes *probes);
+
 /* Where the next primitive goes (after handing a full chunk to the
  * workers); it is queued only by rast_tiler_commit, so a primitive that
  * turns out to draw nothing is simply not committed. NULL when there is no

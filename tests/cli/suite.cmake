@@ -148,3 +148,11 @@ set_tests_properties(cli_inputs_not_regular PROPERTIES LABELS cli TIMEOUT 90)
 add_test(NAME cli_out_of_memory
          COMMAND ${CMAKE_CURRENT_LIST_DIR}/out_of_memory.sh ${RAST} ${CMAKE_CURRENT_LIST_DIR} ${W})
 set_tests_properties(cli_out_of_memory PROPERTIES LABELS cli SKIP_RETURN_CODE 77 TIMEOUT 60)
+
+# rast render --pixel X,Y: the pixel history agrees with the PNG.
+if(RAST_CLI_PYTHON3)
+  add_test(NAME cli_pixel_history
+           COMMAND ${RAST_CLI_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/pixel_history.py ${RAST}
+                   ${CMAKE_CURRENT_LIST_DIR}/pixel-history.scene ${W}/pixel-history)
+  set_tests_properties(cli_pixel_history PROPERTIES LABELS "cli;render")
+endif()
