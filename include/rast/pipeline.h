@@ -75,6 +75,22 @@ typedef struct rast_render_stats {
 /* The most worker threads a renderer takes. */
 #define RAST_MAX_THREADS 256
 
+/* What became of one object's primitives in a frame
+ * (rast_render_options.outcomes): the counts the renderer's stats give for
+ * the whole scene, for this object alone, so a caller can say why an
+ * object drew nothing. Clipped triangles count once, as their mesh
+ * triangle. */
+typedef struct rast_object_outcome {
+    uint64_t primitives; /* in the mesh */
+    uint64_t drawn;      /* set up with area and handed to the rasteriser */
+    uint64_t culled;     /* removed by face culling */
+    uint64_t empty;      /* no area once snapped to 1/256 pixel */
+    /* Wholly outside the volume, by the first of the planes it lies beyond,
+     * indexed as rast_clip_plane: right, left, top, bottom, far, near. */
+    uint64_t outside[6];
+    bool behind_eye; /* every vertex has w <= 0: behind the eye, or at it */
+} rast_object_outcome;
+
 /* A pixel in window coordinates: column x from the left, row y from the
  * bottom of the image, as the trace prints them. */
 typedef struct rast_pixel {
@@ -98,6 +114,9 @@ typedef struct rast_render_options {
     const rast_pixel *history;
     size_t history_count;
     FILE *history_out;
+    /* Room for one outcome per object of the scene, filled by the render
+     * (NULL: none). */
+    rast_object_outcome *outcomes;
     /* Called now and then with the work done so far (objects finished out of
      * objects in the scene), for a progress display; NULL for none. */
     void (*progress)(void *context, size_t done, size_t total);

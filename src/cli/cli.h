@@ -67,5 +67,9 @@ void progress_end(progress *p);
 double cli_now_ms(void);
 
 void report_stats(FILE *out, const rast_render_stats *s);
+/* Warn about each object that drew nothing (o: one outcome per object) and
+ * a picture with no pixel drawn (nothing_drawn.c). */
+void cli_warn_nothing_drawn(FILE *out, const rast_scene *scene, const rast_object_outcome *o,
+                            const rast_render_stats *s);
 
 #endif

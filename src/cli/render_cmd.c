@@ -18,6 +18,7 @@
 
 #include <errno.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -97,8 +98,17 @@ static rast_status render_scene(const render_args *a, rast_scene *scene, rast_er
     opt.progress_context = &prog;
     opt.threads = a->threads; /* 0: RAST_THREADS or the online CPUs */
     rast_render_stats stats = {0};
+    rast_object_outcome *outcomes = NULL;
+    if (!a->quiet && scene->object_count > 0) {
+        outcomes = calloc(scene->object_count, sizeof *outcomes); /* no room: no warnings */
+    }
+    opt.outcomes = outcomes;
     st = rast_render(scene, &fb, &opt, &stats, err);
     progress_end(&prog);
+    if (st == RAST_OK && outcomes != NULL) {
+        cli_warn_nothing_drawn(stderr, scene, outcomes, &stats);
+    }
+    free(outcomes);
     if (st == RAST_OK) {
         rast_png_format format = a->pic.rgb ? RAST_PNG_RGB8 : RAST_PNG_RGBA8;
         st = cli_write_frame(a, &fb, format, scene->viewport.zr, err);

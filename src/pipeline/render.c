@@ -58,7 +58,9 @@ typedef struct render_ctx {
     rast_trace_state trace;
     bool tracing;
     work *w;
-    uint32_t object; /* the object being drawn */
+    uint32_t object;               /* the object being drawn */
+    rast_object_outcome outcome;   /* the object's, as it is drawn */
+    rast_object_outcome *outcomes; /* rast_render_options.outcomes */
 } render_ctx;
 
 static double now_ms(void)
@@ -311,6 +313,10 @@ static rast_status clip_pass(render_ctx *c, const rast_object *obj, const rast_m
             if (m->primitive == RAST_TRIANGLES) {
                 c->stats->triangles_outside++; /* wholly outside one plane */
             }
+            unsigned beyond = all & RAST_CLIP_PLANES_MASK;
+            if (beyond != 0) {
+                c->outcome.outside[__builtin_ctz(beyond)]++;
+            }
             continue;
         }
         if (m->primitive == RAST_TRIANGLES) {
@@ -469,6 +475,34 @@ static void vertex_task(void *ctx, size_t task)
     }
 }
 
+/* Whether every vertex of the object's mesh has w <= 0 in clip
+ * coordinates: it lies behind the eye (with the notes' N, w is the eye's
+ * -z). */
+static bool behind_eye(const work *w, size_t vertices)
+{
+    for (size_t i = 0; i < vertices; i++) {
+        if (w->clip[i].clip.w > 0.0) {
+            return false;
+        }
+    }
+    return vertices > 0;
+}
+
+/* The object's outcome: its counts from the difference of the stats
+ * before and after it. */
+static void finish_outcome(render_ctx *c, const rast_render_stats *before, const rast_mesh *m)
+{
+    const rast_render_stats *s = c->stats;
+    rast_object_outcome *o = &c->outcome;
+    o->primitives = (s->triangles_in - before->triangles_in) + (s->lines_in - before->lines_in) +
+                    (s->points_in - before->points_in);
+    o->drawn = (s->triangles_drawn - before->triangles_drawn) +
+               (s->lines_drawn - before->lines_drawn) + (s->points_drawn - before->points_drawn);
+    o->culled = s->triangles_culled - before->triangles_culled;
+    o->empty = s->triangles_empty - before->triangles_empty;
+    o->behind_eye = o->drawn == 0 && behind_eye(c->w, m->vertex_count);
+}
+
 static rast_status render_object(render_ctx *c, size_t index, rast_error *err)
 {
     const rast_object *obj = &c->scene->objects[index];
@@ -486,6 +520,8 @@ static rast_status render_object(render_ctx *c, size_t index, rast_error *err)
     }
     const rast_mesh *m = &obj->mesh;
     work *w = c->w;
+    rast_render_stats before = *c->stats;
+    memset(&c->outcome, 0, sizeof c->outcome);
 
     double t0 = now_ms();
     st = reserve_clip(w, m->vertex_count, err);
@@ -522,6 +558,10 @@ static rast_status render_object(render_ctx *c, size_t index, rast_error *err)
     c->stats->ms_vertex += t1 - t0;
     c->stats->ms_clip += t2 - t1;
     c->stats->ms_raster += t3 - t2;
+    if (st == RAST_OK && c->outcomes != NULL) {
+        finish_outcome(c, &before, m);
+        c->outcomes[index] = c->outcome;
+    }
     return st;
 }
 
@@ -651,6 +691,7 @@ rast_status rast_renderer_render(rast_renderer *r, const rast_scene *scene, rast
     c.tiler = r->tiler;
     c.w = &r->w;
     trace_begin(&c, options);
+    c.outcomes = options != NULL ? options->outcomes : NULL;
 
     rast_probes probes;
     st = rast_probes_init(&probes, options, fb->width, fb->height, err);

@@ -156,3 +156,33 @@ if(RAST_CLI_PYTHON3)
                    ${CMAKE_CURRENT_LIST_DIR}/pixel-history.scene ${W}/pixel-history)
   set_tests_properties(cli_pixel_history PROPERTIES LABELS "cli;render")
 endif()
+
+# Warnings that teach: an object that draws nothing says why, in the notes'
+# terms, and what to change; the render still succeeds (exit 0) and writes.
+# (A ';' in a test's argument would split it in two: '.' stands for it.)
+set(N ${CMAKE_CURRENT_LIST_DIR}/nothing)
+rast_cli_test(nothing_behind --code 0 --exists ${W}/nothing-behind.png
+  --stderr "^${N}/behind\\.scene:2:1: warning: object 0 \\(cube\\) draws nothing: it lies behind the eye \\(w <= 0 at every vertex\\). turn the camera towards it \\('at' in the camera block\\) or move it in front of the eye$"
+  -- ${RAST} render ${N}/behind.scene -o ${W}/nothing-behind.png)
+rast_cli_test(nothing_far --code 0 --exists ${W}/nothing-far.png
+  --stderr "^${N}/far\\.scene:6:1: warning: object 0 \\(cube\\) draws nothing: it lies beyond the far plane z = -f. raise the camera's far, or bring it nearer$"
+  -- ${RAST} render ${N}/far.scene -o ${W}/nothing-far.png)
+rast_cli_test(nothing_left --code 0 --exists ${W}/nothing-left.png
+  --stderr "^${N}/left\\.scene:5:1: warning: object 0 \\(cube\\) draws nothing: it lies outside the left plane of the view volume \\(x < -w\\). move it right, or widen the camera's fov$"
+  -- ${RAST} render ${N}/left.scene -o ${W}/nothing-left.png)
+rast_cli_test(nothing_culled --code 0 --exists ${W}/nothing-culled.png
+  --stderr "^${N}/culled\\.scene:5:1: warning: object 0 \\(triangles\\) draws nothing: every triangle is culled as a back face \\(clockwise in window coordinates\\). give it 'cull none', or reverse the order of its vertices$"
+  -- ${RAST} render ${N}/culled.scene -o ${W}/nothing-culled.png)
+rast_cli_test(nothing_empty --code 0 --exists ${W}/nothing-empty.png
+  --stderr "^${N}/empty\\.scene:5:1: warning: object 0 \\(triangles\\) draws nothing: every triangle has no area once snapped to 1/256 pixel. make it larger, or bring it nearer$"
+  -- ${RAST} render ${N}/empty.scene -o ${W}/nothing-empty.png)
+rast_cli_test(nothing_near --code 0 --exists ${W}/nothing-near.png
+  --stderr "^${N}/near\\.scene:6:1: warning: object 0 \\(cube\\) draws nothing: it lies between the eye and the near plane z = -n. lower the camera's near, or move it away from the eye$"
+  -- ${RAST} render ${N}/near.scene -o ${W}/nothing-near.png)
+rast_cli_test(nothing_at_all --code 0
+  --stderr "^rast: warning: no pixel was drawn: the picture is the background alone$"
+  -- ${RAST} render ${N}/behind.scene -o ${W}/nothing-behind-2.png)
+rast_cli_test(nothing_quiet --code 0 --no-stderr
+  -- ${RAST} render ${N}/behind.scene -o ${W}/nothing-quiet.png -q)
+rast_cli_test(nothing_default_draws --code 0 --stderr-lacks "warning"
+  -- ${RAST} render ${S}/default.scene -o ${W}/nothing-default.png)
