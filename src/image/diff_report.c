@@ -5,6 +5,8 @@
  */
 #include "rast/diff.h"
 
+#include "image/json.h"
+
 #include <math.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -90,25 +92,6 @@ void rast_diff_write_summary(FILE *f, const rast_diff_result *r, const rast_diff
 
 /* ---- JSON ---------------------------------------------------------------------- */
 
-static void json_string(FILE *f, const char *s)
-{
-    if (s == NULL) {
-        fputs("null", f);
-        return;
-    }
-    fputc('"', f);
-    for (const unsigned char *c = (const unsigned char *)s; *c != '\0'; c++) {
-        if (*c == '"' || *c == '\\') {
-            fprintf(f, "\\%c", *c);
-        } else if (*c < 0x20) {
-            fprintf(f, "\\u%04x", *c);
-        } else {
-            fputc(*c, f);
-        }
-    }
-    fputc('"', f);
-}
-
 static void json_rgba(FILE *f, const uint16_t *c)
 {
     fprintf(f, "[%u, %u, %u, %u]", c[0], c[1], c[2], c[3]);
@@ -169,13 +152,13 @@ static void json_policy(FILE *f, const rast_diff_policy *p, const rast_diff_resu
 static void json_files(FILE *f, const char *ep, const char *ap, const rast_diff_result *r)
 {
     fputs("  \"expected\": {\"path\": ", f);
-    json_string(f, ep);
+    rast_json_string(f, ep);
     if (r != NULL) {
         fprintf(f, ", \"width\": %d, \"height\": %d, \"bit_depth\": %d", r->width, r->height,
                 r->expected_bits);
     }
     fputs("},\n  \"actual\": {\"path\": ", f);
-    json_string(f, ap);
+    rast_json_string(f, ap);
     if (r != NULL) {
         fprintf(f, ", \"width\": %d, \"height\": %d, \"bit_depth\": %d", r->actual_width,
                 r->actual_height, r->actual_bits);

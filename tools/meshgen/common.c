@@ -53,6 +53,20 @@ long *mg_permutation(mg_rng *r, long n)
     return p;
 }
 
+long *mg_scatter_begin(mg_rng *r, const mg_scatter *s)
+{
+    if (2.0 * s->margin >= (double)(s->width < s->height ? s->width : s->height)) {
+        mg_fail("%s of %g pixels do not fit in %ld x %ld", s->what, s->size, s->width, s->height);
+        return NULL;
+    }
+    mg_rng_seed(r, s->seed);
+    long *level = mg_permutation(r, s->count);
+    if (level == NULL) {
+        mg_fail("out of memory for %ld depth levels", s->count);
+    }
+    return level;
+}
+
 const char *mg_palette_colour(mg_rng *r)
 {
     static const char *const palette[7] = {"1 0 0", "0 1 0", "0 0 1", "1 1 0",

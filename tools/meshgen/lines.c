@@ -56,16 +56,12 @@ static void lines_segment(mg_rng *r, const mg_lines_args *a, long out[4])
 
 int mg_lines(const mg_lines_args *a)
 {
-    double m = lines_margin(a->length);
-    if (2.0 * m >= (double)(a->width < a->height ? a->width : a->height)) {
-        return mg_fail("segments of %g pixels do not fit in %ld x %ld", a->length, a->width,
-                       a->height);
-    }
+    const mg_scatter s = {a->seed,    a->count, a->width, a->height, lines_margin(a->length),
+                          "segments", a->length};
     mg_rng r;
-    mg_rng_seed(&r, a->seed);
-    long *level = mg_permutation(&r, a->count);
+    long *level = mg_scatter_begin(&r, &s);
     if (level == NULL) {
-        return mg_fail("out of memory for %ld depth levels", a->count);
+        return 1;
     }
     lines_header(a);
     printf("object lines {\n");

@@ -27,6 +27,22 @@ long mg_rng_below(mg_rng *r, long n);
  * out. The caller frees it. */
 long *mg_permutation(mg_rng *r, long n);
 
+/* How the generators that scatter primitives over an image (soup, lines)
+ * begin. The image must have room for a margin of `margin` pixels on every
+ * side; when not, "WHAT of SIZE pixels do not fit in W x H" is printed
+ * (mg_fail). Otherwise r is seeded with seed and the depth levels
+ * 0 .. count - 1 come back in a random order (mg_permutation), one per
+ * primitive; NULL after an out-of-memory error. The caller frees them. */
+typedef struct mg_scatter {
+    uint64_t seed;
+    long count;
+    long width, height;
+    double margin;
+    const char *what; /* "segments", for the message */
+    double size;      /* the primitives' size, for the message */
+} mg_scatter;
+long *mg_scatter_begin(mg_rng *r, const mg_scatter *s);
+
 /* One of the seven corners of the RGB cube other than black, as OBJ or
  * scene text ("1 0 1"): blends between them show the smooth shading. */
 const char *mg_palette_colour(mg_rng *r);

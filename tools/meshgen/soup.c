@@ -83,16 +83,14 @@ static void soup_header(const mg_soup_args *a)
 
 int mg_soup(const mg_soup_args *a)
 {
-    if (2.0 * (ceil(soup_reach(a->area)) + 1.0) >=
-        (double)(a->width < a->height ? a->width : a->height)) {
-        return mg_fail("triangles of %g pixels do not fit in %ld x %ld", a->area, a->width,
-                       a->height);
-    }
+    /* Every corner at least one whole pixel inside the image. */
+    const mg_scatter s = {
+        a->seed,     a->count, a->width, a->height, ceil(soup_reach(a->area)) + 1.0,
+        "triangles", a->area};
     mg_rng r;
-    mg_rng_seed(&r, a->seed);
-    long *level = mg_permutation(&r, a->count);
+    long *level = mg_scatter_begin(&r, &s);
     if (level == NULL) {
-        return mg_fail("out of memory for %ld depth levels", a->count);
+        return 1;
     }
     soup_header(a);
     for (long t = 0; t < a->count; t++) {

@@ -3,6 +3,8 @@
 
 #include "rast_run.h"
 
+#include "image/json.h"
+
 #include <string.h>
 
 /* What rast-bench says about what it times, in both reports. */
@@ -164,26 +166,11 @@ void bench_report_text(FILE *f, const bench_report *r)
 
 /* ---- JSON ---- */
 
-static void json_string(FILE *f, const char *s)
-{
-    fputc('"', f);
-    for (const unsigned char *p = (const unsigned char *)s; *p != '\0'; p++) {
-        if (*p == '"' || *p == '\\') {
-            fprintf(f, "\\%c", *p);
-        } else if (*p < 0x20) {
-            fprintf(f, "\\u%04x", *p);
-        } else {
-            fputc(*p, f);
-        }
-    }
-    fputc('"', f);
-}
-
 static void json_key_string(FILE *f, const char *key, const char *value, bool comma)
 {
-    json_string(f, key);
+    rast_json_string(f, key);
     fputs(": ", f);
-    json_string(f, value);
+    rast_json_string(f, value);
     fputs(comma ? ", " : "", f);
 }
 
