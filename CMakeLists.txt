@@ -54,7 +54,8 @@ endif()
 
 # Command-line pieces the programs share (rast, rast-osmesa, rast-bench,
 # rast-diff).
-add_library(rast_args STATIC src/args/args.c src/args/outputs.c src/args/picture.c)
+add_library(rast_args STATIC src/args/args.c src/args/outputs.c src/args/picture.c
+  src/args/picture_scene.c)
 target_include_directories(rast_args PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(rast_args PUBLIC rast::rast)
 rast_set_warnings(rast_args)

@@ -9,6 +9,11 @@
 #include <stdio.h>
 #include <string.h>
 
+int rast_args_stop_code(rast_args_result r)
+{
+    return r == RAST_ARGS_HELP ? 0 : 2;
+}
+
 void rast_args_usage_error(const rast_picture_program *prog, const char *fmt, ...)
 {
     va_list ap;

@@ -13,6 +13,9 @@
 #ifndef RAST_ARGS_PICTURE_H
 #define RAST_ARGS_PICTURE_H
 
+#include "rast/scene.h"
+#include "rast/status.h"
+
 #include <stdbool.h>
 
 typedef struct rast_picture_args {
@@ -48,6 +51,25 @@ struct rast_picture_program {
  * a second scene, no -o. */
 rast_args_result rast_picture_args_parse(int argc, char **argv, const rast_picture_program *prog,
                                          rast_picture_args *out);
+
+/* The exit code of a program that stops after parsing (anything but
+ * RAST_ARGS_RUN): 0 after -h, 2 after a usage error, as every program's
+ * exit codes are (0 ok, 1 scene or render error, 2 usage). */
+int rast_args_stop_code(rast_args_result r);
+
+/* The scene pic names, made ready to draw (picture_scene.c): read
+ * (pic->scene; "-" standard input; NULL the embedded default scene), its
+ * warnings printed on standard error unless quiet, then the outputs checked
+ * against the files it was read from and against each other
+ * (args/outputs.h; with dash_is_stdout an output "-" is standard output),
+ * and last the scene resized to --size when given. RAST_OK when it is ready
+ * (the caller frees it). A scene that cannot be read returns its status
+ * with err filled. A clash of outputs is printed as `NAME: error: WHY;
+ * nothing was written`, the scene freed and *clash set (a usage error), and
+ * returns RAST_EINVAL. */
+rast_status rast_picture_scene_load(const rast_picture_args *pic, const char *name, bool quiet,
+                                    bool dash_is_stdout, rast_scene *scene, bool *clash,
+                                    rast_error *err);
 
 /* Print `PROG: REASON`, a blank line and the usage on standard error. */
 void rast_args_usage_error(const rast_picture_program *prog, const char *fmt, ...)

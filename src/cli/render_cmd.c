@@ -10,8 +10,6 @@
  */
 #include "cli.h"
 
-#include "args/outputs.h"
-
 #include "rast/image.h"
 #include "rast/pipeline.h"
 #include "rast/scene.h"
@@ -54,28 +52,6 @@ static bool check_outputs(const render_args *a)
     return true;
 }
 
-/* Refuse, before rendering, outputs that are one of the scene's files or
- * one file twice. */
-static bool outputs_distinct(const render_args *a, const rast_scene *scene)
-{
-    rast_output outputs[2] = {{"-o", a->pic.output, cli_is_stdout(a->pic.output)},
-                              {"--depth-out", a->pic.depth_out, cli_is_stdout(a->pic.depth_out)}};
-    char why[1024];
-    if (!rast_outputs_distinct(outputs, 2, scene->inputs, scene->input_count, why, sizeof why)) {
-        fprintf(stderr, "rast: error: %s; nothing was written\n", why);
-        return false;
-    }
-    return true;
-}
-
-static rast_status load_scene(const render_args *a, rast_scene *scene, rast_error *err)
-{
-    if (a->pic.scene == NULL) {
-        return rast_scene_load_default(scene, err);
-    }
-    return rast_scene_load_file(a->pic.scene, scene, err);
-}
-
 /* The picture and its depth are both staged before either replaces its
  * target, so a depth file that cannot be written leaves OUT.png as it was. */
 static rast_status render_scene(const render_args *a, rast_scene *scene, rast_error *err)
@@ -110,32 +86,22 @@ static rast_status render_scene(const render_args *a, rast_scene *scene, rast_er
 int cli_render(int argc, char **argv)
 {
     render_args a;
-    switch (render_args_parse(argc, argv, &a)) {
-    case RAST_ARGS_HELP:
-        return EXIT_OK;
-    case RAST_ARGS_BAD:
-        return EXIT_USAGE;
-    case RAST_ARGS_RUN:
-        break;
+    rast_args_result parsed = render_args_parse(argc, argv, &a);
+    if (parsed != RAST_ARGS_RUN) {
+        return rast_args_stop_code(parsed);
     }
     if (!check_outputs(&a)) {
         return EXIT_RENDER;
     }
     rast_error err = {0};
     rast_scene scene;
-    int width = 0, height = 0;
-    rast_status st = load_scene(&a, &scene, &err);
-    for (size_t i = 0; st == RAST_OK && !a.quiet && i < scene.warning_count; i++) {
-        fprintf(stderr, "%s\n", scene.warnings[i]);
-    }
-    if (st == RAST_OK && !outputs_distinct(&a, &scene)) {
-        rast_scene_free(&scene);
+    bool clash = false;
+    rast_status st = rast_picture_scene_load(&a.pic, "rast", a.quiet, true, &scene, &clash, &err);
+    if (clash) {
         return EXIT_USAGE;
     }
+    int width = 0, height = 0;
     if (st == RAST_OK) {
-        if (a.pic.width > 0) {
-            rast_scene_resize(&scene, a.pic.width, a.pic.height);
-        }
         width = scene.width;
         height = scene.height;
         st = render_scene(&a, &scene, &err);

@@ -20,7 +20,6 @@
 #include "gl_scene.h"
 
 #include "args/args.h"
-#include "args/outputs.h"
 #include "args/picture.h"
 
 #include "rast/image.h"
@@ -195,47 +194,23 @@ static rast_status render(const osm_args *a, const rast_scene *sc, rast_error *e
     return st;
 }
 
-/* Refuse, before drawing, outputs that are one of the scene's files or one
- * file twice. */
-static bool outputs_distinct(const osm_args *a, const rast_scene *sc)
-{
-    rast_output outputs[2] = {{"-o", a->pic.output, false},
-                              {"--depth-out", a->pic.depth_out, false}};
-    char why[1024];
-    if (!rast_outputs_distinct(outputs, 2, sc->inputs, sc->input_count, why, sizeof why)) {
-        fprintf(stderr, "rast-osmesa: error: %s; nothing was written\n", why);
-        return false;
-    }
-    return true;
-}
-
 int main(int argc, char **argv)
 {
     rast_png_remove_temps_on_signals();
     osm_args a;
-    switch (parse_args(argc, argv, &a)) {
-    case RAST_ARGS_HELP:
-        return EXIT_OK;
-    case RAST_ARGS_BAD:
-        return EXIT_USAGE;
-    case RAST_ARGS_RUN:
-        break;
+    rast_args_result parsed = parse_args(argc, argv, &a);
+    if (parsed != RAST_ARGS_RUN) {
+        return rast_args_stop_code(parsed);
     }
     rast_error err = {0};
     rast_scene scene;
-    rast_status st = a.pic.scene == NULL ? rast_scene_load_default(&scene, &err)
-                                         : rast_scene_load_file(a.pic.scene, &scene, &err);
-    for (size_t i = 0; st == RAST_OK && i < scene.warning_count; i++) {
-        fprintf(stderr, "%s\n", scene.warnings[i]);
-    }
-    if (st == RAST_OK && !outputs_distinct(&a, &scene)) {
-        rast_scene_free(&scene);
+    bool clash = false;
+    rast_status st =
+        rast_picture_scene_load(&a.pic, "rast-osmesa", false, false, &scene, &clash, &err);
+    if (clash) {
         return EXIT_USAGE;
     }
     if (st == RAST_OK) {
-        if (a.pic.width > 0) {
-            rast_scene_resize(&scene, a.pic.width, a.pic.height);
-        }
         st = render(&a, &scene, &err);
         rast_scene_free(&scene);
     }
