@@ -10,9 +10,7 @@
  * to trust. */
 #define ALIGN_PARALLEL_SIN 1e-12
 
-/* A unit vector perpendicular to v: v crossed with the coordinate axis it
- * is least aligned with. */
-static rast_vec3 perpendicular(rast_vec3 v)
+rast_vec3 rast_unit_perpendicular_(rast_vec3 v)
 {
     double ax = fabs(v.x), ay = fabs(v.y), az = fabs(v.z);
     rast_vec3 e = rast_vec3_make(0, 0, 1);
@@ -42,7 +40,7 @@ rast_status rast_mat4_align(rast_vec3 v, rast_vec3 u, rast_mat4 *out)
             return RAST_OK;
         }
         /* Opposite: any half turn about an axis perpendicular to v. */
-        *out = rast_mat4_from_mat3(rast_rotation_block_(perpendicular(vh), 0.0, -1.0));
+        *out = rast_mat4_from_mat3(rast_rotation_block_(rast_unit_perpendicular_(vh), 0.0, -1.0));
         return RAST_OK;
     }
     rast_vec3 unit_axis = rast_vec3_scale(axis, 1.0 / s);

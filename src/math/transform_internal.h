@@ -2,7 +2,8 @@
  * math/transform_internal.h - helpers shared by the transform sources
  * (translate_scale.c, rotate.c, reflect.c, align.c, rotation_recover.c,
  * camera.c) and the projection sources (parallel.c, perspective.c,
- * clip_volume.c). Not part of the public API.
+ * clip_volume.c), and rast-osmesa's GL transforms, which must make the same
+ * choices. Not part of the public API.
  */
 #ifndef RAST_MATH_TRANSFORM_INTERNAL_H
 #define RAST_MATH_TRANSFORM_INTERNAL_H
@@ -21,6 +22,12 @@ void rast_sincos_deg_(double angle_deg, double *s, double *c);
 /* R_{θ,v} of notes §2.6 as a 3x3 block, for a unit axis (α, β, γ) and the
  * sine and cosine of θ. */
 rast_mat3 rast_rotation_block_(rast_vec3 unit_axis, double s, double c);
+
+/* A unit vector perpendicular to v (v not zero): v crossed with the
+ * coordinate axis it is least aligned with (x, then y, then z on ties). The
+ * half turn that aligns a direction with its opposite is about this axis;
+ * the choice is the scene format's convention. */
+rast_vec3 rast_unit_perpendicular_(rast_vec3 v);
 
 /* a . T_p: a followed by the translation by p. */
 rast_mat4 rast_then_translate_(rast_mat4 a, rast_vec3 p);

@@ -16,7 +16,8 @@
 # gl_scene.c, the scene as GL calls, is a small library of its own: rast-osmesa
 # draws with it, and rast-bench (tools/rast-bench) times the same calls.
 add_library(rast_gl_scene STATIC gl_scene.c)
-target_include_directories(rast_gl_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(rast_gl_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+  PRIVATE ${PROJECT_SOURCE_DIR}/src) # math/transform_internal.h
 target_link_libraries(rast_gl_scene PUBLIC rast::rast PkgConfig::OSMESA)
 rast_set_warnings(rast_gl_scene)
 

@@ -18,6 +18,8 @@
  */
 #include "gl_scene.h"
 
+#include "math/transform_internal.h"
+
 /* glGenBuffers and friends (GL 1.5) for gl_scene_upload: libOSMesa exports
  * them, <GL/glext.h> declares them only when asked. */
 #define GL_GLEXT_PROTOTYPES 1
@@ -191,22 +193,6 @@ static void gl_reflect(FILE *log, rast_vec3 n)
     gl_mult(log, m, "reflection I - 2nn^T");
 }
 
-/* A unit vector perpendicular to v, for the half turn that aligns v with -v:
- * v crossed with the coordinate axis it is least aligned with (x, then y,
- * then z on ties). The choice is the scene format's convention. */
-static rast_vec3 perpendicular(rast_vec3 v)
-{
-    double ax = fabs(v.x), ay = fabs(v.y), az = fabs(v.z);
-    rast_vec3 e = v3(0, 0, 1);
-    if (ax <= ay && ax <= az) {
-        e = v3(1, 0, 0);
-    } else if (ay <= az) {
-        e = v3(0, 1, 0);
-    }
-    rast_vec3 w = v3_cross(v, e);
-    return v3_scale(w, 1.0 / v3_len(w));
-}
-
 /* Chapter 2 tutorial 10: turn the direction v onto u, a rotation about
  * v x u by the angle between them, done with glRotated. */
 static rast_status gl_align(FILE *log, const rast_xform *xf, rast_error *err)
@@ -224,7 +210,7 @@ static rast_status gl_align(FILE *log, const rast_xform *xf, rast_error *err)
             say(log, "    (align: the directions are parallel, no call)\n");
             return RAST_OK;
         }
-        gl_rotate(log, 180.0, perpendicular(v));
+        gl_rotate(log, 180.0, rast_unit_perpendicular_(v));
         return RAST_OK;
     }
     gl_rotate(log, atan2(s, c) * rad_to_deg, axis);
