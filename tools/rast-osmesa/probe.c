@@ -69,11 +69,10 @@ static void ctx_reset(const probe_ctx *pc)
     glLoadIdentity();
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
-    glDisable(GL_DITHER);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_BLEND);
-    glDisable(GL_LIGHTING);
+    static const GLenum off[] = {GL_DITHER, GL_DEPTH_TEST, GL_CULL_FACE, GL_BLEND, GL_LIGHTING};
+    for (size_t k = 0; k < sizeof off / sizeof off[0]; k++) {
+        glDisable(off[k]);
+    }
     glShadeModel(GL_FLAT);
     glPointSize(1.0f);
     glLineWidth(1.0f);
@@ -350,6 +349,13 @@ static void fill_case(probe_ctx *pc, const char *title, tri ta, tri tb)
     free(mb);
 }
 
+static void swap_i64(int64_t *a, int64_t *b)
+{
+    int64_t t = *a;
+    *a = *b;
+    *b = t;
+}
+
 /* The coverage model rast copies: vertices snapped to 1/256 pixel (ties to
  * even), integer edge functions evaluated at pixel centres, and a centre on
  * an edge kept only for a left edge or a bottom edge (y up). Returns whether
@@ -365,12 +371,8 @@ static bool model_covers(pt2 a, pt2 b, pt2 c, int px, int py)
         return false;
     }
     if (area < 0) { /* make it counter-clockwise */
-        int64_t t = x[1];
-        x[1] = x[2];
-        x[2] = t;
-        t = y[1];
-        y[1] = y[2];
-        y[2] = t;
+        swap_i64(&x[1], &x[2]);
+        swap_i64(&y[1], &y[2]);
     }
     int64_t cx = (int64_t)px * 256 + 128, cy = (int64_t)py * 256 + 128;
     for (int e = 0; e < 3; e++) {
