@@ -17,7 +17,7 @@
  *
  * N sends the near plane z = -n to z' = +1 and the far plane z = -f to
  * z' = -1: the opposite of OpenGL's glFrustum, so after T a LARGER depth is
- * NEARER the eye (notes §3.2.4, ERRATA "Conventions").
+ * NEARER the eye (notes §3.2.4; docs/errata.md#conv-near-is-plus-one).
  *
  * Errors: a NaN or infinite argument gives RAST_EINVAL; a finite argument
  * with no answer (zero normal, D = 0, a centre on the view plane, a direction

@@ -101,7 +101,8 @@ static void ch1_ex3(void **state)
     assert_mat3_near(st.r, MAT3(2 / r5, -1 / r5, 0, 1 / r5, 2 / r5, 0, 0, 0, 1), TOL);
     assert_mat3_near(rast_mat3_mul(st.t_w, st.r),
                      MAT3(2 / r5, -1 / r5, 0, 1 / r5, 2 / r5, 0, -3 / r5, -1 / r5, 1), TOL);
-    /* The displayed scale reads diag(1/√5, 1/√5), a misprint (ERRATA): S_x = 1/|AB|. */
+    /* The displayed scale reads diag(1/√5, 1/√5), a misprint: S_x = 1/|AB|
+     * (docs/errata.md#ch1-ex3). */
     assert_mat3_near(st.s, MAT3(1 / (2 * r5), 0, 0, 0, 1 / r5, 0, 0, 0, 1), TOL);
     assert_mat3_near(st.t_v, rast_mat3_identity(), TOL);
     rast_mat3 m;

@@ -1,7 +1,7 @@
 /* Chapter 2 of the notes, 3D transformations: the worked examples of §2.5-
  * §2.7 and the tutorial answers, each checked to the precision the notes
  * print (half a unit of the last printed digit; surds and fractions to 1e-9).
- * Where ERRATA.md lists a misprint the correct value is pinned. */
+ * Where docs/errata.md lists a misprint the correct value is pinned. */
 #include "check.h"
 
 #include "rast/transform.h"
@@ -32,7 +32,8 @@ static void ch2_tilt(void **state)
     for (size_t i = 0; i < sizeof angles / sizeof angles[0]; i++) {
         double tx = rast_deg_to_rad(angles[i][0]), ty = rast_deg_to_rad(angles[i][1]);
         double cx = cos(tx), sx = sin(tx), cy = cos(ty), sy = sin(ty);
-        /* Entry (2,3) is sinθx·cosθy; the print has sinθx·sinθy (ERRATA). */
+        /* Entry (2,3) is sinθx·cosθy; the print has sinθx·sinθy
+         * (docs/errata.md#ch2-tilt). */
         rast_mat4 expected = MAT4(cy, 0, -sy, 0,           /* */
                                   sx * sy, cx, sx * cy, 0, /* */
                                   cx * sy, -sx, cx * cy, 0, 0, 0, 0, 1);
@@ -108,7 +109,8 @@ static void ch2_reflect_ex2(void **state)
     (void)state;
     rast_mat4 m;
     assert_ok(rast_mat4_reflect_plane(v3(2, 1, -3), v3(1, 2, 0), &m));
-    /* Bottom row (16, 8, -24, 14): the print's -26 is a slip (ERRATA). */
+    /* Bottom row (16, 8, -24, 14): the print's -26 is a slip
+     * (docs/errata.md#ch2-reflect-ex2). */
     assert_mat4_near(m, MAT4(6, -4, 12, 0, -4, 12, 6, 0, 12, 6, -4, 0, 16, 8, -24, 14), TIGHT);
     /* Any point of the plane gives the same matrix, e.g. (2, 0, 0). */
     rast_mat4 m2;
@@ -221,7 +223,8 @@ static void ch2_tut3(void **state)
         MAT4(0.71, 0, -0.71, 0, 0.35, 0.87, 0.35, 0, 0.61, -0.5, 0.61, 0, -1.67, -0.37, -0.26, 1),
         0.005);
     assert_vec3_near(apply(m, 0, 0, 0), v3(-1.67, -0.37, -0.26), 0.005);
-    /* x = -0.9659 rounds to -0.97; the print's -0.96 is a slip (ERRATA). */
+    /* x = -0.9659 rounds to -0.97; the print's -0.96 is a slip
+     * (docs/errata.md#ch2-tut3). */
     assert_vec3_near(apply(m, 1, 0, 0), v3(-0.97, -0.37, -0.97), 0.005);
     assert_vec3_near(apply(m, 0, 1, 0), v3(-1.32, 0.5, 0.09), 0.005);
     assert_vec3_near(apply(m, 0, 0, 1), v3(-1.06, -0.87, 0.35), 0.005);
@@ -353,10 +356,12 @@ static void ch2_tut12(void **state)
     double deg = 0;
     rast_vec3 axis;
     assert_ok(rast_mat3_to_axis_angle(r, &axis, &deg));
-    /* 59.85° (trace 18.04/9); the print's 59.86 is a rounding slip (ERRATA). */
+    /* 59.85° (trace 18.04/9); the print's 59.86 is a rounding slip
+     * (docs/errata.md#ch2-tut12). */
     assert_near(deg, 59.85, 0.005);
     /* +(3,-1,-2) under the row convention of tutorial 11; the print's
-     * -3i + j + 2k is the same line with the opposite sense (ERRATA). */
+     * -3i + j + 2k is the same line with the opposite sense
+     * (docs/errata.md#ch2-tut12-axis). */
     double s14 = sqrt(14.0);
     assert_vec3_near(axis, v3(3 / s14, -1 / s14, -2 / s14), TIGHT);
     /* This sense is the one that rebuilds r. */

@@ -4,7 +4,7 @@
  *
  * Tolerances: a printed fraction or an exact printed decimal is checked to
  * 1e-9 (EXACT); a rounded decimal to half a unit of its last printed digit.
- * Where the notes misprint (ERRATA.md), the corrected value is pinned and a
+ * Where the notes misprint (docs/errata.md), the corrected value is pinned and a
  * one-line comment says so.
  */
 #include "check.h"
@@ -83,7 +83,8 @@ static void ch3_orth_ex(void **state)
     rast_vec3 a1 = image(t, a), b1 = image(t, b);
     assert_vec3_near(a1, V(29.0 / 7, 19.0 / 7, -3.0 / 7), EXACT);
     assert_vec3_near(b1, V(-10.0 / 3, 2.0 / 3, 19.0 / 3), EXACT);
-    /* ERRATA: the line is (1/7)(29,19,-3) + (t/21)(-157,-43,142); the print has +3 and 124. */
+    /* The line is (1/7)(29,19,-3) + (t/21)(-157,-43,142); the print has +3
+     * and 124 (docs/errata.md#ch3-orth-ex). */
     assert_vec3_near(rast_vec3_scale(rast_vec3_sub(b1, a1), 21), V(-157, -43, 142), EXACT);
     /* The projection keeps lines: the image of A + s(B - A) is A' + s(B' - A'). */
     rast_vec3 mid = image(t, rast_vec3_scale(rast_vec3_add(a, b), 0.5));
@@ -171,8 +172,9 @@ static void ch3_per_ex2b(void **state)
         assert_vec3_near(image(per, p1), V(1, -1, 0), EXACT);
         assert_vec4_near(hom(per, p2), rast_vec4_make(2 * d, -2 * d, 0, d), EXACT);
         assert_vec3_near(image(per, p2), V(2, -2, 0), EXACT);
-        /* ERRATA: ... but P1 lies beyond the centre (D_C = -D, D_P = -2D), so
-         * §3.2.3's test says it cannot be projected; only P2 has an image. */
+        /* ... but P1 lies beyond the centre (D_C = -D, D_P = -2D), so §3.2.3's
+         * test says it cannot be projected; only P2 has an image
+         * (docs/errata.md#ch3-per-ex2b). */
         rast_projection_check k1 = rast_projection_possible(c, z0, p1);
         assert_near(k1.d_c, -d, EXACT);
         assert_near(k1.d_p, -2 * d, EXACT);
@@ -250,7 +252,8 @@ static void ch3_general_ex2(void **state)
     assert_ok(rast_project_point(c, pl, p2, &i2));
     assert_vec3_near(i1, V(2, 10.0 / 3, 7.0 / 3), EXACT);
     assert_vec3_near(i2, V(13.0 / 9, 10.0 / 3, 4), EXACT);
-    /* ERRATA: the direction is (t/9)(-5, 0, 15); the print drops the 1/9. */
+    /* The direction is (t/9)(-5, 0, 15); the print drops the 1/9
+     * (docs/errata.md#ch3-general-ex2). */
     assert_vec3_near(rast_vec3_scale(rast_vec3_sub(i2, i1), 9), V(-5, 0, 15), EXACT);
     assert_on_plane(pl, i1);
     assert_on_plane(pl, i2);
@@ -265,7 +268,8 @@ static void ch3_clip_ex(void **state)
     assert_ok(rast_mat4_clip_volume(2, 4, &n));
     assert_mat4_near(n, MAT4(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 3, -1, 0, 0, 8, 0), EXACT);
     rast_vec3 p1 = V(3, -2, -3), p2 = V(-2.4, 0.5, -2.6), p3 = V(1, 3.5, 0.5);
-    /* ERRATA: the first row's homogeneous z is -1 (print: 1); -1/3 after the divide. */
+    /* The first row's homogeneous z is -1 (print: 1); -1/3 after the divide
+     * (docs/errata.md#ch3-clip-ex). */
     assert_vec4_near(hom(n, p1), rast_vec4_make(3, -2, -1, 3), EXACT);
     assert_vec4_near(hom(n, p2), rast_vec4_make(-2.4, 0.5, 0.2, 2.6), EXACT);
     assert_vec4_near(hom(n, p3), rast_vec4_make(1, 3.5, 9.5, -0.5), EXACT);
@@ -464,8 +468,9 @@ static void ch3_tut7(void **state)
     rast_mat4 per;
     assert_ok(rast_mat4_per_origin(pl, &per));
     rast_vec3 a1 = image(per, a), b1 = image(per, b);
-    /* ERRATA: the start is (2/5)(-i + 2j - 4k) (print: +4k) and the
-     * direction carries the parameter, t (2/15)(4i - j + 3k), 0 <= t <= 1. */
+    /* The start is (2/5)(-i + 2j - 4k) (print: +4k) and the direction
+     * carries the parameter, t (2/15)(4i - j + 3k), 0 <= t <= 1
+     * (docs/errata.md#ch3-tut7). */
     assert_vec3_near(a1, rast_vec3_scale(V(-1, 2, -4), 2.0 / 5), EXACT);
     assert_vec3_near(rast_vec3_sub(b1, a1), rast_vec3_scale(V(4, -1, 3), 2.0 / 15), EXACT);
     assert_on_plane(pl, a1);
@@ -545,7 +550,8 @@ static void ch3_tut11i(void **state)
 static void ch3_tut11ii(void **state)
 {
     (void)state;
-    /* The print names this matrix N; it is the viewport matrix T. */
+    /* The print names this matrix N; it is the viewport matrix T
+     * (docs/errata.md#ch3-tut11ii). */
     assert_mat4_near(rast_mat4_viewport(3, 1.5, 10, 1, 2),
                      MAT4(1.5, 0, 0, 0, 0, 0.75, 0, 0, 0, 0, 5, 0, 1, 2, 5, 1), EXACT);
 }

@@ -54,7 +54,8 @@ static void polar_ok(rast_complex z, double *r, double *deg)
 static void ch4_quadratic(void **state)
 {
     (void)state;
-    /* ERRATA: the printed "c = -13" contradicts the equation; c = +13. */
+    /* The printed "c = -13" contradicts the equation; c = +13
+     * (docs/errata.md#ch4-quadratic). */
     rast_complex roots[2];
     assert_ok(rast_complex_quadratic(1, -4, 13, roots));
     assert_complex_near(roots[0], 2, 3, EXACT);

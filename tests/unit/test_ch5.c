@@ -266,7 +266,8 @@ static void ch5_polar_ex4(void **state)
 {
     (void)state;
     /* The printed working writes v = i - 2j (copied from example 3); the
-     * answer √3 (cos 90° + I sin 90°), I = (i + j + k)/√3, is right. */
+     * answer √3 (cos 90° + I sin 90°), I = (i + j + k)/√3, is right
+     * (docs/errata.md#ch5-polar-ex4). */
     rast_quat_polar p = polar_ok(Q(0, 1, 1, 1));
     assert_near(p.r, sqrt(3), EXACT);
     assert_near(p.half_angle_deg, 90, EXACT);

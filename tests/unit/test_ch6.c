@@ -60,7 +60,8 @@ static void ch6_ex2(void **state)
     rast_vec3 p = rotate(q, V(1, 0, -2));
     assert_vec3_near(
         p, V((18 - 24 * sqrt(2)) / 24, (12 + 6 * sqrt(2)) / 24, -(30 + 12 * sqrt(2)) / 24), EXACT);
-    /* ERRATA: the print has -0.644i once; (18 - 24√2)/24 = -0.664. */
+    /* The print has -0.644i once; (18 - 24√2)/24 = -0.664
+     * (docs/errata.md#ch6-ex2). */
     assert_vec3_near(p, V(-0.664, 0.854, -1.957), 0.0005);
 }
 
@@ -74,9 +75,9 @@ static void ch6_ex3(void **state)
 static void ch6_ex4(void **state)
 {
     (void)state;
-    /* ERRATA: the printed working has prefactor 1/20 for 1/24, a term 3√2
-     * dropped, and translates back by (2, 3, 3) for (2, 1, 3); the boxed
-     * image is right. */
+    /* The printed working has prefactor 1/20 for 1/24, a term 3√2 dropped,
+     * and translates back by (2, 3, 3) for (2, 1, 3); the boxed image is
+     * right (docs/errata.md#ch6-ex4). */
     rast_quat q = axis_angle(V(1, 2, -1), 60);
     assert_vec3_near(rotate_about(q, V(2, 1, 3), V(1, 0, -2)), V(-2.222, 2.955, 0.687), 0.0005);
 }
@@ -94,7 +95,8 @@ static void ch6_composition(void **state)
     assert_quat_near(
         q, rast_quat_scale(rast_quat_make(sqrt(2) - sqrt(3), -1, sqrt(3), 1 + sqrt(6)), 0.25),
         EXACT);
-    /* ERRATA: the printed working inverts q1 q2; the inverse is (q2 q1)⁻¹. */
+    /* The printed working inverts q1 q2; the inverse is (q2 q1)⁻¹
+     * (docs/errata.md#ch6-composition). */
     rast_vec3 p = rotate(q, V(-1, 0, 1));
     assert_vec3_near(p, V(0.36, 1.06, 0.86), 0.005);
     /* The same as rotating twice. */
@@ -229,7 +231,8 @@ static void ch6_tut3iii(void **state)
 static void ch6_tut3iv(void **state)
 {
     (void)state;
-    /* ERRATA: the print gives z = 0.224; the rotation gives 0.244. */
+    /* The print gives z = 0.224; the rotation gives 0.244
+     * (docs/errata.md#ch6-tut3iv). */
     rast_vec3 p = rotate_about(axis_angle(V(1, 1, 1), 90), V(2, 0, -1), V(2, 1, 0));
     assert_vec3_near(p, V(2.667, 0.089, 0.244), 0.0005);
 }

@@ -126,10 +126,10 @@ static void ch3_general_ex2_segment_meets_plane(void **state)
 static void ch3_persp_ex2b_segment_crosses_the_centre_plane(void **state)
 {
     (void)state;
-    /* §3.2.1 example 2(b) with D = 1 (ERRATA): the segment from
-     * P1(-1, 1, -2) to P2(2, -2, 0) crosses z = -D, the plane of the centre
-     * of projection, half way, at (0.5, -0.5, -1): so no single image
-     * segment joins the two images. */
+    /* §3.2.1 example 2(b) with D = 1 (docs/errata.md#ch3-per-ex2b): the
+     * segment from P1(-1, 1, -2) to P2(2, -2, 0) crosses z = -D, the plane
+     * of the centre of projection, half way, at (0.5, -0.5, -1): so no
+     * single image segment joins the two images. */
     rast_plane centre_plane = rast_plane_make(0, 0, 1, -1);
     bool hit = false;
     double t = 0;
