@@ -4,7 +4,10 @@
 A block is WINDOW consecutive significant lines: comments, blank lines,
 preprocessor lines (a file's includes and guards, and macro tables such as
 two SIMD kernels' intrinsics) and lines of fewer than three tokens (a brace,
-an enumerator, `break;`) are left out. Two blocks are the
+an enumerator, `break;`) are left out, and so are the lines of a cmocka
+test file's registration table and main (`cmocka_unit_test(NAME),`, the
+table's opening, `cmocka_run_group_tests`), the form every test file
+must have. Two blocks are the
 same when their lines are the same after whitespace is dropped (--exact), or
 by default when they have the same shape: every identifier is replaced by
 one name and every number by one number, so that a copy with its variables
@@ -24,6 +27,9 @@ KEYWORDS = {
     "restrict", "return", "short", "signed", "sizeof", "static", "struct", "switch", "typedef",
     "union", "unsigned", "void", "volatile", "while", "bool", "true", "false", "NULL",
 }
+REGISTRATION = re.compile(
+    r"(cmocka_unit_test\w*\(.*\),?|const struct CMUnitTest \w+\[\] = \{"
+    r"|return cmocka_run_group_tests\(.*\);|int main\(void\))$")
 TOKEN = re.compile(r'"(?:\\.|[^"\\])*"|\'(?:\\.|[^\'\\])*\'|[A-Za-z_]\w*|\d[\w.]*|\S')
 
 
@@ -71,7 +77,7 @@ def significant_lines(path, exact):
     lines = []
     for number, raw in enumerate(text.split("\n"), 1):
         s = raw.strip()
-        if not s or s.startswith("#") or len(TOKEN.findall(s)) < 3:
+        if not s or s.startswith("#") or len(TOKEN.findall(s)) < 3 or REGISTRATION.match(s):
             continue
         lines.append((number, normalise(s, exact)))
     return lines
