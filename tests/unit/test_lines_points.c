@@ -4,6 +4,7 @@
 #include "check.h"
 #include "raster_canvas.h"
 #include "scene_build.h"
+#include "scene_render.h"
 
 #include "pipeline/color.h"
 #include "pipeline/stages.h"
@@ -219,10 +220,8 @@ static void render_clips_lines_and_rejects_points(void **state)
     uint32_t lidx[2] = {0, 1};
     assert_non_null(scene_build_add(&s, RAST_LINES, 2, seg, NULL, 2, lidx));
     rast_framebuffer fb;
-    rast_error err;
-    assert_ok(rast_framebuffer_init(&fb, 16, 16, &err));
     rast_render_stats st;
-    assert_ok(rast_render(&s, &fb, NULL, &st, &err));
+    scene_render(&s, &fb, &st);
     assert_int_equal(st.points_in, 3);
     assert_int_equal(st.points_drawn, 1); /* right of x = w, beyond far: gone */
     assert_int_equal(st.lines_in, 1);
@@ -238,8 +237,7 @@ static void render_clips_lines_and_rejects_points(void **state)
             }
         }
     }
-    rast_framebuffer_free(&fb);
-    scene_build_free(&s);
+    scene_render_free(&s, &fb);
 }
 
 int main(void)

@@ -2,6 +2,7 @@
  * the teaching trace of the notes' §3.2.4 example. */
 #include "check.h"
 #include "scene_build.h"
+#include "scene_render.h"
 
 #include "rast/pipeline.h"
 
@@ -95,10 +96,8 @@ static void square_in_front_of_the_camera(void **state)
      * the middle half of the image, pixels 4..11. */
     add_square(&s, 2, 1, (rast_color){1, 0, 0, 1});
     rast_framebuffer fb;
-    rast_error err;
-    assert_ok(rast_framebuffer_init(&fb, 16, 16, &err));
     rast_render_stats st;
-    assert_ok(rast_render(&s, &fb, NULL, &st, &err));
+    scene_render(&s, &fb, &st);
     for (int y = 0; y < 16; y++) {
         for (int x = 0; x < 16; x++) {
             bool in = x >= 4 && x < 12 && y >= 4 && y < 12;
@@ -118,8 +117,7 @@ static void square_in_front_of_the_camera(void **state)
     uint32_t want = (uint32_t)(zc * SCENE_BUILD_ZR / 2 + SCENE_BUILD_ZR / 2 + 0.5);
     assert_true(abs((int)fb.depth[8 * 16 + 8] - (int)want) <= 1);
     assert_int_equal(fb.depth[0], 0);
-    rast_framebuffer_free(&fb);
-    scene_build_free(&s);
+    scene_render_free(&s, &fb);
 }
 
 static void nearer_square_wins_in_any_order(void **state)
@@ -136,13 +134,10 @@ static void nearer_square_wins_in_any_order(void **state)
             add_square(&s, 3, 1, (rast_color){1, 0, 0, 1});
         }
         rast_framebuffer fb;
-        rast_error err;
-        assert_ok(rast_framebuffer_init(&fb, 16, 16, &err));
-        assert_ok(rast_render(&s, &fb, NULL, NULL, &err));
+        scene_render(&s, &fb, NULL);
         expect_rgb(&fb, 8, 8, 0, 255, 0); /* the nearer green one */
         expect_rgb(&fb, 5, 8, 255, 0, 0); /* red shows around it */
-        rast_framebuffer_free(&fb);
-        scene_build_free(&s);
+        scene_render_free(&s, &fb);
     }
 }
 
@@ -159,19 +154,17 @@ static void back_faces_culled(void **state)
     scene_build_xform(o, scene_build_rotate_y(180));
     scene_build_xform(o, scene_build_translate(0, 0, -2));
     rast_framebuffer fb;
-    rast_error err;
-    assert_ok(rast_framebuffer_init(&fb, 16, 16, &err));
     rast_render_stats st;
-    assert_ok(rast_render(&s, &fb, NULL, &st, &err));
+    scene_render(&s, &fb, &st);
     assert_int_equal(st.triangles_culled, 2);
     assert_int_equal(st.triangles_drawn, 0);
     expect_rgb(&fb, 8, 8, 0, 0, 0);
     s.objects[0].cull = RAST_CULL_FRONT;
+    rast_error err;
     assert_ok(rast_render(&s, &fb, NULL, &st, &err));
     assert_int_equal(st.triangles_drawn, 2);
     expect_rgb(&fb, 8, 8, 255, 255, 255);
-    rast_framebuffer_free(&fb);
-    scene_build_free(&s);
+    scene_render_free(&s, &fb);
 }
 
 static void clipped_and_behind_the_eye(void **state)
@@ -184,20 +177,17 @@ static void clipped_and_behind_the_eye(void **state)
     uint32_t idx[6] = {0, 1, 2, 3, 4, 5};
     scene_build_add(&s, RAST_TRIANGLES, 6, pos, NULL, 6, idx);
     rast_framebuffer fb;
-    rast_error err;
-    assert_ok(rast_framebuffer_init(&fb, 16, 16, &err));
     rast_render_stats st;
-    assert_ok(rast_render(&s, &fb, NULL, &st, &err));
+    scene_render(&s, &fb, &st);
+    expect_rgb(&fb, 8, 5, 255, 255, 255); /* between y 5.33 and the near cut at 6.4 */
+    assert_true(st.pixels_written > 0);
     /* The first is cut (and its pieces drawn); the second, wholly behind
      * the eye, is outside the volume and never reaches the clipper. */
     assert_int_equal(st.triangles_in, 2);
     assert_int_equal(st.triangles_clipped, 1);
     assert_int_equal(st.triangles_outside, 1);
     assert_int_equal(st.triangles_drawn, 1);
-    assert_true(st.pixels_written > 0);
-    expect_rgb(&fb, 8, 5, 255, 255, 255); /* between y 5.33 and the near cut at 6.4 */
-    rast_framebuffer_free(&fb);
-    scene_build_free(&s);
+    scene_render_free(&s, &fb);
 }
 
 /* Every triangle is counted once, however many pieces the clipper cuts it
@@ -219,10 +209,8 @@ static void stats_count_each_triangle_once(void **state)
     rast_object *back = add_square(&s, 3, 1, (rast_color){0, 1, 0, 1});
     back->cull = RAST_CULL_FRONT;
     rast_framebuffer fb;
-    rast_error err;
-    assert_ok(rast_framebuffer_init(&fb, 16, 16, &err));
     rast_render_stats st;
-    assert_ok(rast_render(&s, &fb, NULL, &st, &err));
+    scene_render(&s, &fb, &st);
     assert_int_equal(st.triangles_in, 2 + 1 + 1 + 2);
     assert_int_equal(st.triangles_clipped, 2);
     assert_int_equal(st.triangles_drawn, 2);
@@ -230,8 +218,7 @@ static void stats_count_each_triangle_once(void **state)
     assert_int_equal(st.triangles_outside, 1);
     assert_int_equal(st.triangles_culled, 2);
     assert_int_equal(st.pixels_written, 16 * 16);
-    rast_framebuffer_free(&fb);
-    scene_build_free(&s);
+    scene_render_free(&s, &fb);
 }
 
 static void errors_are_reported(void **state)
@@ -239,8 +226,8 @@ static void errors_are_reported(void **state)
     (void)state;
     rast_scene s;
     scene_build_init(&s, 16, 16);
+    uint32_t idx[3] = {0, 1, 7}; /* 7 is past the last vertex */
     rast_vec3 pos[3] = {{0, 0, -2}, {1, 0, -2}, {0, 1, -2}};
-    uint32_t idx[3] = {0, 1, 7};
     rast_object *o = scene_build_add(&s, RAST_TRIANGLES, 3, pos, NULL, 3, idx);
     o->loc = (rast_source_loc){"x.scene", 4, 1};
     rast_framebuffer fb;

@@ -1,0 +1,18 @@
+/* One frame of a scene built in code (see scene_render.h). */
+#include "scene_render.h"
+
+#include "check.h"
+#include "scene_build.h"
+
+void scene_render(const rast_scene *s, rast_framebuffer *fb, rast_render_stats *st)
+{
+    rast_error err;
+    assert_ok(rast_framebuffer_init(fb, s->width, s->height, &err));
+    assert_ok(rast_render(s, fb, NULL, st, &err));
+}
+
+void scene_render_free(rast_scene *s, rast_framebuffer *fb)
+{
+    rast_framebuffer_free(fb);
+    scene_build_free(s);
+}
