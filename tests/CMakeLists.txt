@@ -5,7 +5,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 
 add_library(rast_test_support STATIC support/check.c support/scene_build.c
-            support/raster_canvas.c support/png_raw.c support/scene_render.c)
+            support/raster_canvas.c support/png_raw.c support/scene_render.c
+            support/temp_dir.c)
 target_include_directories(rast_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support
                            PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rast_test_support PUBLIC rast::rast PkgConfig::CMOCKA)

@@ -6,6 +6,7 @@
  * rast's reader and writer cannot hide.
  */
 #include "check.h"
+#include "temp_dir.h"
 
 #include "rast/image.h"
 
@@ -693,30 +694,13 @@ static void failed_commit_leaves_no_temporary_files(void **state)
 static int make_dir(void **state)
 {
     (void)state;
-    char parent[400];
-    snprintf(parent, sizeof parent, "%s/tests", RAST_BINARY_DIR);
-    mkdir(parent, 0755);
-    snprintf(test_dir, sizeof test_dir, "%s/png-XXXXXX", parent);
-    return mkdtemp(test_dir) == NULL ? -1 : 0;
+    return temp_dir_make(test_dir, sizeof test_dir, RAST_BINARY_DIR, "png");
 }
 
 static int remove_dir(void **state)
 {
     (void)state;
-    DIR *d = opendir(test_dir);
-    if (d == NULL) {
-        return -1;
-    }
-    struct dirent *e;
-    char path[1100];
-    while ((e = readdir(d)) != NULL) {
-        if (strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0) {
-            snprintf(path, sizeof path, "%s/%s", test_dir, e->d_name);
-            unlink(path);
-        }
-    }
-    closedir(d);
-    return rmdir(test_dir);
+    return temp_dir_remove(test_dir, NULL);
 }
 
 int main(void)

@@ -5,6 +5,7 @@
  * is refused before anything is written.
  */
 #include "check.h"
+#include "temp_dir.h"
 
 #include "rast/image.h"
 
@@ -194,11 +195,7 @@ static void level_out_of_range_writes_nothing(void **state)
 static int make_dir(void **state)
 {
     (void)state;
-    char parent[400];
-    snprintf(parent, sizeof parent, "%s/tests", RAST_BINARY_DIR);
-    test_make_dir(parent);
-    snprintf(test_dir, sizeof test_dir, "%s/png-level-XXXXXX", parent);
-    return mkdtemp(test_dir) == NULL ? -1 : 0;
+    return temp_dir_make(test_dir, sizeof test_dir, RAST_BINARY_DIR, "png-level");
 }
 
 /* Remove the folder and what the tests left in it; a leftover temporary
@@ -206,22 +203,8 @@ static int make_dir(void **state)
 static int remove_dir(void **state)
 {
     (void)state;
-    DIR *d = opendir(test_dir);
-    if (d == NULL) {
-        return -1;
-    }
     int temps = 0;
-    struct dirent *e;
-    char path[1100];
-    while ((e = readdir(d)) != NULL) {
-        if (strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0) {
-            temps += (e->d_name[0] == '.');
-            snprintf(path, sizeof path, "%s/%s", test_dir, e->d_name);
-            unlink(path);
-        }
-    }
-    closedir(d);
-    return (rmdir(test_dir) != 0 || temps != 0) ? -1 : 0;
+    return (temp_dir_remove(test_dir, &temps) != 0 || temps != 0) ? -1 : 0;
 }
 
 int main(void)
