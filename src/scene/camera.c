@@ -142,17 +142,28 @@ static rast_status scene_camera_aspect(scene_parser *p, const scene_call *c)
 }
 
 static const scene_statement camera_rows[] = {
-    [CAM_EYE] = {"eye", 3, 3, SCENE_LINE, "eye X Y Z", scene_camera_eye, true, NULL, {0}, 0},
-    [CAM_AT] = {"at", 3, 3, SCENE_LINE, "at X Y Z", scene_camera_at, true, NULL, {0}, 0},
-    [CAM_UP] = {"up", 3, 3, SCENE_LINE, "up X Y Z", scene_camera_up, true, NULL, {0}, 0},
-    [CAM_NEAR] = {"near", 1, 1, SCENE_LINE, "near N", scene_camera_near, true, NULL, {0}, 0},
-    [CAM_FAR] = {"far", 1, 1, SCENE_LINE, "far F", scene_camera_far, true, NULL, {0}, 0},
-    [CAM_FOV] = {"fov", 1, 1, SCENE_LINE, "fov DEGREES", scene_camera_fov, true, NULL, {0}, 0},
+    [CAM_EYE] = {"eye", 3, 3, SCENE_LINE, "eye X Y Z", scene_camera_eye, true, NULL, {0}, 0, NULL},
+    [CAM_AT] = {"at", 3, 3, SCENE_LINE, "at X Y Z", scene_camera_at, true, NULL, {0}, 0, NULL},
+    [CAM_UP] = {"up", 3, 3, SCENE_LINE, "up X Y Z", scene_camera_up, true, NULL, {0}, 0, NULL},
+    [CAM_NEAR] = {"near", 1, 1, SCENE_LINE, "near N", scene_camera_near, true, NULL, {0}, 0, NULL},
+    [CAM_FAR] = {"far", 1, 1, SCENE_LINE, "far F", scene_camera_far, true, NULL, {0}, 0, NULL},
+    [CAM_FOV] =
+        {"fov", 1, 1, SCENE_LINE, "fov DEGREES", scene_camera_fov, true, NULL, {0}, 0, NULL},
     [CAM_ASPECT] =
-        {"aspect", 1, 1, SCENE_LINE, "aspect A", scene_camera_aspect, true, NULL, {0}, 0},
-    [CAM_VIEW] = {"view", 0, 0, SCENE_BLOCK, "view {", scene_camera_view, false, NULL, {0}, 0},
-    [CAM_PLACEMENT] =
-        {"placement", 0, 0, SCENE_BLOCK, "placement {", scene_camera_view, false, NULL, {0}, 0},
+        {"aspect", 1, 1, SCENE_LINE, "aspect A", scene_camera_aspect, true, NULL, {0}, 0, NULL},
+    [CAM_VIEW] =
+        {"view", 0, 0, SCENE_BLOCK, "view {", scene_camera_view, false, NULL, {0}, 0, NULL},
+    [CAM_PLACEMENT] = {"placement",
+                       0,
+                       0,
+                       SCENE_BLOCK,
+                       "placement {",
+                       scene_camera_view,
+                       false,
+                       NULL,
+                       {0},
+                       0,
+                       NULL},
 };
 const scene_table scene_camera_table =
     SCENE_TABLE("In the camera block", "in the camera block", camera_rows);

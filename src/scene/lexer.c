@@ -82,6 +82,29 @@ static size_t scene_color_length(const char *s, size_t n)
     return ((digits == 6 || digits == 8) && ends) ? 1 + digits : 0;
 }
 
+/* Length of '#' and the hex digits after it at s[0] == '#' when they end
+ * the word there, else 0: what was meant as a colour if it stands where
+ * one goes. */
+static size_t scene_hex_word_length(const char *s, size_t n)
+{
+    size_t digits = 0;
+    while (1 + digits < n && scene_is_hex(s[1 + digits])) {
+        digits++;
+    }
+    bool ends = (1 + digits == n) || scene_is_blank(s[1 + digits]);
+    return (digits > 0 && ends) ? 1 + digits : 0;
+}
+
+/* Whether the next token of a line whose tokens so far are tok[0..n) takes
+ * the place of a colour: the first argument of the statements that take
+ * one (color, background, colors), or what follows X Y Z of a vertex. */
+static bool scene_colour_place(const scene_token *tok, size_t n)
+{
+    return (n == 1 && (scene_tok_is(&tok[0], "color") || scene_tok_is(&tok[0], "background") ||
+                       scene_tok_is(&tok[0], "colors"))) ||
+           (n == 4 && scene_tok_is(&tok[0], "vertex"));
+}
+
 /* Append the tokens of one line to out. */
 static rast_status scene_lex_line(scene_lexer *lx, const char *s, size_t n, int line_no,
                                   scene_stmt *out)
@@ -97,6 +120,11 @@ static rast_status scene_lex_line(scene_lexer *lx, const char *s, size_t n, int 
         scene_token t = {SCENE_TOK_WORD, s + i, 1, line_no, (int)i + 1};
         if (c == '#') {
             size_t len = (out->count > first) ? scene_color_length(s + i, n - i) : 0;
+            size_t hex = scene_hex_word_length(s + i, n - i);
+            if (len == 0 && hex > 0 && scene_colour_place(&out->tok[first], out->count - first)) {
+                return scene_fail(lx->lines.err, lx->lines.file, line_no, (int)i + 1, RAST_EPARSE,
+                                  "'%.*s' is not a colour (#rrggbb or #rrggbbaa)", (int)hex, s + i);
+            }
             if (len == 0) {
                 break; /* a comment, to the end of the line */
             }

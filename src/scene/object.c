@@ -87,8 +87,11 @@ static rast_status scene_obj_vertex(scene_parser *p, const scene_call *call)
     const scene_stmt *st = call->st;
     size_t argc = call->argc;
     rast_status s = RAST_OK;
-    if (argc == 5) {
-        return scene_arg_count(p, st, argc, 0, 4, call->row->usage);
+    if (argc == 5 || (argc == 4 && st->tok[4].kind != SCENE_TOK_COLOR)) {
+        return scene_fail_tok(p, &st->tok[4], RAST_EPARSE,
+                              "'vertex' takes X Y Z, then optionally R G B [A] or a #rrggbb[aa] "
+                              "colour: 3, 6 or 7 numbers, and this one has %zu",
+                              argc);
     }
     if (p->vertices + c->vert_count + 1 > RAST_SCENE_MAX_VERTICES) {
         return scene_fail_tok(p, &st->tok[0], RAST_ELIMIT, "the scene has more than %d vertices",
@@ -193,7 +196,8 @@ static const scene_statement object_rows[] = {
      true,
      NULL,
      {0},
-     0},
+     0,
+     NULL},
     {"colors",
      1,
      (size_t)-1,
@@ -203,15 +207,36 @@ static const scene_statement object_rows[] = {
      true,
      NULL,
      {0},
-     0},
-    {"shading", 1, 1, SCENE_LINE, "shading flat|smooth", scene_obj_shading, true, NULL, {0}, 0},
-    {"cull", 1, 1, SCENE_LINE, "cull back|front|none", scene_obj_cull, true, NULL, {0}, 0},
-    {"depth", 1, 1, SCENE_LINE, "depth on|off", scene_obj_depth, true, NULL, {0}, 0},
-    {"radius", 1, 1, SCENE_LINE, "radius R", scene_obj_radius, true, for_sphere, {0}, 0},
-    {"slices", 1, 1, SCENE_LINE, "slices N", scene_obj_slices, true, for_sphere, {0}, 0},
-    {"stacks", 1, 1, SCENE_LINE, "stacks N", scene_obj_stacks, true, for_sphere, {0}, 0},
-    {"size", 1, 1, SCENE_LINE, "size S", scene_obj_size, true, for_grid, {0}, 0},
-    {"divisions", 1, 1, SCENE_LINE, "divisions N", scene_obj_divisions, true, for_grid, {0}, 0},
+     0,
+     NULL},
+    {"shading",
+     1,
+     1,
+     SCENE_LINE,
+     "shading flat|smooth",
+     scene_obj_shading,
+     true,
+     NULL,
+     {0},
+     0,
+     NULL},
+    {"cull", 1, 1, SCENE_LINE, "cull back|front|none", scene_obj_cull, true, NULL, {0}, 0, NULL},
+    {"depth", 1, 1, SCENE_LINE, "depth on|off", scene_obj_depth, true, NULL, {0}, 0, NULL},
+    {"radius", 1, 1, SCENE_LINE, "radius R", scene_obj_radius, true, for_sphere, {0}, 0, NULL},
+    {"slices", 1, 1, SCENE_LINE, "slices N", scene_obj_slices, true, for_sphere, {0}, 0, NULL},
+    {"stacks", 1, 1, SCENE_LINE, "stacks N", scene_obj_stacks, true, for_sphere, {0}, 0, NULL},
+    {"size", 1, 1, SCENE_LINE, "size S", scene_obj_size, true, for_grid, {0}, 0, NULL},
+    {"divisions",
+     1,
+     1,
+     SCENE_LINE,
+     "divisions N",
+     scene_obj_divisions,
+     true,
+     for_grid,
+     {0},
+     0,
+     NULL},
     {"vertex",
      3,
      7,
@@ -221,7 +246,8 @@ static const scene_statement object_rows[] = {
      false,
      for_vertices,
      {0},
-     0},
+     0,
+     NULL},
 };
 const scene_table scene_object_table =
     SCENE_TABLE("In an object block (with its transforms)", "in an object block", object_rows);

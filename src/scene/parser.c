@@ -107,7 +107,7 @@ static rast_status scene_parse_viewport(scene_parser *p, const scene_call *c)
 }
 
 static const scene_statement settings_rows[] = {
-    {"size", 2, 2, SCENE_LINE, "size WIDTH HEIGHT", scene_parse_size, true, NULL, {0}, 0},
+    {"size", 2, 2, SCENE_LINE, "size WIDTH HEIGHT", scene_parse_size, true, NULL, {0}, 0, NULL},
     {"background",
      1,
      4,
@@ -117,7 +117,8 @@ static const scene_statement settings_rows[] = {
      true,
      NULL,
      {0},
-     0},
+     0,
+     NULL},
     {"viewport",
      4,
      5,
@@ -127,8 +128,9 @@ static const scene_statement settings_rows[] = {
      true,
      NULL,
      {0},
-     0},
-    {"camera", 0, 0, SCENE_BLOCK, "camera {", scene_parse_camera, true, NULL, {0}, 0},
+     0,
+     NULL},
+    {"camera", 0, 0, SCENE_BLOCK, "camera {", scene_parse_camera, true, NULL, {0}, 0, NULL},
 };
 const scene_table scene_settings_table = SCENE_TABLE(
     "The main scene file's settings", "at the top level of the scene file", settings_rows);
@@ -221,9 +223,20 @@ static const scene_statement member_rows[] = {
      false,
      NULL,
      {0},
-     0},
-    {"group", 0, 0, SCENE_BLOCK, "group {", scene_member_group, false, NULL, {0}, 0},
-    {"include", 1, 1, SCENE_LINE, "include \"PATH\"", scene_member_include, false, NULL, {0}, 0},
+     0,
+     NULL},
+    {"group", 0, 0, SCENE_BLOCK, "group {", scene_member_group, false, NULL, {0}, 0, NULL},
+    {"include",
+     1,
+     1,
+     SCENE_LINE,
+     "include \"PATH\"",
+     scene_member_include,
+     false,
+     NULL,
+     {0},
+     0,
+     NULL},
 };
 const scene_table scene_members_table =
     SCENE_TABLE("Members, at the top level of any scene file and in groups",

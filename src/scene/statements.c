@@ -133,8 +133,45 @@ static rast_status scene_misplaced(scene_parser *p, const scene_block *b, const 
 
 /* ---- running a statement ---- */
 
+/* How many arguments follow argument i before the end or the next of the
+ * row's keywords. */
+static size_t part_run(const scene_call *c, size_t i)
+{
+    size_t n = 0;
+    for (size_t j = i + 1; j <= c->argc; j++, n++) {
+        for (const scene_part *k = c->row->parts; k->word != NULL; k++) {
+            if (scene_tok_is(&c->st->tok[j], k->word)) {
+                return n;
+            }
+        }
+    }
+    return n;
+}
+
+/* Each keyword part has its three numbers (scene_statement.parts). */
+static rast_status scene_check_parts(scene_parser *p, const scene_call *c)
+{
+    for (size_t i = 1; c->row->parts != NULL && i <= c->argc; i++) {
+        const scene_token *t = &c->st->tok[i];
+        for (const scene_part *k = c->row->parts; k->word != NULL; k++) {
+            size_t n = scene_tok_is(t, k->word) ? part_run(c, i) : 3;
+            if (n < 3) {
+                return scene_fail_tok(p, t, RAST_EPARSE,
+                                      "'%s' needs %s, three numbers %s, and %s (usage: %s)",
+                                      k->word, k->what, k->names,
+                                      n == 0   ? "none follow it"
+                                      : n == 1 ? "1 follows it"
+                                               : "2 follow it",
+                                      c->row->usage);
+            }
+        }
+    }
+    return RAST_OK;
+}
+
 /* What every statement is checked for, in this order: a block where it
- * must or must not open one, the block's own rules, the argument count. */
+ * must or must not open one, the block's own rules, its keyword parts, the argument
+ * count. */
 static rast_status scene_check_row(scene_parser *p, const scene_block *b, const scene_call *c)
 {
     const scene_statement *row = c->row;
@@ -144,6 +181,9 @@ static rast_status scene_check_row(scene_parser *p, const scene_block *b, const 
     }
     if (s == RAST_OK && b->before != NULL) {
         s = b->before(p, c);
+    }
+    if (s == RAST_OK) {
+        s = scene_check_parts(p, c);
     }
     if (s != RAST_OK) {
         return s;

@@ -24,6 +24,14 @@
 
 typedef struct scene_statement scene_statement;
 
+/* A keyword part of a statement: the keyword and the three numbers that
+ * must follow it ("through": "a point", "PX PY PZ"). */
+typedef struct scene_part {
+    const char *word;
+    const char *what;
+    const char *names;
+} scene_part;
+
 /* One statement as its handler sees it. */
 typedef struct scene_call {
     scene_lexer *lx;            /* for a statement that opens a block */
@@ -57,6 +65,11 @@ struct scene_statement {
     /* Transforms only: the model's kinds the statement writes. */
     rast_xform_kind makes[4];
     size_t make_count;
+    /* Its keyword parts, ended by a part whose word is NULL (NULL: none):
+     * a keyword given with fewer than three numbers after it (before the
+     * end or the next keyword) is an error at the keyword, checked before
+     * the argument count, saying what the part takes. */
+    const scene_part *parts;
 };
 
 /* The rows of one table. title heads its part of the statement reference;

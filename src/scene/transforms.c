@@ -217,6 +217,14 @@ static rast_status scene_xf_matrix(scene_parser *p, const scene_call *c)
     return s;
 }
 
+static const scene_part scale_parts[] = {{"about", "a point", "PX PY PZ"}, {NULL, NULL, NULL}};
+static const scene_part rotate_parts[] = {
+    {"about", "an axis", "AX AY AZ"}, {"through", "a point", "PX PY PZ"}, {NULL, NULL, NULL}};
+static const scene_part reflect_parts[] = {
+    {"normal", "a direction", "NX NY NZ"}, {"through", "a point", "PX PY PZ"}, {NULL, NULL, NULL}};
+static const scene_part align_parts[] = {{"to", "a direction", "UX UY UZ"}, {NULL, NULL, NULL}};
+static const scene_part quaternion_parts[] = {{"about", "an axis", "AX AY AZ"}, {NULL, NULL, NULL}};
+
 static const scene_statement transform_rows[] = {
     {"translate",
      3,
@@ -227,7 +235,8 @@ static const scene_statement transform_rows[] = {
      false,
      NULL,
      {RAST_XF_TRANSLATE},
-     1},
+     1,
+     NULL},
     {"scale",
      1,
      7,
@@ -237,7 +246,8 @@ static const scene_statement transform_rows[] = {
      false,
      NULL,
      {RAST_XF_SCALE},
-     1},
+     1,
+     scale_parts},
     {"rotate",
      2,
      9,
@@ -247,7 +257,8 @@ static const scene_statement transform_rows[] = {
      false,
      NULL,
      {RAST_XF_ROTATE_X, RAST_XF_ROTATE_Y, RAST_XF_ROTATE_Z, RAST_XF_ROTATE_AXIS},
-     4},
+     4,
+     rotate_parts},
     {"reflect",
      4,
      8,
@@ -257,7 +268,8 @@ static const scene_statement transform_rows[] = {
      false,
      NULL,
      {RAST_XF_REFLECT},
-     1},
+     1,
+     reflect_parts},
     {"align",
      7,
      7,
@@ -267,7 +279,8 @@ static const scene_statement transform_rows[] = {
      false,
      NULL,
      {RAST_XF_ALIGN},
-     1},
+     1,
+     align_parts},
     {"quaternion",
      4,
      5,
@@ -277,7 +290,8 @@ static const scene_statement transform_rows[] = {
      false,
      NULL,
      {RAST_XF_QUATERNION},
-     1},
+     1,
+     quaternion_parts},
     {"matrix",
      16,
      16,
@@ -287,7 +301,8 @@ static const scene_statement transform_rows[] = {
      false,
      NULL,
      {RAST_XF_MATRIX},
-     1},
+     1,
+     NULL},
 };
 const scene_table scene_transform_table =
     SCENE_TABLE("Transforms, in an object, a group, or the camera's view or placement block",

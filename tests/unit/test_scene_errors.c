@@ -44,6 +44,20 @@ static void fails(const char *text, rast_status want, const char *where, const c
     rast_scene_free(&s);
 }
 
+/* The same, with the whole message given: location and text. */
+static void fails_exactly(const char *text, rast_status want, const char *message)
+{
+    rast_scene s;
+    rast_error err = {0};
+    rast_status st = rast_scene_load_string(text, "t.scene", &s, &err);
+    if (st != want || strcmp(err.message, message) != 0) {
+        fail_msg("for\n%s\nwant status %d and\n'%s'\ngot status %d and\n'%s'", text, want, message,
+                 st, err.message);
+    }
+    assert_empty(&s);
+    rast_scene_free(&s);
+}
+
 static void malformed_statements(void **state)
 {
     (void)state;
@@ -101,6 +115,67 @@ static void wrong_argument_counts(void **state)
           "t.scene:2:3: error: ", "too few arguments to 'vertex'");
     /* A line that starts with a number continues the statement above it. */
     fails("size 5 5\n6\n", RAST_EPARSE, "t.scene:2:1: error: ", "too many arguments to 'size'");
+}
+
+/* A statement with optional parts says which part is short, at its
+ * keyword, and what it takes; a '#' that can only be meant as a colour is
+ * one, or an error. */
+static void statements_say_what_they_take(void **state)
+{
+    (void)state;
+    fails_exactly("object cube {\n  rotate 30 about 0 0 1 through\n}\n", RAST_EPARSE,
+                  "t.scene:2:25: error: 'through' needs a point, three numbers PX PY PZ, and none "
+                  "follow it (usage: rotate x|y|z DEG | rotate DEG about AX AY AZ [through PX PY "
+                  "PZ])");
+    fails_exactly("object cube {\n  reflect normal 0 1 0 through\n}\n", RAST_EPARSE,
+                  "t.scene:2:24: error: 'through' needs a point, three numbers PX PY PZ, and none "
+                  "follow it (usage: reflect normal NX NY NZ [through PX PY PZ])");
+    fails_exactly(
+        "object cube {\n  quaternion 30 about 1 0\n}\n", RAST_EPARSE,
+        "t.scene:2:17: error: 'about' needs an axis, three numbers AX AY AZ, and 2 follow "
+        "it (usage: quaternion W X Y Z | quaternion DEG about AX AY AZ)");
+    fails_exactly("object points {\n  vertex 0 0 0 1 0\n}\n", RAST_EPARSE,
+                  "t.scene:2:16: error: 'vertex' takes X Y Z, then optionally R G B [A] or a "
+                  "#rrggbb[aa] colour: 3, 6 or 7 numbers, and this one has 5");
+    fails_exactly("object points {\n  vertex 0 0 0 1\n}\n", RAST_EPARSE,
+                  "t.scene:2:16: error: 'vertex' takes X Y Z, then optionally R G B [A] or a "
+                  "#rrggbb[aa] colour: 3, 6 or 7 numbers, and this one has 4");
+    fails_exactly("object cube {\n  color #ff00\n}\n", RAST_EPARSE,
+                  "t.scene:2:9: error: '#ff00' is not a colour (#rrggbb or #rrggbbaa)");
+    fails_exactly("background #fff\n", RAST_EPARSE,
+                  "t.scene:1:12: error: '#fff' is not a colour (#rrggbb or #rrggbbaa)");
+    fails_exactly("object points {\n  vertex 0 0 0 #12345\n}\n", RAST_EPARSE,
+                  "t.scene:2:16: error: '#12345' is not a colour (#rrggbb or #rrggbbaa)");
+    /* The other keyword parts. */
+    fails_exactly(
+        "object cube {\n  rotate 30 about 0 0\n}\n", RAST_EPARSE,
+        "t.scene:2:13: error: 'about' needs an axis, three numbers AX AY AZ, and 2 follow "
+        "it (usage: rotate x|y|z DEG | rotate DEG about AX AY AZ [through PX PY PZ])");
+    fails_exactly("object cube {\n  rotate 30 about 0 through 1 2 3\n}\n", RAST_EPARSE,
+                  "t.scene:2:13: error: 'about' needs an axis, three numbers AX AY AZ, and 1 "
+                  "follows it (usage: rotate x|y|z DEG | rotate DEG about AX AY AZ [through PX PY "
+                  "PZ])");
+    fails_exactly("object cube {\n  scale 1 2 3 about 0 0\n}\n", RAST_EPARSE,
+                  "t.scene:2:15: error: 'about' needs a point, three numbers PX PY PZ, and 2 "
+                  "follow it (usage: scale S | scale SX SY SZ [about PX PY PZ] | scale S about PX "
+                  "PY PZ)");
+    fails_exactly("object cube {\n  scale 2 about\n}\n", RAST_EPARSE,
+                  "t.scene:2:11: error: 'about' needs a point, three numbers PX PY PZ, and none "
+                  "follow it (usage: scale S | scale SX SY SZ [about PX PY PZ] | scale S about PX "
+                  "PY PZ)");
+    fails_exactly("object cube {\n  reflect normal 0 1\n}\n", RAST_EPARSE,
+                  "t.scene:2:11: error: 'normal' needs a direction, three numbers NX NY NZ, and 2 "
+                  "follow it (usage: reflect normal NX NY NZ [through PX PY PZ])");
+    /* Comments stay comments: after a number, with a space, or not hex. */
+    rast_scene s;
+    rast_error err = {0};
+    assert_int_equal(rast_scene_load_string("object cube {\n  color 1 0 0 #ff00\n  translate 1 2 "
+                                            "3 #fade\n}\nbackground # dark\n  0 0 0\n",
+                                            "t.scene", &s, &err),
+                     RAST_OK);
+    rast_scene_free(&s);
+    fails("object cube {\n  color #red\n}\n", RAST_EPARSE,
+          "t.scene:2:3: error: ", "too few arguments to 'color'");
 }
 
 static void unknown_words(void **state)
@@ -728,6 +803,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(malformed_statements),
         cmocka_unit_test(wrong_argument_counts),
+        cmocka_unit_test(statements_say_what_they_take),
         cmocka_unit_test(unknown_words),
         cmocka_unit_test(did_you_mean),
         cmocka_unit_test(misplaced_statements),
