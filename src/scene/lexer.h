@@ -14,7 +14,9 @@
  * "quoted strings" (no escapes, on one line), '{', '}', and #rrggbb or
  * #rrggbbaa colours. A '#' starts a comment to the end of the line, unless
  * it follows another token on its line and is exactly six or eight hex
- * digits long: then it is a colour. Lines and columns count from 1; a column
+ * digits long: then it is a colour. Where a colour goes (the first argument
+ * of color, background and colors, or after a vertex's X Y Z), '#' and hex
+ * digits of another count is an error. Lines and columns count from 1; a column
  * counts bytes, a tab is one column. Not part of the public API.
  */
 #ifndef RAST_SCENE_LEXER_H
