@@ -13,6 +13,8 @@
  */
 #include "scene/obj.h"
 
+#include "fuzz_text.h"
+
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -34,13 +36,10 @@ static void check_mesh(const rast_mesh *m, size_t per)
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    /* The reader gets the bytes as a file holds them, NUL bytes and all. */
-    char *text = malloc(size + 1);
+    char *text = fuzz_text(data, size);
     if (text == NULL) {
         return 0;
     }
-    memcpy(text, data, size);
-    text[size] = '\0';
     scene_file file = {.name = "fuzz.obj"};
     scene_mem mem = {0};
     rast_error err = {0};

@@ -13,6 +13,8 @@
 #include "rast/pipeline.h"
 #include "rast/scene.h"
 
+#include "fuzz_text.h"
+
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -49,12 +51,10 @@ static void render_small(rast_scene *s)
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    char *text = malloc(size + 1);
+    char *text = fuzz_text(data, size);
     if (text == NULL) {
         return 0;
     }
-    memcpy(text, data, size);
-    text[size] = '\0';
     rast_scene scene;
     rast_error err = {0};
     rast_status st = rast_scene_load_string(text, "fuzz.scene", &scene, &err);

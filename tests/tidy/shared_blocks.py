@@ -4,14 +4,15 @@
 A block is WINDOW consecutive significant lines: comments, blank lines,
 preprocessor lines (a file's includes and guards, and macro tables such as
 two SIMD kernels' intrinsics) and lines of fewer than three tokens (a brace,
-an enumerator, `break;`) are left out, and so are the lines of a cmocka
-test file's registration table and main (`cmocka_unit_test(NAME),`, the
-table's opening, `cmocka_run_group_tests`), the form every test file
-must have. Two blocks are the
+an enumerator, `break;`) are left out, and so are the lines of the form
+every cmocka test has: a test's opening (`static void NAME(void **state)`,
+`(void)state;`), and the registration table and main
+(`cmocka_unit_test(NAME),`, the table's opening, `cmocka_run_group_tests`). Two blocks are the
 same when their lines are the same after whitespace is dropped (--exact), or
 by default when they have the same shape: every identifier is replaced by
-one name and every number by one number, so that a copy with its variables
-renamed still matches. Keywords, operators and strings stay as they are.
+one name, so that a copy with its variables renamed still matches.
+Keywords, operators, numbers and strings stay as they are: two checks of
+different values are not a copy.
 
 Exit status: 0 when no two files share a block, 1 when some do (each is
 printed with both places), 2 on a usage error.
@@ -29,7 +30,8 @@ KEYWORDS = {
 }
 REGISTRATION = re.compile(
     r"(cmocka_unit_test\w*\(.*\),?|const struct CMUnitTest \w+\[\] = \{"
-    r"|return cmocka_run_group_tests\(.*\);|int main\(void\))$")
+    r"|return cmocka_run_group_tests\(.*\);|int main\(void\)"
+    r"|static void \w+\(void \*\*state\)|\(void\)state;)$")
 TOKEN = re.compile(r'"(?:\\.|[^"\\])*"|\'(?:\\.|[^\'\\])*\'|[A-Za-z_]\w*|\d[\w.]*|\S')
 
 
@@ -64,8 +66,6 @@ def normalise(line, exact):
     for t in tokens:
         if re.match(r"[A-Za-z_]", t) and t not in KEYWORDS:
             shaped.append("ID")
-        elif re.match(r"\d", t):
-            shaped.append("N")
         else:
             shaped.append(t)
     return " ".join(shaped)

@@ -11,3 +11,7 @@ add_test(NAME tools_share_no_block
   COMMAND python3 ${CMAKE_CURRENT_LIST_DIR}/shared_blocks.py ${PROJECT_SOURCE_DIR}/src
           ${PROJECT_SOURCE_DIR}/tools)
 set_tests_properties(tools_share_no_block PROPERTIES LABELS tidy)
+# The tests share code through tests/support alone.
+add_test(NAME tests_share_no_block
+  COMMAND python3 ${CMAKE_CURRENT_LIST_DIR}/shared_blocks.py ${PROJECT_SOURCE_DIR}/tests)
+set_tests_properties(tests_share_no_block PROPERTIES LABELS tidy)
