@@ -43,6 +43,13 @@ rast_status rast_error_set(rast_error *err, rast_status status, const char *fmt,
  * a long message is cut, never the location. */
 static void error_vat(rast_error *err, rast_status status, const char *file, int line, int col,
                       const char *fmt, va_list ap)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 6, 0)))
+#endif
+    ;
+
+static void error_vat(rast_error *err, rast_status status, const char *file, int line, int col,
+                      const char *fmt, va_list ap)
 {
     int n = (file != NULL)
                 ? snprintf(err->message, sizeof err->message, "%s:%d:%d: error: ", file, line, col)
