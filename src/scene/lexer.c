@@ -121,7 +121,11 @@ static rast_status scene_lex_line(scene_lexer *lx, const char *s, size_t n, int 
         if (c == '#') {
             size_t len = (out->count > first) ? scene_color_length(s + i, n - i) : 0;
             size_t hex = scene_hex_word_length(s + i, n - i);
-            if (len == 0 && hex > 0 && scene_colour_place(&out->tok[first], out->count - first)) {
+            /* Only after a word: at the start of a line '#' is a comment
+             * (and the token list may not exist yet). */
+            bool after_word = out->count > first;
+            if (len == 0 && hex > 0 && after_word &&
+                scene_colour_place(&out->tok[first], out->count - first)) {
                 return scene_fail(lx->lines.err, lx->lines.file, line_no, (int)i + 1, RAST_EPARSE,
                                   "'%.*s' is not a colour (#rrggbb or #rrggbbaa)", (int)hex, s + i);
             }
