@@ -33,45 +33,74 @@
 
 #define GROUPS (RAST_BLOCK_SIZE / W)
 
-/* What does not change from row to row of one block. The colour's part is
- * filled only when a pixel first passes the depth test (colour_ready). */
+#define INLINE static inline __attribute__((always_inline))
+
+static const float lanes[RAST_BLOCK_SIZE] = {0, 1, 2, 3, 4, 5, 6, 7};
+
+/* Everything the rows of one block read, held in locals: the colour stores
+ * go through byte pointers, which may alias anything in memory, so values
+ * read from the job or the target inside the row loop would be loaded
+ * again after every store. The colour's part is filled only when a pixel
+ * first passes the depth test (ready). */
 typedef struct simd_block {
     VF dz[GROUPS];
-    VI de[4][GROUPS];
-    VI col[GROUPS]; /* all ones on the lanes inside the box */
-    bool colour_ready;
+    VI e[4][GROUPS]; /* the crossing edges along the current row */
+    VI eb[4];        /* their steps from row to row */
+    VI col[GROUPS];  /* all ones on the lanes inside the box */
+    float z, dzdy;
+    bool ready;
+    float w, dwdy, c[4], dcdy[4];
     VF dw[GROUPS], dc[4][GROUPS];
     /* 1/w does not vary (a primitive parallel to the image plane): then
      * w + dwdy row + dwdx column is exactly w in every lane, and ow holds
      * its one division for the whole block. */
     VF ow;
+    VI constant; /* the constant channels, in place in the RGBA word */
+    VI keep;     /* all ones in the bytes of the channels that vary */
 } simd_block;
 
-static const float lanes[RAST_BLOCK_SIZE] = {0, 1, 2, 3, 4, 5, 6, 7};
-
-static void block_init(const rast_block_job *j, simd_block *s)
+INLINE void block_init(const rast_block_job *j, simd_block *s, unsigned cm)
 {
     static const int32_t bits[RAST_BLOCK_SIZE] = {1, 2, 4, 8, 16, 32, 64, 128};
-    s->colour_ready = false;
-    s->ow = vf_set1(0.0f);
+    const rast_shade_setup *p = &j->prim->s.shade;
+    s->ready = false;
+    s->z = j->z;
+    s->dzdy = j->dzdy;
+    uint32_t constant = 0, keep = 0;
+    for (int i = 0; i < 4; i++) {
+        if (cm & (1u << i)) {
+            constant |= (uint32_t)p->constant[i] << (8 * i);
+        } else {
+            keep |= 0xffu << (8 * i);
+        }
+    }
+    s->constant = vi_set1(constant);
+    s->keep = vi_set1(keep);
+    for (int e = 0; e < j->edge_count; e++) {
+        s->eb[e] = vi_set1(j->eb[e]);
+    }
     for (int g = 0; g < GROUPS; g++) {
         s->dz[g] = vf_mul(vf_set1(j->dzdx), vf_load(lanes + g * W));
-        s->dw[g] = vf_set1(0.0f); /* colour_init fills these when needed */
-        for (int i = 0; i < 4; i++) {
-            s->dc[i][g] = vf_set1(0.0f);
-        }
         for (int e = 0; e < j->edge_count; e++) {
-            s->de[e][g] = vi_mul_lanes(j->ea[e], g * W); /* exact in 32 bits (block.h) */
+            /* e + eb row + ea column, stepped exactly in 32 bits (block.h) */
+            s->e[e][g] =
+                vi_add(vi_set1(j->e[e] + j->eb[e] * j->row0), vi_mul_lanes(j->ea[e], g * W));
         }
         VI inside = vi_and(vi_set1((int32_t)j->col_mask), vi_load(bits + g * W));
         s->col[g] = vi_cmpgt(inside, vi_set1(0));
     }
 }
 
-static void colour_init(rast_block_job *j, simd_block *s)
+INLINE void colour_init(rast_block_job *j, simd_block *s)
 {
     rast_block_colour_corner(j);
+    s->w = j->w;
+    s->dwdy = j->dwdy;
     s->ow = vf_div(vf_set1(1.0f), vf_set1(j->w));
+    for (int i = 0; i < 4; i++) {
+        s->c[i] = j->c[i];
+        s->dcdy[i] = j->dcdy[i];
+    }
     for (int g = 0; g < GROUPS; g++) {
         VF l = vf_load(lanes + g * W);
         s->dw[g] = vf_mul(vf_set1(j->dwdx), l);
@@ -79,59 +108,58 @@ static void colour_init(rast_block_job *j, simd_block *s)
             s->dc[i][g] = vf_mul(vf_set1(j->dcdx[i]), l);
         }
     }
-    s->colour_ready = true;
+    s->ready = true;
 }
 
-/* The covered lanes of group g of row r. */
-static VI coverage(const rast_block_job *j, const simd_block *s, int r, int g)
+/* The covered lanes of group g of the current row. */
+INLINE VI coverage(int edges, const simd_block *s, int g)
 {
     VI m = s->col[g];
-    for (int e = 0; e < j->edge_count; e++) {
-        VI v = vi_add(vi_set1(j->e[e] + j->eb[e] * r), s->de[e][g]);
-        m = vi_and(m, vi_cmpgt(v, vi_set1(0)));
+    for (int e = 0; e < edges; e++) {
+        m = vi_and(m, vi_cmpgt(s->e[e][g], vi_set1(0)));
     }
     return m;
 }
 
-static VI depth_of(VF z, VF zmax)
+INLINE VI depth_of(VF z, VF zmax)
 {
     VF c = vf_min(vf_max(z, vf_set1(0.0f)), zmax);
     return vf_cvt(vf_mul(c, vf_set1(16777215.0f)));
 }
 
-static VI unorm8(VF c)
+INLINE VI unorm8(VF c)
 {
     VF f = vf_min(vf_max(c, vf_set1(0.0f)), vf_set1(1.0f));
     return vf_cvt(vf_mul(f, vf_set1(255.0f)));
 }
 
-/* The RGBA8 colours of group g, as one int per pixel (r in the low byte). */
-#define INLINE static inline __attribute__((always_inline))
+/* How a kernel body treats the colour channels, fixed at compile time for
+ * each body below so that the compiler drops what a body does not need. */
+typedef enum channels {
+    ALL_CONSTANT,   /* one RGBA word for the whole primitive */
+    ALPHA_CONSTANT, /* red, green, blue from their planes (some may be constant) */
+    ANY_CONSTANT,   /* all four from their planes */
+} channels;
 
-/* The state a block's work depends on most, passed as arguments so that
- * the kernel below can call the same body with constants for the common
- * cases and let the compiler drop the branches: whether the depth test is
- * on, which colour channels are constant (cm, a mask as in
- * rast_shade_setup), and whether 1/w is constant (flat: then colour_init's
- * ow serves every lane). */
-INLINE VI colours(const rast_block_job *j, const simd_block *s, const float rc[4], float rw, int g,
-                  unsigned cm, bool flat)
+/* The RGBA8 colours of group g of row r, as one int per pixel (r in the low
+ * byte). A constant channel is computed like the others when its body
+ * computes that channel, and then replaced by the primitive's own value
+ * (the plain kernel's), so no branch depends on which channels vary.
+ * flat: 1/w is constant, and colour_init's ow serves every lane. */
+INLINE VI colours(const simd_block *s, float fr, int g, channels ch, bool flat)
 {
-    const rast_shade_setup *p = &j->prim->s.shade;
-    VI out = vi_set1(0);
-    if (cm == 0xfu) {
-        int32_t rgba;
-        memcpy(&rgba, p->constant, 4);
-        return vi_set1(rgba);
+    if (ch == ALL_CONSTANT) {
+        return s->constant;
     }
     /* The perspective divide, or its one value for the block. */
-    VF ow = flat ? s->ow : vf_div(vf_set1(1.0f), vf_add(vf_set1(rw), s->dw[g]));
-    for (int i = 0; i < 4; i++) {
-        VI ch = (cm & (1u << i)) ? vi_set1(p->constant[i])
-                                 : unorm8(vf_mul(vf_add(vf_set1(rc[i]), s->dc[i][g]), ow));
-        out = vi_or(out, i == 0 ? ch : vi_slli(ch, 8 * i));
+    VF ow = flat ? s->ow : vf_div(vf_set1(1.0f), vf_add(vf_set1(s->w + s->dwdy * fr), s->dw[g]));
+    VI out = vi_set1(0);
+    for (int i = 0; i < (ch == ALPHA_CONSTANT ? 3 : 4); i++) {
+        VF row = vf_set1(s->c[i] + s->dcdy[i] * fr);
+        VI c = unorm8(vf_mul(vf_add(row, s->dc[i][g]), ow));
+        out = vi_or(out, i == 0 ? c : vi_slli(c, 8 * i));
     }
-    return out;
+    return vi_or(vi_and(out, s->keep), s->constant);
 }
 
 INLINE VI blend(VI mask, VI new_value, VI old_value)
@@ -139,50 +167,89 @@ INLINE VI blend(VI mask, VI new_value, VI old_value)
     return vi_or(vi_and(mask, new_value), vi_andnot(mask, old_value));
 }
 
-INLINE void group(rast_block_job *j, simd_block *s, int r, int g, VI cov, rast_block_target *t,
-                  bool depth_test, unsigned cm, bool flat)
+/* Pixel counts of one block, added to the target's at its end. */
+typedef struct block_counts {
+    unsigned tested, written;
+} block_counts;
+
+INLINE void group(rast_block_job *j, simd_block *s, float fr, int g, VI cov, uint32_t *depth,
+                  uint8_t *rgba, VF zmax, block_counts *n, bool depth_test, channels ch, bool flat)
 {
-    float fr = (float)r;
-    size_t idx = (size_t)(j->y + r) * (size_t)t->width + (size_t)(j->x + g * W);
     VI pass = cov;
     if (depth_test) {
-        VF z = vf_add(vf_set1(j->z + j->dzdy * fr), s->dz[g]);
-        VI q = depth_of(z, vf_set1(t->zmax));
-        VI stored = vi_load(t->depth + idx);
+        VF z = vf_add(vf_set1(s->z + s->dzdy * fr), s->dz[g]);
+        VI q = depth_of(z, zmax);
+        VI stored = vi_load(depth);
         pass = vi_and(cov, vi_cmpgt(q, stored));
-        vi_store(t->depth + idx, blend(pass, q, stored));
+        vi_store(depth, blend(pass, q, stored));
     }
     int bits = vi_bits(pass);
     if (bits == 0) {
         return;
     }
-    if (cm != 0xfu && !s->colour_ready) {
+    if (ch != ALL_CONSTANT && !s->ready) {
         colour_init(j, s);
     }
-    float rc[4];
-    for (int i = 0; i < 4; i++) {
-        rc[i] = j->c[i] + j->dcdy[i] * fr;
-    }
-    VI col = colours(j, s, rc, j->w + j->dwdy * fr, g, cm, flat);
-    uint8_t *dst = t->rgba + 4 * idx;
-    vi_store(dst, blend(pass, col, vi_load(dst)));
-    t->written += (uint64_t)__builtin_popcount((unsigned)bits);
+    VI col = colours(s, fr, g, ch, flat);
+    vi_store(rgba, blend(pass, col, vi_load(rgba)));
+    n->written += (unsigned)__builtin_popcount((unsigned)bits);
 }
 
-INLINE void block_body(rast_block_job *j, rast_block_target *t, bool depth_test, unsigned cm,
+INLINE void block_body(rast_block_job *j, rast_block_target *t, bool depth_test, channels ch,
                        bool flat)
 {
     simd_block s;
-    block_init(j, &s);
+    block_init(j, &s, j->prim->s.shade.constant_mask);
+    const int edges = j->edge_count, width = t->width;
+    const VF zmax = vf_set1(t->zmax);
+    size_t first = (size_t)(j->y + j->row0) * (size_t)width + (size_t)j->x;
+    uint32_t *depth = t->depth + first;
+    uint8_t *rgba = t->rgba + 4 * first;
+    block_counts n = {0, 0};
     for (int r = j->row0; r < j->row1; r++) {
+        float fr = (float)r;
         for (int g = 0; g < GROUPS; g++) {
-            VI cov = coverage(j, &s, r, g);
+            VI cov = coverage(edges, &s, g);
             int bits = vi_bits(cov);
             if (bits != 0) {
-                t->tested += (uint64_t)__builtin_popcount((unsigned)bits);
-                group(j, &s, r, g, cov, t, depth_test, cm, flat);
+                n.tested += (unsigned)__builtin_popcount((unsigned)bits);
+                group(j, &s, fr, g, cov, depth + g * W, rgba + 4 * g * W, zmax, &n, depth_test, ch,
+                      flat);
+            }
+            for (int e = 0; e < edges; e++) {
+                s.e[e][g] = vi_add(s.e[e][g], s.eb[e]);
             }
         }
+        depth += width;
+        rgba += 4 * (size_t)width;
+    }
+    t->tested += n.tested;
+    t->written += n.written;
+}
+
+/* One body per depth test, channel kind and constant 1/w: the branches on
+ * them leave the row loop. */
+INLINE void body_for(rast_block_job *j, rast_block_target *t, bool depth_test, channels ch)
+{
+    bool flat = j->dwdx == 0.0f && j->dwdy == 0.0f; /* 1/w constant: ow serves every lane */
+    if (ch == ALL_CONSTANT) {
+        block_body(j, t, depth_test, ALL_CONSTANT, false);
+    } else if (flat) {
+        block_body(j, t, depth_test, ch, true);
+    } else {
+        block_body(j, t, depth_test, ch, false);
+    }
+}
+
+INLINE void body_for_channels(rast_block_job *j, rast_block_target *t, bool depth_test)
+{
+    unsigned cm = j->prim->s.shade.constant_mask;
+    if (cm == 0xfu) {
+        body_for(j, t, depth_test, ALL_CONSTANT);
+    } else if (cm & 0x8u) {
+        body_for(j, t, depth_test, ALPHA_CONSTANT);
+    } else {
+        body_for(j, t, depth_test, ANY_CONSTANT);
     }
 }
 
@@ -192,16 +259,9 @@ void KERNEL(rast_block_job *j, rast_block_target *t)
         rast_block_c(j, t);
         return;
     }
-    bool depth_test = (j->prim->flags & RAST_PRIM_DEPTH_TEST) != 0;
-    unsigned cm = j->prim->s.shade.constant_mask;
-    bool flat = j->dwdx == 0.0f && j->dwdy == 0.0f; /* 1/w constant: ow serves every lane */
-    /* The same body, specialised for the usual states: depth-tested, with
-     * constant alpha (vertex colours) or all channels constant. */
-    if (depth_test && cm == 0x8u) {
-        block_body(j, t, true, 0x8u, flat);
-    } else if (depth_test && cm == 0xfu) {
-        block_body(j, t, true, 0xfu, false);
+    if ((j->prim->flags & RAST_PRIM_DEPTH_TEST) != 0) {
+        body_for_channels(j, t, true);
     } else {
-        block_body(j, t, depth_test, cm, flat);
+        body_for_channels(j, t, false);
     }
 }
