@@ -88,6 +88,13 @@ typedef struct rast_block_job {
     const rast_prim *prim;
 } rast_block_job;
 
+/* A double plane at pixel (x, y), rounded once to float: how every
+ * attribute reaches a block's corner. */
+static inline float rast_plane_corner(const rast_attr_plane *p, double x, double y)
+{
+    return (float)(p->a0 + p->dadx * x + p->dady * y);
+}
+
 /* 1/w and colour/w at the job's corner, from their double planes, into
  * job->w and job->c. A kernel calls it only once some pixel of the block has
  * passed the depth test: many blocks never need the colour. */
@@ -95,9 +102,9 @@ static inline void rast_block_colour_corner(rast_block_job *job)
 {
     const rast_shade_setup *sh = &job->prim->s.shade;
     double x = (double)job->x, y = (double)job->y;
-    job->w = (float)(sh->oow.a0 + sh->oow.dadx * x + sh->oow.dady * y);
+    job->w = rast_plane_corner(&sh->oow, x, y);
     for (int i = 0; i < 4; i++) {
-        job->c[i] = (float)(sh->cw[i].a0 + sh->cw[i].dadx * x + sh->cw[i].dady * y);
+        job->c[i] = rast_plane_corner(&sh->cw[i], x, y);
     }
 }
 

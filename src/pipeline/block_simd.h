@@ -59,22 +59,29 @@ typedef struct simd_block {
     VI keep;     /* all ones in the bytes of the channels that vary */
 } simd_block;
 
-INLINE void block_init(const rast_block_job *j, simd_block *s, unsigned cm)
+/* The bytes of the channels a constant mask (rast_shade_setup) leaves
+ * varying. */
+#define KEEP(cm)                                                                                   \
+    (((cm)&1u ? 0u : 0xffu) | ((cm)&2u ? 0u : 0xff00u) | ((cm)&4u ? 0u : 0xff0000u) |              \
+     ((cm)&8u ? 0u : 0xff000000u))
+
+static const uint32_t keep_of[16] = {
+    KEEP(0u), KEEP(1u), KEEP(2u),  KEEP(3u),  KEEP(4u),  KEEP(5u),  KEEP(6u),  KEEP(7u),
+    KEEP(8u), KEEP(9u), KEEP(10u), KEEP(11u), KEEP(12u), KEEP(13u), KEEP(14u), KEEP(15u),
+};
+
+INLINE void block_init(const rast_block_job *j, simd_block *s)
 {
     static const int32_t bits[RAST_BLOCK_SIZE] = {1, 2, 4, 8, 16, 32, 64, 128};
     const rast_shade_setup *p = &j->prim->s.shade;
     s->ready = false;
     s->z = j->z;
     s->dzdy = j->dzdy;
-    uint32_t constant = 0, keep = 0;
-    for (int i = 0; i < 4; i++) {
-        if (cm & (1u << i)) {
-            constant |= (uint32_t)p->constant[i] << (8 * i);
-        } else {
-            keep |= 0xffu << (8 * i);
-        }
-    }
-    s->constant = vi_set1(constant);
+    /* The constant bytes in place in the RGBA word (little-endian, as every
+     * CPU these kernels run on). */
+    uint32_t keep = keep_of[p->constant_mask & 0xfu], constant;
+    memcpy(&constant, p->constant, sizeof constant);
+    s->constant = vi_set1(constant & ~keep);
     s->keep = vi_set1(keep);
     for (int e = 0; e < j->edge_count; e++) {
         s->eb[e] = vi_set1(j->eb[e]);
@@ -91,20 +98,23 @@ INLINE void block_init(const rast_block_job *j, simd_block *s, unsigned cm)
     }
 }
 
-INLINE void colour_init(rast_block_job *j, simd_block *s)
+/* The colour's corner values and steps, for the channels a body computes
+ * (the others are constant): rast_block_colour_corner's values. */
+INLINE void colour_init(const rast_block_job *j, simd_block *s, int channels)
 {
-    rast_block_colour_corner(j);
-    s->w = j->w;
+    const rast_shade_setup *sh = &j->prim->s.shade;
+    double x = (double)j->x, y = (double)j->y;
+    s->w = rast_plane_corner(&sh->oow, x, y);
     s->dwdy = j->dwdy;
-    s->ow = vf_div(vf_set1(1.0f), vf_set1(j->w));
-    for (int i = 0; i < 4; i++) {
-        s->c[i] = j->c[i];
+    s->ow = vf_div(vf_set1(1.0f), vf_set1(s->w));
+    for (int i = 0; i < channels; i++) {
+        s->c[i] = rast_plane_corner(&sh->cw[i], x, y);
         s->dcdy[i] = j->dcdy[i];
     }
     for (int g = 0; g < GROUPS; g++) {
         VF l = vf_load(lanes + g * W);
         s->dw[g] = vf_mul(vf_set1(j->dwdx), l);
-        for (int i = 0; i < 4; i++) {
+        for (int i = 0; i < channels; i++) {
             s->dc[i][g] = vf_mul(vf_set1(j->dcdx[i]), l);
         }
     }
@@ -188,7 +198,7 @@ INLINE void group(rast_block_job *j, simd_block *s, float fr, int g, VI cov, uin
         return;
     }
     if (ch != ALL_CONSTANT && !s->ready) {
-        colour_init(j, s);
+        colour_init(j, s, ch == ALPHA_CONSTANT ? 3 : 4);
     }
     VI col = colours(s, fr, g, ch, flat);
     vi_store(rgba, blend(pass, col, vi_load(rgba)));
@@ -199,7 +209,7 @@ INLINE void block_body(rast_block_job *j, rast_block_target *t, bool depth_test,
                        bool flat)
 {
     simd_block s;
-    block_init(j, &s, j->prim->s.shade.constant_mask);
+    block_init(j, &s);
     const int edges = j->edge_count, width = t->width;
     const VF zmax = vf_set1(t->zmax);
     size_t first = (size_t)(j->y + j->row0) * (size_t)width + (size_t)j->x;
