@@ -99,12 +99,17 @@ typedef struct rast_pixel {
 
 typedef struct rast_render_options {
     /* Print every vertex's journey through the stages, in the notes'
-     * notation, to trace (NULL: no trace). */
+     * notation, then what became of every triangle (clipping plane by
+     * plane, setup, culling, pixels), to trace (NULL: no trace). */
     FILE *trace;
     /* Above this many vertices the trace says so and stops, unless
      * trace_all is set. 0 means 300. */
     size_t trace_limit;
     bool trace_all;
+    /* Trace only object trace_object of the scene (numbered from 0): its
+     * matrices, vertices and triangles. */
+    bool trace_one_object;
+    size_t trace_object;
     /* Pixel history: for each of the history_count pixels, every primitive
      * that covered it in draw order (its depth and colour before and after
      * rounding, the depth test against the value then in the buffer) and

@@ -26,6 +26,8 @@ typedef struct render_args {
     rast_picture_args pic; /* scene, -o, --size, ... (args/picture.h); "-": standard output */
     int threads;           /* --threads, 0 when not given */
     bool stats, trace, trace_all, quiet;
+    bool trace_one; /* --trace-object N: trace object trace_object alone */
+    int trace_object;
     rast_pixel pixels[CLI_MAX_PIXELS]; /* --pixel X,Y, in the order given */
     size_t pixel_count;
 } render_args;

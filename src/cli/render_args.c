@@ -9,6 +9,7 @@
 #include "rast/image.h"
 #include "rast/scene.h"
 
+#include <limits.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -29,7 +30,10 @@ static const char render_usage_text[] =
     "  --stats                print counts, times per stage, threads and kernel on stderr\n"
     "  --trace                print every vertex's way through the pipeline (stdout,\n"
     "                         or stderr when a PNG goes to standard output)\n"
-    "  --trace-all            the same, however many vertices there are\n"
+    "                         then what became of every triangle: clipping plane by\n"
+    "                         plane, setup, culling and the pixels it drew\n"
+    "  --trace-all            the same, however many vertices and triangles there are\n"
+    "  --trace-object N       trace object N alone (numbered from 0, in scene order)\n"
     "  --pixel X,Y            pixel history: every primitive that covered pixel (X, Y)\n"
     "                         in window coordinates (x from the left, y up from the\n"
     "                         bottom row, as --trace prints them), its depth and\n"
@@ -93,6 +97,16 @@ static rast_option_result render_option(const rast_picture_program *prog, int ar
     const char *v = NULL;
     if (rast_args_option(argc, argv, i, "--pixel", &v)) {
         return pixel_option(prog, out, v);
+    }
+    if (rast_args_option(argc, argv, i, "--trace-object", &v)) {
+        if (v == NULL || !rast_args_int(v, 0, INT_MAX, &out->trace_object)) {
+            rast_args_usage_error(prog, "--trace-object wants an object number from 0, not '%s'",
+                                  v != NULL ? v : "");
+            return RAST_OPTION_BAD;
+        }
+        out->trace = true;
+        out->trace_one = true;
+        return RAST_OPTION_TAKEN;
     }
     if (!rast_args_option(argc, argv, i, "--threads", &v)) {
         return RAST_OPTION_NOT_MINE;

@@ -67,6 +67,8 @@ static rast_status render_scene(const render_args *a, rast_scene *scene, rast_er
     rast_render_options opt = {0};
     opt.trace = !a->trace ? NULL : cli_writes_stdout(a) ? stderr : stdout;
     opt.trace_all = a->trace_all;
+    opt.trace_one_object = a->trace_one;
+    opt.trace_object = (size_t)a->trace_object;
     opt.history = a->pixels;
     opt.history_count = a->pixel_count;
     opt.history_out = cli_writes_stdout(a) ? stderr : stdout;
@@ -111,6 +113,13 @@ int cli_render(int argc, char **argv)
     bool clash = false;
     rast_status st = rast_picture_scene_load(&a.pic, "rast", a.quiet, true, &scene, &clash, &err);
     if (clash) {
+        return EXIT_USAGE;
+    }
+    if (st == RAST_OK && a.trace_one && (size_t)a.trace_object >= scene.object_count) {
+        fprintf(stderr,
+                "rast render: --trace-object %d: the scene has %zu object%s (numbered from 0)\n",
+                a.trace_object, scene.object_count, scene.object_count == 1 ? "" : "s");
+        rast_scene_free(&scene);
         return EXIT_USAGE;
     }
     int width = 0, height = 0;

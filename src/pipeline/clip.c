@@ -90,32 +90,30 @@ static void lerp(rast_clip_vertex *dst, double t, const rast_clip_vertex *from,
 
 /* The vertex where the edge prev -> cur (values d_prev, d_cur of opposite
  * inside/outside) meets the plane. Both branches start at the end nearer the
- * plane, so walking the edge backwards gives the same vertex. */
-static void edge_intersection(rast_clip_vertex *dst, const rast_clip_vertex *prev, double d_prev,
-                              const rast_clip_vertex *cur, double d_cur)
+ * plane, so walking the edge backwards gives the same vertex. Returns where
+ * the vertex lies along prev -> cur, as t in prev + t (cur - prev) (for the
+ * trace: when the vertex is measured from cur, 1 minus that fraction). */
+static double edge_intersection(rast_clip_vertex *dst, const rast_clip_vertex *prev, double d_prev,
+                                const rast_clip_vertex *cur, double d_cur)
 {
     double denom = d_cur - d_prev; /* never 0: the signs differ */
-    if (d_cur < 0.0) {
-        /* Going out: prev is inside. */
-        if (-d_cur < d_prev) {
-            lerp(dst, d_cur / denom, cur, prev);
-        } else {
-            lerp(dst, -d_prev / denom, prev, cur);
-        }
-    } else {
-        /* Coming in: cur is inside. */
-        if (-d_prev < d_cur) {
-            lerp(dst, -d_prev / denom, prev, cur);
-        } else {
-            lerp(dst, d_cur / denom, cur, prev);
-        }
+    bool from_prev = d_cur < 0.0 ? !(-d_cur < d_prev) : -d_prev < d_cur;
+    if (from_prev) {
+        double t = -d_prev / denom;
+        lerp(dst, t, prev, cur);
+        return t;
     }
+    double t = d_cur / denom;
+    lerp(dst, t, cur, prev);
+    return 1.0 - t;
 }
 
-/* One Sutherland-Hodgman pass: the polygon in[0..n-1] against one plane.
- * Returns the new vertex count, or SIZE_MAX when a value is not finite. */
+/* One Sutherland-Hodgman pass: the polygon in[0..n-1] (with room for one
+ * more) against one plane, recording where each output vertex came from
+ * when origin is not NULL. Returns the new vertex count, or SIZE_MAX when a
+ * value is not finite. */
 static size_t clip_against(rast_clip_plane plane, rast_clip_vertex *in, size_t n,
-                           rast_clip_vertex *out)
+                           rast_clip_vertex *out, rast_clip_origin *origin)
 {
     in[n] = in[0]; /* close the loop without rotating the polygon */
     const rast_clip_vertex *prev = &in[0];
@@ -132,18 +130,38 @@ static size_t clip_against(rast_clip_plane plane, rast_clip_vertex *in, size_t n
         }
         bool crosses;
         if (d_prev >= 0.0) {
+            if (origin != NULL) {
+                origin[m] = (rast_clip_origin){i - 1, -1.0};
+            }
             out[m++] = *prev;
             crosses = d_cur < 0.0;
         } else {
             crosses = !(d_cur < 0.0);
         }
         if (crosses) {
-            edge_intersection(&out[m++], prev, d_prev, cur, d_cur);
+            double t = edge_intersection(&out[m], prev, d_prev, cur, d_cur);
+            if (origin != NULL) {
+                origin[m] = (rast_clip_origin){i - 1, t};
+            }
+            m++;
         }
         prev = cur;
         d_prev = d_cur;
     }
     return m;
+}
+
+size_t rast_clip_polygon_plane(rast_clip_plane plane, const rast_clip_vertex *in, size_t n,
+                               rast_clip_vertex out[RAST_CLIP_MAX_VERTICES],
+                               rast_clip_origin origin[RAST_CLIP_MAX_VERTICES])
+{
+    rast_clip_vertex copy[RAST_CLIP_MAX_VERTICES + 1];
+    if (n < 3 || n > RAST_CLIP_MAX_VERTICES) {
+        return 0;
+    }
+    memcpy(copy, in, n * sizeof *in);
+    size_t m = clip_against(plane, copy, n, out, origin);
+    return m == SIZE_MAX ? 0 : m;
 }
 
 size_t rast_clip_polygon(const rast_clip_vertex in[3], unsigned planes,
@@ -158,7 +176,7 @@ size_t rast_clip_polygon(const rast_clip_vertex in[3], unsigned planes,
         if ((planes & (1u << p)) == 0) {
             continue;
         }
-        n = clip_against((rast_clip_plane)p, cur, n, next);
+        n = clip_against((rast_clip_plane)p, cur, n, next, NULL);
         if (n == SIZE_MAX) {
             return 0; /* NaN or infinity: discard, as Mesa does */
         }

@@ -20,6 +20,7 @@
 #include "pipeline/depth.h"
 #include "pipeline/history.h"
 #include "pipeline/tiler.h"
+#include "pipeline/trace_triangle.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -57,6 +58,12 @@ typedef struct render_ctx {
     rast_tiler *tiler;
     rast_trace_state trace;
     bool tracing;
+    /* The triangle trace: its state, and whether the object being drawn
+     * has its triangles traced (trace_triangle.h). */
+    rast_triangle_trace tri;
+    bool tracing_triangles;
+    bool trace_one;      /* rast_render_options.trace_one_object */
+    size_t trace_object; /* and its object */
     work *w;
     uint32_t object;               /* the object being drawn */
     rast_object_outcome outcome;   /* the object's, as it is drawn */
@@ -237,6 +244,9 @@ static rast_status clip_triangle(render_ctx *c, const rast_object *obj, size_t s
     rast_clip_vertex in[3] = {w->clip[idx[0]], w->clip[idx[1]], w->clip[idx[2]]};
     rast_clip_vertex poly[RAST_CLIP_MAX_VERTICES];
     size_t n = rast_clip_polygon(in, planes, poly);
+    if (c->tracing_triangles) {
+        rast_trace_triangle_clipped(&c->tri, in, planes, n);
+    }
     if (n < 3) {
         c->stats->triangles_outside++;
         return RAST_OK;
@@ -281,21 +291,29 @@ static rast_status clip_line(render_ctx *c, const rast_object *obj, size_t sourc
     return st;
 }
 
-/* Pass 2: primitives in, primitives inside the volume out. */
-static rast_status clip_pass(render_ctx *c, const rast_object *obj, const rast_mat4 *t,
-                             rast_error *err)
+/* Pass 2 for the mesh primitives first .. end - 1: primitives in,
+ * primitives inside the volume out. */
+static rast_status clip_range(render_ctx *c, const rast_object *obj, const rast_mat4 *t,
+                              size_t first, size_t end, rast_error *err)
 {
     const rast_mesh *m = &obj->mesh;
     work *w = c->w;
     size_t per = prim_size(m->primitive);
-    size_t count = m->index_count / per;
     rast_status st = RAST_OK;
-    for (size_t p = 0; st == RAST_OK && p < count; p++) {
+    for (size_t p = first; st == RAST_OK && p < end; p++) {
         const uint32_t *idx = m->indices + p * per;
         unsigned any = 0, all = ~0u;
         for (size_t k = 0; k < per; k++) {
             any |= w->code[idx[k]];
             all &= w->code[idx[k]];
+        }
+        if (c->tracing_triangles) {
+            unsigned code[3] = {w->code[idx[0]], w->code[idx[1]], w->code[idx[2]]};
+            rast_trace_triangle_begin(&c->tri, p, idx, code);
+            if (any == 0 || (any & RAST_CLIP_DEGENERATE) != 0 ||
+                (all & RAST_CLIP_PLANES_MASK) != 0) {
+                rast_trace_triangle_unclipped(&c->tri, any, all);
+            }
         }
         if (m->primitive == RAST_TRIANGLES) {
             c->stats->triangles_in++;
@@ -329,6 +347,13 @@ static rast_status clip_pass(render_ctx *c, const rast_object *obj, const rast_m
     return st;
 }
 
+static rast_status clip_pass(render_ctx *c, const rast_object *obj, const rast_mat4 *t,
+                             rast_error *err)
+{
+    const rast_mesh *m = &obj->mesh;
+    return clip_range(c, obj, t, 0, m->index_count / prim_size(m->primitive), err);
+}
+
 /* What became of one mesh triangle, from its pieces' setup results: drawn
  * when any piece was, else culled when any piece was, else empty. */
 typedef enum triangle_fate { FATE_EMPTY, FATE_CULLED, FATE_DRAWN } triangle_fate;
@@ -359,13 +384,15 @@ static rast_status emit(render_ctx *c, rast_prim *p, bool depth_test, rast_error
     return rast_tiler_commit(c->tiler, err);
 }
 
-static rast_status raster_triangles(render_ctx *c, const rast_object *obj, rast_error *err)
+/* Pass 3 for the triangle pieces from piece `from` on. */
+static rast_status raster_triangles(render_ctx *c, const rast_object *obj, size_t from,
+                                    rast_error *err)
 {
     const work *w = c->w;
     triangle_fate fate = FATE_EMPTY;
     rast_status st = RAST_OK;
-    for (size_t p = 0; st == RAST_OK && p + 3 <= w->prim_count; p += 3) {
-        if (p > 0 && w->source[p / 3] != w->source[p / 3 - 1]) {
+    for (size_t p = 3 * from; st == RAST_OK && p + 3 <= w->prim_count; p += 3) {
+        if (p > 3 * from && w->source[p / 3] != w->source[p / 3 - 1]) {
             count_triangle(c->stats, fate); /* the previous triangle's last piece */
             fate = FATE_EMPTY;
         }
@@ -386,6 +413,9 @@ static rast_status raster_triangles(render_ctx *c, const rast_object *obj, rast_
         }
         slot->object = c->object;
         slot->source = w->source[p / 3];
+        if (c->tracing_triangles) {
+            rast_trace_triangle_piece(&c->tri, p / 3 - from, v, snapped, obj->cull, r, slot);
+        }
         if (r == RAST_SETUP_OK) {
             st = emit(c, slot, obj->depth_test, err);
             fate = FATE_DRAWN;
@@ -393,7 +423,7 @@ static rast_status raster_triangles(render_ctx *c, const rast_object *obj, rast_
             fate = FATE_CULLED;
         }
     }
-    if (w->prim_count > 0) {
+    if (w->prim_count > 3 * from) {
         count_triangle(c->stats, fate);
     }
     return st;
@@ -405,7 +435,7 @@ static rast_status raster_pass(render_ctx *c, const rast_object *obj, rast_error
     const rast_mesh *m = &obj->mesh;
     const work *w = c->w;
     if (m->primitive == RAST_TRIANGLES) {
-        return raster_triangles(c, obj, err);
+        return raster_triangles(c, obj, 0, err);
     }
     size_t per = prim_size(m->primitive);
     rast_status st = RAST_OK;
@@ -503,6 +533,45 @@ static void finish_outcome(render_ctx *c, const rast_render_stats *before, const
     o->behind_eye = o->drawn == 0 && behind_eye(c->w, m->vertex_count);
 }
 
+/* Passes 2 and 3 one triangle at a time, each drawn before the next is
+ * traced so that its pixels are counted by the rasteriser itself; past the
+ * trace's limit the rest of the object goes through as usual. */
+static rast_status traced_triangles(render_ctx *c, const rast_object *obj, const rast_mat4 *t,
+                                    rast_error *err)
+{
+    work *w = c->w;
+    size_t count = obj->mesh.index_count / 3, p = 0;
+    rast_status st = RAST_OK;
+    rast_tiler_sync(c->tiler, &c->tri.tested, &c->tri.written);
+    for (; st == RAST_OK && p < count && c->tri.printed < c->tri.limit; p++) {
+        size_t from = w->piece_count;
+        st = clip_range(c, obj, t, p, p + 1, err);
+        if (st == RAST_OK && w->piece_count > from) {
+            st = raster_triangles(c, obj, from, err);
+            uint64_t tested = 0, written = 0;
+            rast_tiler_sync(c->tiler, &tested, &written);
+            rast_trace_triangle_pixels(&c->tri, tested, written, obj->depth_test);
+        }
+        c->tri.printed++;
+    }
+    c->tracing_triangles = false;
+    if (st == RAST_OK && p < count) {
+        rast_trace_triangle_stop(&c->tri);
+        size_t from = w->piece_count;
+        st = clip_range(c, obj, t, p, count, err);
+        if (st == RAST_OK) {
+            st = raster_triangles(c, obj, from, err);
+        }
+    }
+    return st;
+}
+
+/* Whether the trace follows object `index`. */
+static bool traced(const render_ctx *c, size_t index)
+{
+    return c->tracing && (!c->trace_one || index == c->trace_object);
+}
+
 static rast_status render_object(render_ctx *c, size_t index, rast_error *err)
 {
     const rast_object *obj = &c->scene->objects[index];
@@ -515,7 +584,7 @@ static rast_status render_object(render_ctx *c, size_t index, rast_error *err)
     if (st != RAST_OK) {
         return st;
     }
-    if (c->tracing && !c->trace.stopped) {
+    if (traced(c, index) && !c->trace.stopped) {
         rast_trace_object(&c->trace, c->scene, index, &mats);
     }
     const rast_mesh *m = &obj->mesh;
@@ -547,13 +616,18 @@ static rast_status render_object(render_ctx *c, size_t index, rast_error *err)
     if (st != RAST_OK) {
         return st;
     }
-    st = clip_pass(c, obj, &mats.t, err);
-    if (st != RAST_OK) {
-        return st;
+    c->tracing_triangles = traced(c, index) && m->primitive == RAST_TRIANGLES && !c->tri.stopped;
+    c->tri.t = &mats.t;
+    double t2 = t1;
+    if (c->tracing_triangles) {
+        st = traced_triangles(c, obj, &mats.t, err);
+    } else {
+        st = clip_pass(c, obj, &mats.t, err);
+        t2 = now_ms();
+        if (st == RAST_OK) {
+            st = raster_pass(c, obj, err);
+        }
     }
-    double t2 = now_ms();
-
-    st = raster_pass(c, obj, err);
     double t3 = now_ms();
     c->stats->ms_vertex += t1 - t0;
     c->stats->ms_clip += t2 - t1;
@@ -653,17 +727,39 @@ int rast_renderer_threads(const rast_renderer *r)
     return r->threads;
 }
 
-static void trace_begin(render_ctx *c, const rast_render_options *options)
+static rast_status trace_begin(render_ctx *c, const rast_render_options *options, rast_error *err)
 {
     if (options == NULL || options->trace == NULL) {
-        return;
+        return RAST_OK;
+    }
+    const rast_scene *scene = c->scene;
+    rast_scene one;
+    if (options->trace_one_object) {
+        if (options->trace_object >= scene->object_count) {
+            return rast_error_set(err, RAST_EINVAL,
+                                  "error: there is no object %zu to trace: the scene has %zu "
+                                  "(numbered from 0)",
+                                  options->trace_object, scene->object_count);
+        }
+        /* The trace counts the vertices it will print: that object's. */
+        one = *scene;
+        one.objects = &scene->objects[options->trace_object];
+        one.object_count = 1;
+        scene = &one;
+        c->trace_one = true;
+        c->trace_object = options->trace_object;
     }
     c->tracing = true;
     c->trace.out = options->trace;
     c->trace.limit = options->trace_all     ? SIZE_MAX
                      : options->trace_limit ? options->trace_limit
                                             : 300;
-    rast_trace_begin(&c->trace, c->scene);
+    rast_trace_begin(&c->trace, scene);
+    c->tri.out = options->trace;
+    c->tri.limit = c->trace.limit;
+    c->tri.width = c->fb->width;
+    c->tri.height = c->fb->height;
+    return RAST_OK;
 }
 
 rast_status rast_renderer_render(rast_renderer *r, const rast_scene *scene, rast_framebuffer *fb,
@@ -690,7 +786,10 @@ rast_status rast_renderer_render(rast_renderer *r, const rast_scene *scene, rast
     c.stats = stats;
     c.tiler = r->tiler;
     c.w = &r->w;
-    trace_begin(&c, options);
+    st = trace_begin(&c, options, err);
+    if (st != RAST_OK) {
+        return st;
+    }
     c.outcomes = options != NULL ? options->outcomes : NULL;
 
     rast_probes probes;

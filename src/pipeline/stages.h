@@ -90,6 +90,23 @@ const char *rast_clip_plane_name(rast_clip_plane plane);
 size_t rast_clip_polygon(const rast_clip_vertex in[3], unsigned planes,
                          rast_clip_vertex out[RAST_CLIP_MAX_VERTICES]);
 
+/* Where a vertex of a clipped polygon came from, for the trace: the
+ * polygon before the plane had the edge from vertex `from` to the next one,
+ * and the new vertex lies at from + t (next - from); t < 0 for a vertex kept
+ * as it was. */
+typedef struct rast_clip_origin {
+    size_t from;
+    double t;
+} rast_clip_origin;
+
+/* One of rast_clip_polygon's passes on its own: the convex polygon in[0..n-1]
+ * against one plane, with where each vertex came from. Returns the number
+ * of vertices left (0 when a value is not finite); rast_clip_polygon is
+ * these passes in plane order, so the trace shows the same vertices. */
+size_t rast_clip_polygon_plane(rast_clip_plane plane, const rast_clip_vertex *in, size_t n,
+                               rast_clip_vertex out[RAST_CLIP_MAX_VERTICES],
+                               rast_clip_origin origin[RAST_CLIP_MAX_VERTICES]);
+
 /* Clip the segment a-b (with clip codes code_a, code_b) against every plane
  * either fails. Returns false when nothing is left; otherwise out[0], out[1]
  * are the ends (an end inside the volume is copied unchanged). */

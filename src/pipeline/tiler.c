@@ -464,9 +464,9 @@ void rast_tiler_parallel(rast_tiler *t, rast_task_fn fn, void *ctx, size_t tasks
     pthread_mutex_unlock(&t->lock);
 }
 
-void rast_tiler_finish(rast_tiler *t, uint64_t *tested, uint64_t *written)
+/* Wait for the workers, then add up their pixel counts. */
+static void wait_and_count(rast_tiler *t, uint64_t *tested, uint64_t *written)
 {
-    submit(t, &t->chunks[t->filling], true);
     lock_when_idle(t);
     pthread_mutex_unlock(&t->lock);
     *tested = 0;
@@ -475,4 +475,16 @@ void rast_tiler_finish(rast_tiler *t, uint64_t *tested, uint64_t *written)
         *tested += t->workers[i].tested;
         *written += t->workers[i].written;
     }
+}
+
+void rast_tiler_sync(rast_tiler *t, uint64_t *tested, uint64_t *written)
+{
+    flush(t);
+    wait_and_count(t, tested, written);
+}
+
+void rast_tiler_finish(rast_tiler *t, uint64_t *tested, uint64_t *written)
+{
+    submit(t, &t->chunks[t->filling], true);
+    wait_and_count(t, tested, written);
 }

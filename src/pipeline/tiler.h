@@ -60,6 +60,11 @@ rast_status rast_tiler_commit(rast_tiler *t, rast_error *err);
 typedef void (*rast_task_fn)(void *ctx, size_t task);
 void rast_tiler_parallel(rast_tiler *t, rast_task_fn fn, void *ctx, size_t tasks);
 
+/* Draw what is queued so far and wait for it; the pixel counts of the
+ * frame up to here. The trace uses it to count each traced triangle's
+ * pixels from the workers' own counters. */
+void rast_tiler_sync(rast_tiler *t, uint64_t *tested, uint64_t *written);
+
 /* Draw what is queued, clear the tiles nothing touched, wait for the
  * workers and add up their pixel counts. Also after a failed push. */
 void rast_tiler_finish(rast_tiler *t, uint64_t *tested, uint64_t *written);

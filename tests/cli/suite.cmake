@@ -155,6 +155,11 @@ if(RAST_CLI_PYTHON3)
            COMMAND ${RAST_CLI_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/pixel_history.py ${RAST}
                    ${CMAKE_CURRENT_LIST_DIR}/pixel-history.scene ${W}/pixel-history)
   set_tests_properties(cli_pixel_history PROPERTIES LABELS "cli;render")
+  # rast render --trace past the vertices: each triangle's clipping, setup and pixels.
+  add_test(NAME cli_triangle_trace
+           COMMAND ${RAST_CLI_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/triangle_trace.py ${RAST}
+                   ${PROJECT_SOURCE_DIR}/scenes ${W}/triangle-trace)
+  set_tests_properties(cli_triangle_trace PROPERTIES LABELS "cli;render")
 endif()
 
 # Warnings that teach: an object that draws nothing says why, in the notes'

@@ -302,6 +302,55 @@ static void nan_triangle_is_dropped(void **state)
     assert_int_equal(rast_clip_polygon(in, RAST_CLIP_PLANES_MASK, poly), 0);
 }
 
+/* The trace's one-plane passes, in plane order, give the clipper's polygon
+ * bit for bit, and each new vertex lies at its t along the edge it names. */
+static void plane_by_plane_is_the_clipper(void **state)
+{
+    (void)state;
+    unsigned seed = 12345u;
+    for (int trial = 0; trial < 2000; trial++) {
+        rast_clip_vertex in[3];
+        for (int i = 0; i < 3; i++) {
+            double c[4];
+            for (int k = 0; k < 4; k++) {
+                seed = seed * 1103515245u + 12345u;
+                c[k] = ((double)(seed >> 8) / (double)(1u << 24)) * 6.0 - 3.0;
+            }
+            in[i] = cvc(c[0], c[1], c[2], c[3] + 2.0, (double)i / 2.0);
+        }
+        unsigned planes =
+            rast_clip_code(in[0].clip) | rast_clip_code(in[1].clip) | rast_clip_code(in[2].clip);
+        planes &= RAST_CLIP_PLANES_MASK;
+        rast_clip_vertex whole[RAST_CLIP_MAX_VERTICES];
+        size_t n = rast_clip_polygon(in, planes, whole);
+
+        rast_clip_vertex poly[RAST_CLIP_MAX_VERTICES], next[RAST_CLIP_MAX_VERTICES];
+        rast_clip_origin origin[RAST_CLIP_MAX_VERTICES];
+        memcpy(poly, in, sizeof in);
+        size_t m = 3;
+        for (int p = 0; p < RAST_PLANE_COUNT && m >= 3; p++) {
+            if ((planes & (1u << p)) == 0) {
+                continue;
+            }
+            size_t k = rast_clip_polygon_plane((rast_clip_plane)p, poly, m, next, origin);
+            for (size_t j = 0; j < k; j++) {
+                const rast_clip_vertex *a = &poly[origin[j].from],
+                                       *b = &poly[(origin[j].from + 1) % m];
+                double t = origin[j].t < 0.0 ? 0.0 : origin[j].t;
+                assert_near(next[j].clip.x, a->clip.x + t * (b->clip.x - a->clip.x), 1e-9);
+                assert_near(next[j].clip.w, a->clip.w + t * (b->clip.w - a->clip.w), 1e-9);
+            }
+            memcpy(poly, next, k * sizeof *next);
+            m = k;
+        }
+        if (m < 3) {
+            m = 0;
+        }
+        assert_int_equal(m, n);
+        assert_memory_equal(poly, whole, n * sizeof *whole);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -317,6 +366,7 @@ int main(void)
         cmocka_unit_test(colours_interpolate_in_clip_space),
         cmocka_unit_test(segments),
         cmocka_unit_test(nan_triangle_is_dropped),
+        cmocka_unit_test(plane_by_plane_is_the_clipper),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
