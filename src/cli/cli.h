@@ -28,6 +28,7 @@ typedef struct render_args {
     bool stats, trace, trace_all, quiet;
     bool trace_one; /* --trace-object N: trace object trace_object alone */
     int trace_object;
+    const char *stages;                /* --stages DIR, or NULL */
     rast_pixel pixels[CLI_MAX_PIXELS]; /* --pixel X,Y, in the order given */
     size_t pixel_count;
 } render_args;
@@ -67,6 +68,11 @@ void progress_begin(progress *p, bool allowed);
 void progress_update(void *context, size_t done, size_t total);
 void progress_end(progress *p);
 double cli_now_ms(void);
+
+/* --stages DIR (stages.c): the stage scenes and pictures of the frame fb
+ * just rendered from scene, staged and committed together. */
+rast_status cli_write_stages(const render_args *a, const rast_scene *scene,
+                             const rast_framebuffer *fb, rast_error *err);
 
 void report_stats(FILE *out, const rast_render_stats *s);
 /* Warn about each object that drew nothing (o: one outcome per object) and

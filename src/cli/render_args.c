@@ -39,6 +39,12 @@ static const char render_usage_text[] =
     "                         bottom row, as --trace prints them), its depth and\n"
     "                         colour before and after rounding and the depth test;\n"
     "                         repeatable (up to 64); printed where --trace prints\n"
+    "  --stages DIR           also write the pipeline's stages into DIR (made if\n"
+    "                         missing): world.scene and world.png (the scene and its\n"
+    "                         viewing volume seen from outside), cube.scene and\n"
+    "                         cube.png (what clipping left, in the notes' cube),\n"
+    "                         window.png (the picture with the viewport's outline)\n"
+    "                         and depth.png (distance from the eye, near bright)\n"
     "  -q, --quiet            print nothing but errors\n"
     "  -h, --help             show this help and exit\n"
     "\n"
@@ -97,6 +103,14 @@ static rast_option_result render_option(const rast_picture_program *prog, int ar
     const char *v = NULL;
     if (rast_args_option(argc, argv, i, "--pixel", &v)) {
         return pixel_option(prog, out, v);
+    }
+    if (rast_args_option(argc, argv, i, "--stages", &v)) {
+        if (v == NULL || *v == '\0') {
+            rast_args_usage_error(prog, "option --stages needs a folder");
+            return RAST_OPTION_BAD;
+        }
+        out->stages = v;
+        return RAST_OPTION_TAKEN;
     }
     if (rast_args_option(argc, argv, i, "--trace-object", &v)) {
         if (v == NULL || !rast_args_int(v, 0, INT_MAX, &out->trace_object)) {

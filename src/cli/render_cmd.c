@@ -18,6 +18,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 /* Fail early, before any rendering, when the output's folder cannot take
@@ -41,8 +42,45 @@ static bool folder_writable(const char *path)
     return access(dir, W_OK) == 0;
 }
 
+/* --stages DIR: a folder that can take the files, or a new one whose
+ * parent can (DIR/x stands for a file in it). */
+static bool stages_writable(const char *dir)
+{
+    struct stat st;
+    if (stat(dir, &st) == 0) {
+        if (!S_ISDIR(st.st_mode)) {
+            fprintf(stderr, "rast: error: --stages '%s' is not a folder\n", dir);
+            return false;
+        }
+        if (access(dir, W_OK) != 0) {
+            fprintf(stderr, "rast: error: cannot write into '%s': %s\n", dir, strerror(errno));
+            return false;
+        }
+        return true;
+    }
+    size_t n = strlen(dir);
+    while (n > 1 && dir[n - 1] == '/') {
+        n--; /* "new/" is the folder "new" */
+    }
+    char parent_file[4096];
+    if (n >= sizeof parent_file) {
+        fprintf(stderr, "rast: error: --stages: the folder name is too long\n");
+        return false;
+    }
+    memcpy(parent_file, dir, n);
+    parent_file[n] = '\0';
+    if (!folder_writable(parent_file)) {
+        fprintf(stderr, "rast: error: cannot make the folder '%s': %s\n", dir, strerror(errno));
+        return false;
+    }
+    return true;
+}
+
 static bool check_outputs(const render_args *a)
 {
+    if (a->stages != NULL && !stages_writable(a->stages)) {
+        return false;
+    }
     const char *paths[2] = {a->pic.output, a->pic.depth_out};
     for (int i = 0; i < 2; i++) {
         if (paths[i] != NULL && !cli_is_stdout(paths[i]) && !folder_writable(paths[i])) {
@@ -90,6 +128,9 @@ static rast_status render_scene(const render_args *a, rast_scene *scene, rast_er
     if (st == RAST_OK) {
         rast_png_format format = a->pic.rgb ? RAST_PNG_RGB8 : RAST_PNG_RGBA8;
         st = cli_write_frame(a, &fb, format, scene->viewport.zr, err);
+    }
+    if (st == RAST_OK && a->stages != NULL) {
+        st = cli_write_stages(a, scene, &fb, err);
     }
     if (st == RAST_OK && a->stats) {
         report_stats(stderr, &stats);

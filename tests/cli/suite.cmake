@@ -160,6 +160,11 @@ if(RAST_CLI_PYTHON3)
            COMMAND ${RAST_CLI_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/triangle_trace.py ${RAST}
                    ${PROJECT_SOURCE_DIR}/scenes ${W}/triangle-trace)
   set_tests_properties(cli_triangle_trace PROPERTIES LABELS "cli;render")
+  # rast render --stages DIR: the stage scenes and pictures.
+  add_test(NAME cli_stages
+           COMMAND ${RAST_CLI_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/stages.py ${RAST}
+                   ${PROJECT_SOURCE_DIR}/scenes ${W}/stages)
+  set_tests_properties(cli_stages PROPERTIES LABELS "cli;render")
 endif()
 
 # Warnings that teach: an object that draws nothing says why, in the notes'

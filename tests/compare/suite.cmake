@@ -84,6 +84,30 @@ foreach(scene IN LISTS CMP_SCENES)
     ENVIRONMENT "${CMP_ENV}" FIXTURES_REQUIRED compare_run TIMEOUT 300)
 endforeach()
 
+# The stage scenes of `rast render --stages` (rast/stages.h): world.scene
+# and cube.scene derived from a few scenes of scenes/ at test time, then
+# compared like any other scene. compare_stages_<scene> writes them.
+set(CMP_STAGE_SOURCES clip-all-six cube-perspective-solid culling lines-points shading-flat-smooth)
+foreach(src IN LISTS CMP_STAGE_SOURCES)
+  set(dir ${CMP_OUT}/stages-of-${src})
+  add_test(NAME compare_stages_${src}
+    COMMAND $<TARGET_FILE:rast_cli> render ${PROJECT_SOURCE_DIR}/scenes/${src}.scene
+      -o ${dir}.png --stages ${dir} -q)
+  set_tests_properties(compare_stages_${src} PROPERTIES LABELS compare
+    FIXTURES_SETUP stages_${src} FIXTURES_REQUIRED compare_run)
+  foreach(kind world cube)
+    set(name stage-${kind}-${src})
+    string(APPEND CMP_NAMES "${name}\n")
+    add_test(NAME compare_${name}
+      COMMAND bash ${CMP_DIR}/compare_scene.sh
+        --rast $<TARGET_FILE:rast_cli> --osmesa $<TARGET_FILE:rast-osmesa>
+        --diff $<TARGET_FILE:rast-diff> --out ${CMP_OUT}/${name}
+        ${dir}/${kind}.scene -- ${RAST_COMPARE_POLICY})
+    set_tests_properties(compare_${name} PROPERTIES LABELS compare
+      ENVIRONMENT "${CMP_ENV}" FIXTURES_REQUIRED "compare_run;stages_${src}" TIMEOUT 300)
+  endforeach()
+endforeach()
+
 # The gallery reads the scene list written here, so the folders of scenes
 # that were removed since are left out.
 file(WRITE ${CMP_OUT}/scenes.list "${CMP_NAMES}")
