@@ -72,11 +72,15 @@ void rast_stage_viewport_outline(const rast_scene *scene, rast_framebuffer *fb,
     /* The first and last pixel whose centres lie inside the viewport. */
     long x0 = lround(ceil(vp->x0 - vp->w / 2 - 0.5)), x1 = lround(floor(vp->x0 + vp->w / 2 - 0.5));
     long y0 = lround(ceil(vp->y0 - vp->h / 2 - 0.5)), y1 = lround(floor(vp->y0 + vp->h / 2 - 0.5));
-    for (long x = x0; x <= x1; x++) {
+    /* Only the part in the image is visited (a viewport may reach far
+     * beyond it). */
+    long xa = x0 > 0 ? x0 : 0, xb = x1 < fb->width - 1 ? x1 : fb->width - 1;
+    long ya = y0 > 0 ? y0 : 0, yb = y1 < fb->height - 1 ? y1 : fb->height - 1;
+    for (long x = xa; x <= xb; x++) {
         put_pixel(fb, x, y0, colour);
         put_pixel(fb, x, y1, colour);
     }
-    for (long y = y0; y <= y1; y++) {
+    for (long y = ya; y <= yb; y++) {
         put_pixel(fb, x0, y, colour);
         put_pixel(fb, x1, y, colour);
     }
