@@ -34,6 +34,7 @@ file(GLOB RAST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/math/*.c
   ${CMAKE_CURRENT_SOURCE_DIR}/src/scene/*.c
   ${CMAKE_CURRENT_SOURCE_DIR}/src/pipeline/*.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/notation/*.c
   ${CMAKE_CURRENT_SOURCE_DIR}/src/image/*.c)
 add_library(rast STATIC ${RAST_SOURCES})
 add_library(rast::rast ALIAS rast)

@@ -197,6 +197,15 @@ void rast_scene_free(rast_scene *scene);
  * messages about it; NULL for a kind no statement writes. */
 const char *rast_xform_statement(rast_xform_kind kind);
 
+/* Read one transform statement of the scene language (docs/scene-format.md,
+ * Transforms) from text, exactly as an object block reads it:
+ * "rotate 45 about 1 1 1 through 1 0 0" gives RAST_XF_ROTATE_AXIS. name is
+ * the file name messages give (out->loc.file points to it, so it must
+ * outlive *out). Text with no statement, a second statement or any other
+ * word is a located error `NAME:LINE:COL: error: ...` (RAST_EPARSE, or
+ * RAST_EDEGENERATE for a zero axis or normal), and *out is left untouched. */
+rast_status rast_xform_parse(const char *text, const char *name, rast_xform *out, rast_error *err);
+
 /* The defaults a scene starts with before any statement: 512 x 512, black,
  * near 1, far 10, the whole-image viewport. */
 void rast_scene_init(rast_scene *scene);
