@@ -2,7 +2,9 @@
  * The teaching trace: every vertex's journey through the pipeline, in the
  * notes' notation (row vectors, §2.5; the clipped volume and T, §3.2.4).
  *
- * Per object it prints the matrices (M_model, M_view, S_fov, N, T) row by
+ * Per object it prints its transforms as written, each with its factors in
+ * the notes' form and its own matrix (notation/notation.h, shared with
+ * `rast calc`), then the matrices (M_model, M_view, S_fov, N, T) row by
  * row, then for each vertex its homogeneous coordinates after each stage:
  * object, world, eye, clip (x y z w), the cube coordinates after the divide,
  * window; the clip planes it fails; and its pixel and stored depth, or that
@@ -13,30 +15,14 @@
 
 #include "pipeline/depth.h"
 
+#include "notation/notation.h"
+
 #include <math.h>
 #include <string.h>
 
 const char *rast_trace_number(double v, char *buf, size_t size)
 {
-    if (!isfinite(v)) {
-        snprintf(buf, size, "%s", isnan(v) ? "nan" : v > 0 ? "inf" : "-inf");
-        return buf;
-    }
-    snprintf(buf, size, "%.4f", v);
-    char *dot = strchr(buf, '.');
-    if (dot != NULL) {
-        char *end = buf + strlen(buf) - 1;
-        while (end > dot && *end == '0') {
-            *end-- = '\0';
-        }
-        if (end == dot) {
-            *end = '\0';
-        }
-    }
-    if (strcmp(buf, "-0") == 0) {
-        snprintf(buf, size, "0");
-    }
-    return buf;
+    return notation_number(v, 4, buf, size);
 }
 
 static void print_tuple(FILE *out, const char *label, const double *v, int n)
@@ -57,15 +43,32 @@ static void print_vec4(FILE *out, const char *label, rast_vec4 v)
 
 void rast_trace_matrix(FILE *out, const char *name, const rast_mat4 *m)
 {
-    char b[48];
-    fprintf(out, "%s =\n", name);
-    for (int r = 0; r < 4; r++) {
-        fprintf(out, "  (");
-        for (int c = 0; c < 4; c++) {
-            fprintf(out, " %9s", rast_trace_number(m->m[r][c], b, sizeof b));
-        }
-        fprintf(out, " )\n");
+    notation_matrix4(out, name, m, 4);
+}
+
+/* The object's transforms as written, each with its factors and its own
+ * matrix M1, M2, ... (notes §2.2-§2.7, §6.1); M_model is their product in
+ * this order. */
+static void trace_xforms(FILE *out, const rast_object *obj)
+{
+    if (obj->xform_count == 0) {
+        fprintf(out, "no transforms: M_model = I\n");
+        return;
     }
+    fprintf(out, "transforms as written, in the order they apply:\n");
+    for (size_t i = 0; i < obj->xform_count; i++) {
+        char name[32];
+        snprintf(name, sizeof name, "M%zu", i + 1);
+        rast_error err;
+        if (notation_xform(out, &obj->xforms[i], name, 4, NULL, &err) != RAST_OK) {
+            fprintf(out, "%s: %s\n", name, err.message);
+        }
+    }
+    fprintf(out, "M_model = M1");
+    for (size_t i = 1; i < obj->xform_count; i++) {
+        fprintf(out, " . M%zu", i + 1);
+    }
+    fprintf(out, "\n");
 }
 
 static void trace_planes(FILE *out, unsigned code)
@@ -168,6 +171,7 @@ void rast_trace_object(rast_trace_state *ts, const rast_scene *scene, size_t ind
         fprintf(out, " (%s:%d:%d)", obj->loc.file, obj->loc.line, obj->loc.col);
     }
     fprintf(out, "\n");
+    trace_xforms(out, obj);
     rast_trace_matrix(out, "M_model", &m->model);
     rast_trace_matrix(out, "M_view", &m->view);
     rast_trace_matrix(out, "S_fov", &m->fov);
