@@ -2,6 +2,7 @@
  * cli.h - the pieces of the rast command line (src/cli/).
  *
  * main.c dispatches to a command; render_cmd.c runs `rast render`;
+ * calc*.c run `rast calc` (calc.h);
  * render_args.c turns its arguments into a render_args value; output.c
  * writes the pictures (files, or standard output for "-"); progress.c
  * shows progress on a terminal; report.c prints --stats.
@@ -39,6 +40,10 @@ void cli_render_usage(FILE *out);
 rast_args_result render_args_parse(int argc, char **argv, render_args *out);
 
 int cli_render(int argc, char **argv);
+
+/* `rast calc` (calc.c; argv[0] is "calc"). */
+void cli_calc_usage(FILE *out);
+int cli_calc(int argc, char **argv);
 
 /* ---- output.c ---- */
 /* Whether path is "-", standard output. */

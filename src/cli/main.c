@@ -3,6 +3,7 @@
  *
  *     rast --help | --version
  *     rast render [SCENE] -o OUT.png [options]
+ *     rast calc [options] TRANSFORM [TRANSFORM ...]
  *
  * Exit codes: 0 ok, 1 scene or render error, 2 usage.
  */
@@ -22,13 +23,15 @@ static const char usage_text[] =
     "\n"
     "commands:\n"
     "  render [SCENE] -o OUT.png   render a scene file (or the default scene) to PNG\n"
+    "  calc TRANSFORM ...          the notes' matrices: each transform's factors, their\n"
+    "                              product and inverse, the points they move\n"
     "\n"
     "options:\n"
     "  -h, --help     show this help and exit\n"
     "  -V, --version  print the version and exit\n"
     "\n"
-    "`rast render --help` lists the render options. Exit codes: 0 ok, 1 scene or\n"
-    "render error, 2 usage.\n";
+    "`rast render --help` and `rast calc --help` list their options. Exit codes:\n"
+    "0 ok, 1 scene, render or calculation error, 2 usage.\n";
 
 void cli_usage(FILE *out)
 {
@@ -53,6 +56,9 @@ int main(int argc, char **argv)
     }
     if (strcmp(arg, "render") == 0) {
         return cli_render(argc - 1, argv + 1);
+    }
+    if (strcmp(arg, "calc") == 0) {
+        return cli_calc(argc - 1, argv + 1);
     }
     fprintf(stderr, "rast: unknown option or command '%s'\n\n", arg);
     cli_usage(stderr);

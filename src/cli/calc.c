@@ -1,0 +1,153 @@
+/*
+ * `rast calc`: the options every form shares (--digits, --point, --inverse,
+ * --help) and the choice of form (calc.h).
+ */
+#include "cli/calc.h"
+
+#include "cli.h"
+
+#include "args/args.h"
+
+#include <ctype.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char calc_usage_text[] =
+    "usage: rast calc [options] TRANSFORM [TRANSFORM ...]\n"
+    "\n"
+    "The notes' constructions from the command line. Row vectors: a point is the\n"
+    "row (x, y, z, 1) and P' = P . M; matrices are printed row by row.\n"
+    "\n"
+    "  rast calc 'TRANSFORM' ['TRANSFORM' ...]\n"
+    "      Any transform statement of the scene language, quoted as one argument:\n"
+    "      translate X Y Z | scale S | scale SX SY SZ [about PX PY PZ]\n"
+    "      | rotate x|y|z DEG | rotate DEG about AX AY AZ [through PX PY PZ]\n"
+    "      | reflect normal NX NY NZ [through PX PY PZ] | align VX VY VZ to UX UY UZ\n"
+    "      | quaternion W X Y Z | quaternion DEG about AX AY AZ | matrix M00 ... M33.\n"
+    "      Each is printed as the notes build it (rotate about an axis through a\n"
+    "      point: T_-p . R_{theta,v} . T_p, each factor with its matrix), then its\n"
+    "      own matrix M1, M2, ...; with more than one, their product M = M1 . M2 ...\n"
+    "      in the order they apply. An error in the k-th transform is reported as\n"
+    "      calc:k:COL, as if each transform were line k of a file.\n"
+    "\n"
+    "options:\n"
+    "  --point X Y Z   map the point (X, Y, Z) by the product (repeatable, up to 64);\n"
+    "                  a matrix that leaves w != 1 is followed by the divide by w\n"
+    "  --inverse       also print M^-1 (and map the points back with it)\n"
+    "  --digits N      decimals in every number printed (0..12, default 4;\n"
+    "                  trailing zeros are dropped)\n"
+    "  -h, --help      show this help and exit\n"
+    "\n"
+    "Exit codes: 0 ok, 1 a transform that is wrong (located calc:K:COL: error:\n"
+    "...), 2 usage (an unknown option, a value that is not a finite number).\n";
+
+void cli_calc_usage(FILE *out)
+{
+    fputs(calc_usage_text, out);
+}
+
+int calc_usage_error(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fprintf(stderr, "rast calc: ");
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fprintf(stderr, "\n(rast calc --help lists the forms and options)\n");
+    return EXIT_USAGE;
+}
+
+bool calc_number(const char *s, const char *what, double *out)
+{
+    char *end = NULL;
+    double v = (s != NULL && *s != '\0') ? strtod(s, &end) : NAN;
+    if (end == NULL || *end != '\0' || !isfinite(v)) {
+        calc_usage_error("%s wants a finite number, not '%s'", what, s != NULL ? s : "");
+        return false;
+    }
+    *out = v;
+    return true;
+}
+
+/* --point X Y Z: the three words after the option. */
+static int point_option(int argc, char **argv, int *i, calc_args *a)
+{
+    if (*i + 3 >= argc) {
+        return calc_usage_error("--point wants three numbers X Y Z");
+    }
+    if (a->point_count == CALC_MAX_POINTS) {
+        return calc_usage_error("at most %d --point options", CALC_MAX_POINTS);
+    }
+    double v[3];
+    for (int k = 0; k < 3; k++) {
+        if (!calc_number(argv[*i + 1 + k], "--point", &v[k])) {
+            return EXIT_USAGE;
+        }
+    }
+    a->points[a->point_count++] = rast_vec3_make(v[0], v[1], v[2]);
+    *i += 3;
+    return EXIT_OK;
+}
+
+/* An option at argv[*i], or -1 when argv[*i] is not one (a word). */
+static int calc_option(int argc, char **argv, int *i, calc_args *a)
+{
+    const char *arg = argv[*i];
+    const char *v = NULL;
+    if (strcmp(arg, "--inverse") == 0) {
+        a->inverse = true;
+        return EXIT_OK;
+    }
+    if (strcmp(arg, "--point") == 0) {
+        return point_option(argc, argv, i, a);
+    }
+    if (rast_args_option(argc, argv, i, "--digits", &v)) {
+        if (v == NULL || !rast_args_int(v, 0, 12, &a->digits)) {
+            return calc_usage_error("--digits wants a whole number from 0 to 12, not '%s'",
+                                    v != NULL ? v : "");
+        }
+        return EXIT_OK;
+    }
+    if (arg[0] == '-' && (arg[1] == '-' || isalpha((unsigned char)arg[1]))) {
+        return calc_usage_error("unknown option '%s'", arg);
+    }
+    return -1;
+}
+
+int cli_calc(int argc, char **argv)
+{
+    calc_args a;
+    memset(&a, 0, sizeof a);
+    a.digits = 4;
+    char **words = calloc((size_t)argc, sizeof *words);
+    if (words == NULL) {
+        fprintf(stderr, "rast calc: out of memory\n");
+        return EXIT_RENDER;
+    }
+    a.words = words;
+    int rc = EXIT_OK;
+    for (int i = 1; i < argc && rc == EXIT_OK; i++) {
+        if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0) {
+            cli_calc_usage(stdout);
+            free(words);
+            return EXIT_OK;
+        }
+        int r = calc_option(argc, argv, &i, &a);
+        if (r < 0) {
+            words[a.word_count++] = argv[i];
+        } else {
+            rc = r;
+        }
+    }
+    if (rc == EXIT_OK && a.word_count == 0) {
+        rc = calc_usage_error(
+            "nothing to calculate: give a transform, e.g. 'rotate 45 about 1 1 1'");
+    }
+    if (rc == EXIT_OK) {
+        rc = calc_transforms(&a);
+    }
+    free(words);
+    return rc;
+}
