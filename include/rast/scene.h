@@ -202,8 +202,9 @@ const char *rast_xform_statement(rast_xform_kind kind);
  * "rotate 45 about 1 1 1 through 1 0 0" gives RAST_XF_ROTATE_AXIS. name is
  * the file name messages give (out->loc.file points to it, so it must
  * outlive *out). Text with no statement, a second statement or any other
- * word is a located error `NAME:LINE:COL: error: ...` (RAST_EPARSE, or
- * RAST_EDEGENERATE for a zero axis or normal), and *out is left untouched. */
+ * word is a located error `NAME:LINE:COL: error: ...` (RAST_EPARSE;
+ * RAST_EINVAL for a number that is not finite, RAST_EDEGENERATE for a zero
+ * axis or normal), and *out is left untouched. */
 rast_status rast_xform_parse(const char *text, const char *name, rast_xform *out, rast_error *err);
 
 /* The defaults a scene starts with before any statement: 512 x 512, black,

@@ -186,3 +186,37 @@ rast_cli_test(nothing_quiet --code 0 --no-stderr
   -- ${RAST} render ${N}/behind.scene -o ${W}/nothing-quiet.png -q)
 rast_cli_test(nothing_default_draws --code 0 --stderr-lacks "warning"
   -- ${RAST} render ${S}/default.scene -o ${W}/nothing-default.png)
+
+# ---- rast calc: bad input ----
+# A wrong transform is an error located in it (calc:K:COL, K the transform's
+# place on the command line), exit 1, nothing on stdout; a bad option or
+# option value is a usage error, exit 2.
+rast_cli_test(calc_help --code 0 --stdout "usage: rast calc" --no-stderr -- ${RAST} calc --help)
+rast_cli_test(calc_nothing --code 2 --stderr "nothing to calculate" --no-stdout -- ${RAST} calc)
+rast_cli_test(calc_unknown_statement --code 1 --no-stdout
+              --stderr "^calc:1:1: error: unknown statement 'rotat'. did you mean 'rotate'\\?$"
+              -- ${RAST} calc "rotat 45 about 1 1 1")
+rast_cli_test(calc_wrong_count --code 1 --no-stdout
+              --stderr "^calc:2:23: error: 'through' needs a point, three numbers PX PY PZ, and none follow it"
+              -- ${RAST} calc "translate 1 2 3" "rotate 30 about 0 0 1 through")
+rast_cli_test(calc_too_many --code 1 --no-stdout
+              --stderr "^calc:1:17: error: too many arguments to 'translate' \\(usage: translate X Y Z\\)$"
+              -- ${RAST} calc "translate 1 2 3 4")
+rast_cli_test(calc_nan --code 1 --no-stdout
+              --stderr "^calc:1:13: error: 'nan' is not allowed: numbers must be finite$"
+              -- ${RAST} calc "translate 1 nan 3")
+rast_cli_test(calc_zero_axis --code 1 --no-stdout
+              --stderr "^calc:1:17: error: the rotation axis is the zero vector$"
+              -- ${RAST} calc "rotate 30 about 0 0 0")
+rast_cli_test(calc_empty --code 1 --no-stdout --stderr "^calc:1:1: error: no transform statement"
+              -- ${RAST} calc " ")
+rast_cli_test(calc_point_nan --code 2 --no-stdout --stderr "^rast calc: --point wants a finite number, not 'nan'$"
+              -- ${RAST} calc "translate 1 2 3" --point 1 2 nan)
+rast_cli_test(calc_point_short --code 2 --no-stdout --stderr "^rast calc: --point wants three numbers"
+              -- ${RAST} calc "translate 1 2 3" --point 1 2)
+rast_cli_test(calc_bad_digits --code 2 --no-stdout --stderr "--digits wants a whole number from 0 to 12"
+              -- ${RAST} calc "translate 1 2 3" --digits 13)
+rast_cli_test(calc_unknown_option --code 2 --no-stdout --stderr "^rast calc: unknown option '--frob'$"
+              -- ${RAST} calc "translate 1 2 3" --frob)
+rast_cli_test(calc_singular_inverse --code 1 --no-stdout --stderr "M1 is singular: it has no inverse"
+              -- ${RAST} calc "scale 0" --inverse)
