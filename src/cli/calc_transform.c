@@ -13,6 +13,9 @@
 #include "rast/pipeline.h"
 #include "rast/scene.h"
 
+#include "rast/transform.h"
+
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -93,6 +96,44 @@ static void write_transforms(const calc_args *a, const rast_xform *xf, const ras
     }
 }
 
+/* The axis scaled so that its smallest non-zero component is ±1: the
+ * notes give axes in whole numbers (2i - j + 2k, chapter 2 tutorial 11). */
+static rast_vec3 axis_in_small_numbers(rast_vec3 axis)
+{
+    const double c[3] = {fabs(axis.x), fabs(axis.y), fabs(axis.z)};
+    double least = 0;
+    for (int i = 0; i < 3; i++) {
+        if (c[i] > 1e-9 && (least == 0 || c[i] < least)) {
+            least = c[i];
+        }
+    }
+    return least > 0 ? rast_vec3_scale(axis, 1.0 / least) : axis;
+}
+
+/* When the top-left 3x3 block of m is a rotation, its angle and axis
+ * (chapter 2 tutorials 11-12: the trace and the off-diagonal differences). */
+static void write_rotation(const char *name, const rast_mat4 *m, int digits)
+{
+    rast_vec3 axis;
+    double angle = 0;
+    rast_mat3 r = rast_mat4_linear(*m);
+    if (rast_mat3_det(r) <= 0 || rast_mat3_to_axis_angle(r, &axis, &angle) != RAST_OK) {
+        return;
+    }
+    char b[64];
+    printf("the 3x3 block of %s is a rotation by %s", name,
+           notation_number(angle, digits, b, sizeof b));
+    if (angle != 0) {
+        const rast_vec3 w = axis_in_small_numbers(axis);
+        const double unit[3] = {axis.x, axis.y, axis.z}, small[3] = {w.x, w.y, w.z};
+        printf(" about the unit axis ");
+        notation_tuple(stdout, unit, 3, digits);
+        printf(", parallel to ");
+        notation_tuple(stdout, small, 3, digits);
+    }
+    printf(" (trace %s)\n", notation_number(rast_mat3_trace(r), digits, b, sizeof b));
+}
+
 static int run(const calc_args *a, const rast_xform *xf, const rast_mat4 *m)
 {
     const char *name = a->word_count > 1 ? "M" : "M1";
@@ -104,6 +145,7 @@ static int run(const calc_args *a, const rast_xform *xf, const rast_mat4 *m)
         return EXIT_RENDER;
     }
     write_transforms(a, xf, m);
+    write_rotation(name, m, a->digits);
     if (a->inverse) {
         notation_matrix4(stdout, inv_name, &inv, a->digits);
     }
