@@ -16,32 +16,57 @@
 
 static const char calc_usage_text[] =
     "usage: rast calc [options] TRANSFORM [TRANSFORM ...]\n"
+    "       rast calc [options] quat A [times|plus|minus B | power N | sqrt]\n"
+    "       rast calc [options] rotation ROTATION [ROTATION ...] --point X Y Z\n"
     "\n"
     "The notes' constructions from the command line. Row vectors: a point is the\n"
-    "row (x, y, z, 1) and P' = P . M; matrices are printed row by row.\n"
+    "row (x, y, z, 1) and P' = P . M; matrices are printed row by row. Quote each\n"
+    "transform, rotation or quaternion as one argument.\n"
     "\n"
-    "  rast calc 'TRANSFORM' ['TRANSFORM' ...]\n"
-    "      Any transform statement of the scene language, quoted as one argument:\n"
+    "  rast calc 'TRANSFORM' ['TRANSFORM' ...]                  (chapter 2)\n"
+    "      Any transform statement of the scene language:\n"
     "      translate X Y Z | scale S | scale SX SY SZ [about PX PY PZ]\n"
     "      | rotate x|y|z DEG | rotate DEG about AX AY AZ [through PX PY PZ]\n"
     "      | reflect normal NX NY NZ [through PX PY PZ] | align VX VY VZ to UX UY UZ\n"
-    "      | quaternion W X Y Z | quaternion DEG about AX AY AZ | matrix M00 ... M33.\n"
-    "      Each is printed as the notes build it (rotate about an axis through a\n"
-    "      point: T_-p . R_{theta,v} . T_p, each factor with its matrix), then its\n"
-    "      own matrix M1, M2, ...; with more than one, their product M = M1 . M2 ...\n"
-    "      in the order they apply. An error in the k-th transform is reported as\n"
-    "      calc:k:COL, as if each transform were line k of a file.\n"
+    "      | quaternion W X Y Z | quaternion DEG about AX AY AZ | matrix M00 ... M33\n"
+    "      (DEG in degrees, or radians with the suffix rad: 15rad). Each is printed\n"
+    "      as the notes build it (rotate about an axis through a point:\n"
+    "      T_-p . R_{theta,v} . T_p, each factor with its matrix), then its own\n"
+    "      matrix M1, M2, ...; with more than one, their product M = M1 . M2 ... in\n"
+    "      the order they apply. When the 3x3 block of the result is a rotation,\n"
+    "      its angle and axis follow (from the trace and the off-diagonal\n"
+    "      differences).\n"
+    "\n"
+    "  rast calc quat A                                         (chapter 5)\n"
+    "      A quaternion as the notes write it: '2 - i + 2j - 3k', '(2 - 3i + j)/7',\n"
+    "      '1/2 + i/3 - 2j/3 + k/4', '3(4i + 2j)'. Prints S(a), V(a), the\n"
+    "      conjugate, |a|, a^-1 and the polar form r(cos theta + I sin theta).\n"
+    "  rast calc quat A times B     ab by the matrix method (a0 a1 a2 a3) . M(b)\n"
+    "  rast calc quat A plus B      a + b (and minus: a - b)\n"
+    "  rast calc quat A power N     a^N for a whole N (negative too), and its polar form\n"
+    "  rast calc quat A sqrt        the two square roots\n"
+    "\n"
+    "  rast calc rotation 'ROTATION' ['ROTATION' ...] --point X Y Z   (chapter 6)\n"
+    "      Rotation by quaternions: each ROTATION is rotate DEG about AX AY AZ\n"
+    "      [through PX PY PZ], rotate x|y|z DEG or quaternion ...; it becomes\n"
+    "      q = cos theta + I sin theta with theta half the angle. Several compose as\n"
+    "      q = q2 q1 (the latest on the left) with the single rotation that is;\n"
+    "      each point p goes through q p q^-1 (moved by -c first and back by +c\n"
+    "      after, for an axis through c).\n"
     "\n"
     "options:\n"
-    "  --point X Y Z   map the point (X, Y, Z) by the product (repeatable, up to 64);\n"
-    "                  a matrix that leaves w != 1 is followed by the divide by w\n"
-    "  --inverse       also print M^-1 (and map the points back with it)\n"
+    "  --point X Y Z   a point to map (repeatable, up to 64); for transforms, a\n"
+    "                  matrix that leaves w != 1 is followed by the divide by w\n"
+    "  --inverse       transforms: also print M^-1 and map the points back with it\n"
     "  --digits N      decimals in every number printed (0..12, default 4;\n"
     "                  trailing zeros are dropped)\n"
     "  -h, --help      show this help and exit\n"
     "\n"
-    "Exit codes: 0 ok, 1 a transform that is wrong (located calc:K:COL: error:\n"
-    "...), 2 usage (an unknown option, a value that is not a finite number).\n";
+    "Errors in a transform, rotation or quaternion are located as calc:K:COL, K\n"
+    "the argument's place among the words that are not options, as if each were\n"
+    "line K of a file. Exit codes: 0 ok, 1 such an error (or a singular matrix\n"
+    "for --inverse), 2 usage (an unknown option, an option value that is not a\n"
+    "finite number).\n";
 
 void cli_calc_usage(FILE *out)
 {
@@ -116,6 +141,19 @@ static int calc_option(int argc, char **argv, int *i, calc_args *a)
     return -1;
 }
 
+/* The form the first word names, else transform statements. */
+static int calc_form(const calc_args *a)
+{
+    const char *first = a->words[0];
+    if (strcmp(first, "quat") == 0) {
+        return calc_quat(a);
+    }
+    if (strcmp(first, "rotation") == 0) {
+        return calc_rotation(a);
+    }
+    return calc_transforms(a);
+}
+
 int cli_calc(int argc, char **argv)
 {
     calc_args a;
@@ -146,7 +184,7 @@ int cli_calc(int argc, char **argv)
             "nothing to calculate: give a transform, e.g. 'rotate 45 about 1 1 1'");
     }
     if (rc == EXIT_OK) {
-        rc = calc_transforms(&a);
+        rc = calc_form(&a);
     }
     free(words);
     return rc;

@@ -2,12 +2,15 @@
  * calc.h - `rast calc`: the notes' constructions from the command line, no
  * scene and no C (docs/calc.md). calc.c reads the options shared by every
  * form and chooses the form; calc_transform.c writes transform statements
- * as their factors, their product and the points they move. Output follows
+ * as their factors, their product and the points they move; calc_quat.c
+ * and calc_rotation.c the quaternions of chapters 5 and 6, read as the notes
+ * write them by calc_written.c. Output follows
  * the notes: row vectors, matrices row by row, --digits decimals.
  */
 #ifndef RAST_CLI_CALC_H
 #define RAST_CLI_CALC_H
 
+#include "rast/scene.h"
 #include "rast/vec.h"
 
 #include <stdbool.h>
@@ -32,6 +35,22 @@ int calc_usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)))
 /* The whole of s as a finite number; false (and a usage error naming
  * `what`) otherwise. */
 bool calc_number(const char *s, const char *what, double *out);
+
+/* A complex number (units "i": part[0] + part[1] i) or a quaternion (units
+ * "ijk": part[0] + part[1] i + part[2] j + part[3] k) as the notes write it:
+ * "2 - i + 2j - 3k", "(2 - 3i + j)/7", "3(4i + 2j)", "1/2 + i/3". False
+ * after a located error calc:ARG:COL on stderr. */
+bool calc_written(const char *text, const char *units, size_t arg, double *part);
+
+/* rast calc quat A [OP B | power N | sqrt] (calc_quat.c, chapter 5). */
+int calc_quat(const calc_args *a);
+/* rast calc rotation 'DEG about AX AY AZ [through PX PY PZ]' ... with
+ * --point (calc_rotation.c, chapter 6). */
+int calc_rotation(const calc_args *a);
+
+/* The transform statement `word`, the k-th (from 1) of the command line,
+ * read as line k of a file named "calc" so that its errors say calc:K:COL. */
+rast_status calc_parse_transform(const char *word, size_t k, rast_xform *out, rast_error *err);
 
 /* rast calc TRANSFORM [TRANSFORM ...]: each statement, its factors and
  * matrix, the product, --inverse, and the --point images. */

@@ -21,7 +21,7 @@
 
 /* The k-th transform (from 1) read as line k of a file called "calc", so
  * that its errors say calc:K:COL: the text is preceded by k - 1 empty lines. */
-static rast_status parse_nth(const char *word, size_t k, rast_xform *out, rast_error *err)
+rast_status calc_parse_transform(const char *word, size_t k, rast_xform *out, rast_error *err)
 {
     size_t len = strlen(word);
     char *text = malloc(len + k);
@@ -65,7 +65,7 @@ static int read_transforms(const calc_args *a, rast_xform *xf, rast_mat4 *m)
     for (size_t k = 0; k < a->word_count; k++) {
         rast_error err;
         rast_mat4 own;
-        if (parse_nth(a->words[k], k + 1, &xf[k], &err) != RAST_OK ||
+        if (calc_parse_transform(a->words[k], k + 1, &xf[k], &err) != RAST_OK ||
             rast_xform_matrix(&xf[k], &own, &err) != RAST_OK) {
             fprintf(stderr, "%s\n", err.message);
             return EXIT_RENDER;
@@ -96,20 +96,6 @@ static void write_transforms(const calc_args *a, const rast_xform *xf, const ras
     }
 }
 
-/* The axis scaled so that its smallest non-zero component is ±1: the
- * notes give axes in whole numbers (2i - j + 2k, chapter 2 tutorial 11). */
-static rast_vec3 axis_in_small_numbers(rast_vec3 axis)
-{
-    const double c[3] = {fabs(axis.x), fabs(axis.y), fabs(axis.z)};
-    double least = 0;
-    for (int i = 0; i < 3; i++) {
-        if (c[i] > 1e-9 && (least == 0 || c[i] < least)) {
-            least = c[i];
-        }
-    }
-    return least > 0 ? rast_vec3_scale(axis, 1.0 / least) : axis;
-}
-
 /* When the top-left 3x3 block of m is a rotation, its angle and axis
  * (chapter 2 tutorials 11-12: the trace and the off-diagonal differences). */
 static void write_rotation(const char *name, const rast_mat4 *m, int digits)
@@ -124,7 +110,7 @@ static void write_rotation(const char *name, const rast_mat4 *m, int digits)
     printf("the 3x3 block of %s is a rotation by %s", name,
            notation_number(angle, digits, b, sizeof b));
     if (angle != 0) {
-        const rast_vec3 w = axis_in_small_numbers(axis);
+        const rast_vec3 w = notation_small_numbers(axis);
         const double unit[3] = {axis.x, axis.y, axis.z}, small[3] = {w.x, w.y, w.z};
         printf(" about the unit axis ");
         notation_tuple(stdout, unit, 3, digits);

@@ -31,6 +31,11 @@ void notation_tuple(FILE *out, const double *v, size_t n, int digits);
 /* "q = 0.7071 + 0.7071i + 0j + 0k" without the "q = ". */
 void notation_quat(FILE *out, rast_quat q, int digits);
 
+/* v scaled so that its smallest non-zero component is ±1, as the notes
+ * give axes in whole numbers (2i - j + 2k, chapter 2 tutorial 11); v when it
+ * is zero. */
+rast_vec3 notation_small_numbers(rast_vec3 v);
+
 /* "NAME =" and then the rows, one a line: "  (    1     0 )". */
 void notation_matrix4(FILE *out, const char *name, const rast_mat4 *m, int digits);
 void notation_matrix3(FILE *out, const char *name, const rast_mat3 *m, int digits);

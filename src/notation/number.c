@@ -84,3 +84,15 @@ void notation_matrix3(FILE *out, const char *name, const rast_mat3 *m, int digit
         matrix_row(out, m->m[r], 3, digits);
     }
 }
+
+rast_vec3 notation_small_numbers(rast_vec3 v)
+{
+    const double c[3] = {fabs(v.x), fabs(v.y), fabs(v.z)};
+    double least = 0;
+    for (int i = 0; i < 3; i++) {
+        if (c[i] > 1e-9 && (least == 0 || c[i] < least)) {
+            least = c[i];
+        }
+    }
+    return least > 0 ? rast_vec3_scale(v, 1.0 / least) : v;
+}
