@@ -18,6 +18,7 @@ static const char calc_usage_text[] =
     "usage: rast calc [options] TRANSFORM [TRANSFORM ...]\n"
     "       rast calc [options] quat A [times|plus|minus B | power N | sqrt]\n"
     "       rast calc [options] rotation ROTATION [ROTATION ...] --point X Y Z\n"
+    "       rast calc [options] mirror-plane X1 Y1 Z1 X2 Y2 Z2 | quadratic A B C\n"
     "\n"
     "The notes' constructions from the command line. Row vectors: a point is the\n"
     "row (x, y, z, 1) and P' = P . M; matrices are printed row by row. Quote each\n"
@@ -53,6 +54,12 @@ static const char calc_usage_text[] =
     "      q = q2 q1 (the latest on the left) with the single rotation that is;\n"
     "      each point p goes through q p q^-1 (moved by -c first and back by +c\n"
     "      after, for an axis through c).\n"
+    "\n"
+    "  rast calc mirror-plane X1 Y1 Z1 X2 Y2 Z2                 (chapter 2)\n"
+    "      The plane in which the two points are mirror images (normal P2 - P1\n"
+    "      through their midpoint), also in small whole numbers.\n"
+    "  rast calc quadratic A B C                                (chapter 4)\n"
+    "      The roots of a x^2 + b x + c = 0, complex when b^2 < 4ac.\n"
     "\n"
     "options:\n"
     "  --point X Y Z   a point to map (repeatable, up to 64); for transforms, a\n"
@@ -150,6 +157,12 @@ static int calc_form(const calc_args *a)
     }
     if (strcmp(first, "rotation") == 0) {
         return calc_rotation(a);
+    }
+    if (strcmp(first, "mirror-plane") == 0) {
+        return calc_mirror_plane(a);
+    }
+    if (strcmp(first, "quadratic") == 0) {
+        return calc_quadratic(a);
     }
     return calc_transforms(a);
 }

@@ -48,6 +48,11 @@ int calc_quat(const calc_args *a);
  * --point (calc_rotation.c, chapter 6). */
 int calc_rotation(const calc_args *a);
 
+/* rast calc mirror-plane X1 Y1 Z1 X2 Y2 Z2 (calc_plane.c, chapter 2
+ * tutorial 9) and rast calc quadratic A B C (calc_quadratic.c, §4.1). */
+int calc_mirror_plane(const calc_args *a);
+int calc_quadratic(const calc_args *a);
+
 /* The transform statement `word`, the k-th (from 1) of the command line,
  * read as line k of a file named "calc" so that its errors say calc:K:COL. */
 rast_status calc_parse_transform(const char *word, size_t k, rast_xform *out, rast_error *err);

@@ -131,6 +131,20 @@ static void factors_quaternion(const factor_out *f, const rast_xform *xf)
     }
 }
 
+/* A reflection's matrix divided by its corner a^2 + b^2 + c^2, so that
+ * w' = 1 (the second form of chapter 2 tutorials 6 and 7). */
+static void reflect_unit(const factor_out *f, const rast_xform *xf, const char *name)
+{
+    rast_mat4 unit;
+    if (xf->kind != RAST_XF_REFLECT ||
+        rast_mat4_reflect_plane_unit(xf->v, xf->p, &unit) != RAST_OK) {
+        return;
+    }
+    char label[64];
+    snprintf(label, sizeof label, "%s / (a^2 + b^2 + c^2)", name);
+    notation_matrix4(f->out, label, &unit, f->digits);
+}
+
 /* The statement's form and factors, before its own matrix. */
 static void factors(const factor_out *f, const rast_xform *xf)
 {
@@ -185,6 +199,7 @@ rast_status notation_xform(FILE *out, const rast_xform *xf, const char *name, in
     const factor_out f = {out, digits};
     factors(&f, xf);
     notation_matrix4(out, name, &own, digits);
+    reflect_unit(&f, xf, name);
     if (m != NULL) {
         *m = own;
     }
