@@ -4,6 +4,7 @@ from the notes' text (used by check_maths_commands.py).
 A place is named as docs/maths.md names it: "ch2 §2.7 example 1" (a numbered
 example in a section), "ch2 §2.6 example" (a section's only example),
 "ch5 example 4" (an example before the chapter's first section),
+"ch4 §4.9 example (2)" (the second one-example block of a section),
 "ch2 tutorial 4", "ch4 §4.6 exercise", "appA §A.2 example".
 
 The notes' text marks them so: a line "Chapter N" or "Appendix A" opens a
@@ -17,7 +18,7 @@ up to "Answers"; a line "Exercise: ..." is a section's one exercise.
 import re
 
 SECTION = re.compile(r"^((?:\d+\.\d+(?:\.\d+)*)|(?:A\.\d+)) \S")
-ITEM = re.compile(r"^(?:- )?(\d+)\. ")
+ITEM = re.compile(r"^(?:- )?(\d+)\.(?:\s|$)")
 
 
 def places(text):
@@ -32,7 +33,9 @@ def places(text):
             if items:
                 out.extend(f"{chapter} {where}example {k}" for k in sorted(items))
             else:
-                out.append(f"{chapter} {where}example")
+                name = f"{chapter} {where}example"
+                # a second one-example block in the same section: "example (2)"
+                out.append(name if name not in out else f"{name} (2)")
         elif mode == "tutorial":
             out.extend(f"{chapter} tutorial {k}" for k in sorted(items))
         mode, items = None, set()
