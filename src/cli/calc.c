@@ -8,7 +8,6 @@
 
 #include "args/args.h"
 
-#include <ctype.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -19,6 +18,7 @@ static const char calc_usage_text[] =
     "       rast calc [options] quat A [times|plus|minus B | power N | sqrt]\n"
     "       rast calc [options] rotation ROTATION [ROTATION ...] --point X Y Z\n"
     "       rast calc [options] mirror-plane X1 Y1 Z1 X2 Y2 Z2 | quadratic A B C\n"
+    "       rast calc [options] complex EXPRESSION\n"
     "\n"
     "The notes' constructions from the command line. Row vectors: a point is the\n"
     "row (x, y, z, 1) and P' = P . M; matrices are printed row by row. Quote each\n"
@@ -58,6 +58,11 @@ static const char calc_usage_text[] =
     "  rast calc mirror-plane X1 Y1 Z1 X2 Y2 Z2                 (chapter 2)\n"
     "      The plane in which the two points are mirror images (normal P2 - P1\n"
     "      through their midpoint), also in small whole numbers.\n"
+    "  rast calc complex 'EXPRESSION'                           (chapter 4)\n"
+    "      A complex number from an expression: + - * / and whole powers ^N,\n"
+    "      brackets ( ) { }, products side by side ('3(-1 + 4i)', '(2 + i)(3 - 2i)'),\n"
+    "      i, conj(z), re(z), im(z), sqrt(x) for real x >= 0. Prints Re, Im, the\n"
+    "      conjugate, the modulus, the principal argument and the polar form.\n"
     "  rast calc quadratic A B C                                (chapter 4)\n"
     "      The roots of a x^2 + b x + c = 0, complex when b^2 < 4ac.\n"
     "\n"
@@ -142,7 +147,7 @@ static int calc_option(int argc, char **argv, int *i, calc_args *a)
         }
         return EXIT_OK;
     }
-    if (arg[0] == '-' && (arg[1] == '-' || isalpha((unsigned char)arg[1]))) {
+    if (arg[0] == '-' && arg[1] == '-') {
         return calc_usage_error("unknown option '%s'", arg);
     }
     return -1;
@@ -160,6 +165,9 @@ static int calc_form(const calc_args *a)
     }
     if (strcmp(first, "mirror-plane") == 0) {
         return calc_mirror_plane(a);
+    }
+    if (strcmp(first, "complex") == 0) {
+        return calc_complex(a);
     }
     if (strcmp(first, "quadratic") == 0) {
         return calc_quadratic(a);

@@ -51,6 +51,8 @@ int calc_rotation(const calc_args *a);
 /* rast calc mirror-plane X1 Y1 Z1 X2 Y2 Z2 (calc_plane.c, chapter 2
  * tutorial 9) and rast calc quadratic A B C (calc_quadratic.c, §4.1). */
 int calc_mirror_plane(const calc_args *a);
+/* rast calc complex 'EXPRESSION' (calc_complex.c, chapter 4). */
+int calc_complex(const calc_args *a);
 int calc_quadratic(const calc_args *a);
 
 /* The transform statement `word`, the k-th (from 1) of the command line,

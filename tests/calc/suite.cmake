@@ -34,3 +34,12 @@ file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/tests/calc-work)
 rast_calc_test(trace_factors trace_factors.txt --from "^transforms as written" --to "^M_model =$"
                -- ${RAST_CALC} render -q --trace factors.scene
                   -o ${CMAKE_BINARY_DIR}/tests/calc-work/factors.png)
+# §5.4: the product by the matrix method, M(b) shown.
+rast_calc_test(quat_times quat_times.txt
+               -- ${RAST_CALC} calc quat "2 + 3i - j + 2k" times "-1 + 2i + j - 3k")
+# §6.1 example 4: q, the move to the axis and back, q p q^-1.
+rast_calc_test(rotation_through rotation_through.txt
+               -- ${RAST_CALC} calc rotation "rotate 60 about 1 2 -1 through 2 1 3" --point 1 0 -2)
+# Chapter 4 tutorial 1(g): an expression, then its parts and polar form.
+rast_calc_test(complex complex.txt
+               -- ${RAST_CALC} calc complex "(2 + i)(3 - 2i)(1 + 2i)/(1 - i)^2")

@@ -220,3 +220,17 @@ rast_cli_test(calc_unknown_option --code 2 --no-stdout --stderr "^rast calc: unk
               -- ${RAST} calc "translate 1 2 3" --frob)
 rast_cli_test(calc_singular_inverse --code 1 --no-stdout --stderr "M1 is singular: it has no inverse"
               -- ${RAST} calc "scale 0" --inverse)
+rast_cli_test(calc_quat_bad_term --code 1 --no-stdout
+              --stderr "^calc:2:5: error: expected a number or i, j, k, found 'x'$"
+              -- ${RAST} calc quat "2 + x")
+rast_cli_test(calc_quat_bad_op --code 2 --no-stdout --stderr "'over' is not times, plus, minus"
+              -- ${RAST} calc quat "1 + i" over "2")
+rast_cli_test(calc_rotation_not_a_rotation --code 1 --no-stdout
+              --stderr "^calc:2:1: error: 'translate 1 2 3' is not a rotation"
+              -- ${RAST} calc rotation "translate 1 2 3" --point 1 0 0)
+rast_cli_test(calc_complex_unclosed --code 1 --no-stdout --stderr "^calc:2:7: error: expected '\\)'$"
+              -- ${RAST} calc complex "2 + (3")
+rast_cli_test(calc_complex_divide_by_zero --code 1 --no-stdout
+              --stderr "^calc:2:3: error: division by zero$" -- ${RAST} calc complex "1/(i - i)")
+rast_cli_test(calc_quadratic_nan --code 2 --no-stdout --stderr "quadratic wants a finite number, not 'nan'"
+              -- ${RAST} calc quadratic 1 nan 2)
