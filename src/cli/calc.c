@@ -13,17 +13,19 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char calc_usage_text[] =
+/* The help, in parts (one string literal would pass the length C11 promises). */
+static const char *const calc_usage_text[] = {
     "usage: rast calc [options] TRANSFORM [TRANSFORM ...]\n"
     "       rast calc [options] quat A [times|plus|minus B | power N | sqrt]\n"
     "       rast calc [options] rotation ROTATION [ROTATION ...] --point X Y Z\n"
     "       rast calc [options] mirror-plane X1 Y1 Z1 X2 Y2 Z2 | quadratic A B C\n"
     "       rast calc [options] complex EXPRESSION\n"
-    "\n"
+    "       rast calc [options] projection PROJECTION [PROJECTION ...] --point X Y Z\n"
+    "\n",
     "The notes' constructions from the command line. Row vectors: a point is the\n"
     "row (x, y, z, 1) and P' = P . M; matrices are printed row by row. Quote each\n"
     "transform, rotation or quaternion as one argument.\n"
-    "\n"
+    "\n",
     "  rast calc 'TRANSFORM' ['TRANSFORM' ...]                  (chapter 2)\n"
     "      Any transform statement of the scene language:\n"
     "      translate X Y Z | scale S | scale SX SY SZ [about PX PY PZ]\n"
@@ -37,7 +39,18 @@ static const char calc_usage_text[] =
     "      the order they apply. When the 3x3 block of the result is a rotation,\n"
     "      its angle and axis follow (from the trace and the off-diagonal\n"
     "      differences).\n"
-    "\n"
+    "\n",
+    "  rast calc projection 'PROJECTION' ['PROJECTION' ...]     (chapter 3)\n"
+    "      Each PROJECTION is one of: par-i | par-j | par-k (Par); orth A B C D\n"
+    "      (T_orth onto a x + b y + c z = d); par A B C D along VX VY VZ (T_par);\n"
+    "      per-k D | per-j D | per-i D (Per_k, from (0, 0, -D) onto z = 0, ...);\n"
+    "      from CX CY CZ onto A B C D (Per_n for C = 0, else the general Per, with\n"
+    "      the projectability test D_C, D_P of each point); clip-volume N F (the\n"
+    "      matrix N); viewport W H ZR X0 Y0 (T). Prints each matrix, the product\n"
+    "      in the order given, each point's homogeneous row and its divide by w,\n"
+    "      whether it is in the cube after N, and for two points the image\n"
+    "      segment P1' + u (P2' - P1').\n"
+    "\n",
     "  rast calc quat A                                         (chapter 5)\n"
     "      A quaternion as the notes write it: '2 - i + 2j - 3k', '(2 - 3i + j)/7',\n"
     "      '1/2 + i/3 - 2j/3 + k/4', '3(4i + 2j)'. Prints S(a), V(a), the\n"
@@ -46,7 +59,7 @@ static const char calc_usage_text[] =
     "  rast calc quat A plus B      a + b (and minus: a - b)\n"
     "  rast calc quat A power N     a^N for a whole N (negative too), and its polar form\n"
     "  rast calc quat A sqrt        the two square roots\n"
-    "\n"
+    "\n",
     "  rast calc rotation 'ROTATION' ['ROTATION' ...] --point X Y Z   (chapter 6)\n"
     "      Rotation by quaternions: each ROTATION is rotate DEG about AX AY AZ\n"
     "      [through PX PY PZ], rotate x|y|z DEG or quaternion ...; it becomes\n"
@@ -54,7 +67,7 @@ static const char calc_usage_text[] =
     "      q = q2 q1 (the latest on the left) with the single rotation that is;\n"
     "      each point p goes through q p q^-1 (moved by -c first and back by +c\n"
     "      after, for an axis through c).\n"
-    "\n"
+    "\n",
     "  rast calc mirror-plane X1 Y1 Z1 X2 Y2 Z2                 (chapter 2)\n"
     "      The plane in which the two points are mirror images (normal P2 - P1\n"
     "      through their midpoint), also in small whole numbers.\n"
@@ -65,7 +78,7 @@ static const char calc_usage_text[] =
     "      conjugate, the modulus, the principal argument and the polar form.\n"
     "  rast calc quadratic A B C                                (chapter 4)\n"
     "      The roots of a x^2 + b x + c = 0, complex when b^2 < 4ac.\n"
-    "\n"
+    "\n",
     "options:\n"
     "  --point X Y Z   a point to map (repeatable, up to 64); for transforms, a\n"
     "                  matrix that leaves w != 1 is followed by the divide by w\n"
@@ -73,16 +86,19 @@ static const char calc_usage_text[] =
     "  --digits N      decimals in every number printed (0..12, default 4;\n"
     "                  trailing zeros are dropped)\n"
     "  -h, --help      show this help and exit\n"
-    "\n"
+    "\n",
     "Errors in a transform, rotation or quaternion are located as calc:K:COL, K\n"
     "the argument's place among the words that are not options, as if each were\n"
     "line K of a file. Exit codes: 0 ok, 1 such an error (or a singular matrix\n"
     "for --inverse), 2 usage (an unknown option, an option value that is not a\n"
-    "finite number).\n";
+    "finite number).\n",
+};
 
 void cli_calc_usage(FILE *out)
 {
-    fputs(calc_usage_text, out);
+    for (size_t i = 0; i < sizeof calc_usage_text / sizeof calc_usage_text[0]; i++) {
+        fputs(calc_usage_text[i], out);
+    }
 }
 
 int calc_usage_error(const char *fmt, ...)
@@ -165,6 +181,9 @@ static int calc_form(const calc_args *a)
     }
     if (strcmp(first, "mirror-plane") == 0) {
         return calc_mirror_plane(a);
+    }
+    if (strcmp(first, "projection") == 0) {
+        return calc_projection(a);
     }
     if (strcmp(first, "complex") == 0) {
         return calc_complex(a);

@@ -59,6 +59,13 @@ int calc_quadratic(const calc_args *a);
  * read as line k of a file named "calc" so that its errors say calc:K:COL. */
 rast_status calc_parse_transform(const char *word, size_t k, rast_xform *out, rast_error *err);
 
+/* "(x, y, z, 1) . NAME = (x', y', z', w')" on stdout, then the divide by w'
+ * when w' != 1. */
+void calc_map_point(rast_vec3 p, const char *name, const rast_mat4 *m, int digits);
+
+/* rast calc projection 'KIND ...' ... (calc_projection.c, chapter 3). */
+int calc_projection(const calc_args *a);
+
 /* rast calc TRANSFORM [TRANSFORM ...]: each statement, its factors and
  * matrix, the product, --inverse, and the --point images. */
 int calc_transforms(const calc_args *a);

@@ -35,8 +35,7 @@ rast_status calc_parse_transform(const char *word, size_t k, rast_xform *out, ra
     return s;
 }
 
-/* "(x, y, z, 1) . NAME = (x', y', z', w')", then the divide when w' != 1. */
-static void map_point(rast_vec3 p, const char *name, const rast_mat4 *m, int digits)
+void calc_map_point(rast_vec3 p, const char *name, const rast_mat4 *m, int digits)
 {
     rast_vec4 h = rast_vec4_point(p);
     rast_vec4 q = rast_vec4_mul_mat4(h, *m);
@@ -136,9 +135,9 @@ static int run(const calc_args *a, const rast_xform *xf, const rast_mat4 *m)
         notation_matrix4(stdout, inv_name, &inv, a->digits);
     }
     for (size_t i = 0; i < a->point_count; i++) {
-        map_point(a->points[i], name, m, a->digits);
+        calc_map_point(a->points[i], name, m, a->digits);
         if (a->inverse) {
-            map_point(a->points[i], inv_name, &inv, a->digits);
+            calc_map_point(a->points[i], inv_name, &inv, a->digits);
         }
     }
     return EXIT_OK;

@@ -10,9 +10,10 @@ every numbered example and exercise of the chapters it claims is listed.
 
 A row is `| notes place | command | answer |`. The command is `rast ...` in
 backticks (run with RAST for rast), or *proof*. Every number of the answer,
-outside "double quotes" and links, must be within 1e-4 of a number the
-command prints, or within half a unit of its last digit when it has fewer
-than four decimals. The chapters checked for completeness are those of the
+outside "double quotes", `phrases` and links, must be within 1e-4 of a
+number the command prints, or within half a unit of its last digit when it
+has fewer than four decimals; each `phrase` of the answer must be printed
+word for word (a word answer: `projection possible`). The chapters checked for completeness are those of the
 line "Chapters reproduced: 2, 5, 6, appendix A."
 """
 import os
@@ -60,6 +61,7 @@ def claimed_chapters(part):
 def answer_numbers(text):
     text = re.sub(r"\[[^\]]*\]\([^)]*\)", " ", text)  # links
     text = re.sub(r'"[^"]*"', " ", text)  # the notes' symbolic forms
+    text = re.sub(r"`[^`]*`", " ", text)  # phrases, checked as words
     text = text.replace("\\|", " ")
     return ANSWER_NUMBER.findall(text)
 
@@ -88,9 +90,11 @@ def check_row(rast, place, command, answer):
         return [f"{place}: {m.group(1)} exited {run.returncode}: {run.stderr.strip()}"]
     got = output_numbers(run.stdout)
     wanted = answer_numbers(answer)
-    if not wanted:
-        return [f"{place}: the answer has no number to check"]
+    phrases = re.findall(r"`([^`]+)`", answer)
+    if not wanted and not phrases:
+        return [f"{place}: the answer has no number or `phrase` to check"]
     missing = [w for w in wanted if not any(abs(g - float(w)) <= tolerance(w) for g in got)]
+    missing += [f"`{p}`" for p in phrases if not re.search(rf"(?<!\w){re.escape(p)}", run.stdout)]
     return [f"{place}: {m.group(1)} does not print {', '.join(missing)}"] if missing else []
 
 
