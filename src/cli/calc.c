@@ -20,12 +20,32 @@ static const char *const calc_usage_text[] = {
     "       rast calc [options] rotation ROTATION [ROTATION ...] --point X Y Z\n"
     "       rast calc [options] mirror-plane X1 Y1 Z1 X2 Y2 Z2 | quadratic A B C\n"
     "       rast calc [options] complex EXPRESSION\n"
+    "       rast calc [options] window|workstation|circle|rotated|complete|clip ...\n"
     "       rast calc [options] projection PROJECTION [PROJECTION ...] --point X Y Z\n"
     "\n",
     "The notes' constructions from the command line. Row vectors: a point is the\n"
     "row (x, y, z, 1) and P' = P . M; matrices are printed row by row. Quote each\n"
     "transform, rotation or quaternion as one argument.\n"
     "\n",
+    "  rast calc window XMIN YMIN XMAX YMAX [to XMIN YMIN XMAX YMAX]\n"
+    "                   [aspect low|centre|high]                (chapter 1)\n"
+    "      T_w, S, T_v and T = T_w . S . T_v from the window onto the viewport (the\n"
+    "      unit square when not given); with aspect, onto the largest\n"
+    "      subviewport with the window's aspect ratio, placed low, centred or high.\n"
+    "  rast calc workstation XMIN YMIN XMAX YMAX  the unit square onto a device\n"
+    "  rast calc circle CX CY R to CX CY R       a circular window onto a circle\n"
+    "  rast calc rotated AX AY BX BY CX CY DX DY [lower-left K] [along-x K]\n"
+    "                   [to XMIN YMIN XMAX YMAX]\n"
+    "      The rectangle ABCD as a window: T_w, R, S, T_v; K is a corner, A to D\n"
+    "      (lower-left A, along-x B when not given).\n"
+    "  rast calc complete W to V then W2 to V2    (each four numbers) the two\n"
+    "      stages, normalisation then workstation, and their product.\n"
+    "  Points for these are --point X Y, rows (x, y, 1).\n"
+    "  rast calc clip XMIN YMIN XMAX YMAX segment X0 Y0 X1 Y1\n"
+    "      The segment clipped (t0, t1 and the piece inside) and shielded.\n"
+    "  rast calc clip XMIN YMIN XMAX YMAX polygon X Y X Y X Y ...\n"
+    "      The polygon clipped to the window, its corners in order.\n"
+    "\n"
     "  rast calc 'TRANSFORM' ['TRANSFORM' ...]                  (chapter 2)\n"
     "      Any transform statement of the scene language:\n"
     "      translate X Y Z | scale S | scale SX SY SZ [about PX PY PZ]\n"
@@ -57,7 +77,7 @@ static const char *const calc_usage_text[] = {
     "      conjugate, |a|, a^-1 and the polar form r(cos theta + I sin theta).\n"
     "  rast calc quat A times B     ab by the matrix method (a0 a1 a2 a3) . M(b)\n"
     "  rast calc quat A plus B      a + b (and minus: a - b)\n"
-    "  rast calc quat A power N     a^N for a whole N (negative too), and its polar form\n"
+    "  rast calc quat A power N     a^N for a whole N (negative too), its polar form\n"
     "  rast calc quat A sqrt        the two square roots\n"
     "\n",
     "  rast calc rotation 'ROTATION' ['ROTATION' ...] --point X Y Z   (chapter 6)\n"
@@ -80,8 +100,9 @@ static const char *const calc_usage_text[] = {
     "      The roots of a x^2 + b x + c = 0, complex when b^2 < 4ac.\n"
     "\n",
     "options:\n"
-    "  --point X Y Z   a point to map (repeatable, up to 64); for transforms, a\n"
-    "                  matrix that leaves w != 1 is followed by the divide by w\n"
+    "  --point X Y [Z] a point to map (repeatable, up to 64): X Y for chapter 1's\n"
+    "                  forms, X Y Z for the others; a matrix that leaves w != 1\n"
+    "                  is followed by the divide by w\n"
     "  --inverse       transforms: also print M^-1 and map the points back with it\n"
     "  --digits N      decimals in every number printed (0..12, default 4;\n"
     "                  trailing zeros are dropped)\n"
@@ -124,24 +145,46 @@ bool calc_number(const char *s, const char *what, double *out)
     return true;
 }
 
-/* --point X Y Z: the three words after the option. */
+/* Whether s is the whole of a number (a word that may follow --point). */
+static bool is_number(const char *s)
+{
+    char *end = NULL;
+    (void)strtod(s, &end);
+    return *s != '\0' && *end == '\0';
+}
+
+/* --point X Y [Z]: two numbers, and a third when the next word is one. */
 static int point_option(int argc, char **argv, int *i, calc_args *a)
 {
-    if (*i + 3 >= argc) {
-        return calc_usage_error("--point wants three numbers X Y Z");
+    if (*i + 2 >= argc) {
+        return calc_usage_error("--point wants two or three numbers, X Y [Z]");
     }
     if (a->point_count == CALC_MAX_POINTS) {
         return calc_usage_error("at most %d --point options", CALC_MAX_POINTS);
     }
-    double v[3];
-    for (int k = 0; k < 3; k++) {
+    int dims = (*i + 3 < argc && is_number(argv[*i + 3])) ? 3 : 2;
+    double v[3] = {0, 0, 0};
+    for (int k = 0; k < dims; k++) {
         if (!calc_number(argv[*i + 1 + k], "--point", &v[k])) {
             return EXIT_USAGE;
         }
     }
+    a->point_dims[a->point_count] = dims;
     a->points[a->point_count++] = rast_vec3_make(v[0], v[1], v[2]);
-    *i += 3;
+    *i += dims;
     return EXIT_OK;
+}
+
+bool calc_points_are(const calc_args *a, int dims, const char *form)
+{
+    for (size_t i = 0; i < a->point_count; i++) {
+        if (a->point_dims[i] != dims) {
+            calc_usage_error("%s takes points of %d numbers (--point X Y%s)", form, dims,
+                             dims == 3 ? " Z" : "");
+            return false;
+        }
+    }
+    return true;
 }
 
 /* An option at argv[*i], or -1 when argv[*i] is not one (a word). */
@@ -184,6 +227,14 @@ static int calc_form(const calc_args *a)
     }
     if (strcmp(first, "projection") == 0) {
         return calc_projection(a);
+    }
+    if (strcmp(first, "window") == 0 || strcmp(first, "workstation") == 0 ||
+        strcmp(first, "circle") == 0 || strcmp(first, "rotated") == 0 ||
+        strcmp(first, "complete") == 0) {
+        return calc_window(a);
+    }
+    if (strcmp(first, "clip") == 0) {
+        return calc_clip(a);
     }
     if (strcmp(first, "complex") == 0) {
         return calc_complex(a);

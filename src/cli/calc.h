@@ -22,7 +22,8 @@
 typedef struct calc_args {
     int digits; /* --digits, 4 unless given */
     bool inverse;
-    rast_vec3 points[CALC_MAX_POINTS]; /* --point X Y Z, in the order given */
+    rast_vec3 points[CALC_MAX_POINTS]; /* --point X Y [Z], in the order given */
+    int point_dims[CALC_MAX_POINTS];   /* 2 or 3: how many numbers it had */
     size_t point_count;
     char **words; /* what is not an option, in order */
     size_t word_count;
@@ -65,6 +66,15 @@ void calc_map_point(rast_vec3 p, const char *name, const rast_mat4 *m, int digit
 
 /* rast calc projection 'KIND ...' ... (calc_projection.c, chapter 3). */
 int calc_projection(const calc_args *a);
+
+/* Every --point has `dims` numbers (3 for the 3D forms, 2 for the plane's);
+ * otherwise a usage error naming the form. */
+bool calc_points_are(const calc_args *a, int dims, const char *form);
+
+/* rast calc window | workstation | circle | rotated | complete | clip
+ * (calc_window.c, calc_clip.c: chapter 1). */
+int calc_window(const calc_args *a);
+int calc_clip(const calc_args *a);
 
 /* rast calc TRANSFORM [TRANSFORM ...]: each statement, its factors and
  * matrix, the product, --inverse, and the --point images. */

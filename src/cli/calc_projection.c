@@ -277,6 +277,9 @@ static void write_all(const calc_args *a, const projection *p, size_t n, const r
 
 int calc_projection(const calc_args *a)
 {
+    if (!calc_points_are(a, 3, "projection")) {
+        return EXIT_USAGE;
+    }
     size_t n = a->word_count - 1;
     if (n == 0) {
         return calc_usage_error("projection wants one or more projections, e.g. 'orth 5 -2 3 2'");

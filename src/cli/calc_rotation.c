@@ -158,6 +158,9 @@ static void write_turns(const calc_args *a, const turn *t, size_t n)
 
 int calc_rotation(const calc_args *a)
 {
+    if (!calc_points_are(a, 3, "rotation")) {
+        return EXIT_USAGE;
+    }
     size_t n = a->word_count - 1;
     if (n == 0) {
         return calc_usage_error("rotation wants one or more rotations, e.g. 'rotate 90 about 1 0 "

@@ -145,6 +145,9 @@ static int run(const calc_args *a, const rast_xform *xf, const rast_mat4 *m)
 
 int calc_transforms(const calc_args *a)
 {
+    if (!calc_points_are(a, 3, "transforms")) {
+        return EXIT_USAGE;
+    }
     rast_xform *xf = calloc(a->word_count, sizeof *xf);
     if (xf == NULL) {
         fprintf(stderr, "rast calc: out of memory\n");
