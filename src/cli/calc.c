@@ -133,6 +133,21 @@ int calc_usage_error(const char *fmt, ...)
     return EXIT_USAGE;
 }
 
+void calc_error_at_v(size_t arg, int col, const char *fmt, va_list ap)
+{
+    fprintf(stderr, "calc:%zu:%d: error: ", arg, col);
+    vfprintf(stderr, fmt, ap);
+    fprintf(stderr, "\n");
+}
+
+void calc_error_at(size_t arg, int col, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    calc_error_at_v(arg, col, fmt, ap);
+    va_end(ap);
+}
+
 bool calc_number(const char *s, const char *what, double *out)
 {
     char *end = NULL;

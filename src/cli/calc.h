@@ -13,6 +13,7 @@
 #include "rast/scene.h"
 #include "rast/vec.h"
 
+#include <stdarg.h>
 #include <stdbool.h>
 #include <stddef.h>
 
@@ -32,6 +33,12 @@ typedef struct calc_args {
 /* A usage error: "rast calc: MESSAGE" and a pointer to --help on stderr;
  * returns EXIT_USAGE. */
 int calc_usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+
+/* A located error "calc:ARG:COL: error: MESSAGE" on stderr, for an error
+ * in the ARG-th word (from 1) at column COL (from 1). */
+void calc_error_at(size_t arg, int col, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+void calc_error_at_v(size_t arg, int col, const char *fmt, va_list ap)
+    __attribute__((format(printf, 3, 0)));
 
 /* The whole of s as a finite number; false (and a usage error naming
  * `what`) otherwise. */

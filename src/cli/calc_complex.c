@@ -38,10 +38,8 @@ static rast_complex fail(parser *p, const char *fmt, ...)
     if (!p->failed) {
         va_list ap;
         va_start(ap, fmt);
-        fprintf(stderr, "calc:%zu:%d: error: ", p->arg, (int)(p->at - p->text) + 1);
-        vfprintf(stderr, fmt, ap);
+        calc_error_at_v(p->arg, (int)(p->at - p->text) + 1, fmt, ap);
         va_end(ap);
-        fprintf(stderr, "\n");
         p->failed = true;
     }
     return rast_complex_make(0, 0);
@@ -224,11 +222,9 @@ static rast_complex expr(parser *p)
 
 static void say(const char *name, rast_complex z, int digits)
 {
-    char b[2][64];
-    const char *im = notation_number(z.im, digits, b[1], sizeof b[1]);
-    bool minus = im[0] == '-';
-    printf("%s = %s %c %si\n", name, notation_number(z.re, digits, b[0], sizeof b[0]),
-           minus ? '-' : '+', minus ? im + 1 : im);
+    printf("%s = ", name);
+    notation_complex(stdout, z.re, z.im, digits);
+    printf("\n");
 }
 
 static void describe(rast_complex z, int digits)

@@ -12,11 +12,9 @@
 
 static void say_root(const char *name, rast_complex z, int digits)
 {
-    char b[2][64];
-    const char *im = notation_number(z.im, digits, b[1], sizeof b[1]);
-    bool minus = im[0] == '-';
-    printf("%s = %s %c %si\n", name, notation_number(z.re, digits, b[0], sizeof b[0]),
-           minus ? '-' : '+', minus ? im + 1 : im);
+    printf("%s = ", name);
+    notation_complex(stdout, z.re, z.im, digits);
+    printf("\n");
 }
 
 int calc_quadratic(const calc_args *a)

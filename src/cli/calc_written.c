@@ -26,10 +26,8 @@ static bool fail(const reader *r, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    fprintf(stderr, "calc:%zu:%d: error: ", r->arg, (int)(r->at - r->text) + 1);
-    vfprintf(stderr, fmt, ap);
+    calc_error_at_v(r->arg, (int)(r->at - r->text) + 1, fmt, ap);
     va_end(ap);
-    fprintf(stderr, "\n");
     return false;
 }
 

@@ -28,6 +28,8 @@ const char *notation_number(double v, int digits, char *buf, size_t size);
 
 /* "(1, 0.5, -2)": n numbers in brackets. */
 void notation_tuple(FILE *out, const double *v, size_t n, int digits);
+/* "2 - 3i": a complex number a + bi. */
+void notation_complex(FILE *out, double re, double im, int digits);
 /* "q = 0.7071 + 0.7071i + 0j + 0k" without the "q = ". */
 void notation_quat(FILE *out, rast_quat q, int digits);
 

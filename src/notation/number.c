@@ -43,17 +43,28 @@ void notation_tuple(FILE *out, const double *v, size_t n, int digits)
     fputc(')', out);
 }
 
-void notation_quat(FILE *out, rast_quat q, int digits)
+/* The real part, then each unit's part with its sign apart: "2 - 3i + 0j". */
+static void hypercomplex(FILE *out, const double *part, const char *units, int digits)
 {
     char b[64];
-    const double part[3] = {q.x, q.y, q.z};
-    const char unit[3] = {'i', 'j', 'k'};
-    fprintf(out, "%s", notation_number(q.w, digits, b, sizeof b));
-    for (int i = 0; i < 3; i++) {
-        const char *s = notation_number(part[i], digits, b, sizeof b);
+    fprintf(out, "%s", notation_number(part[0], digits, b, sizeof b));
+    for (size_t i = 0; units[i] != '\0'; i++) {
+        const char *s = notation_number(part[1 + i], digits, b, sizeof b);
         bool minus = s[0] == '-';
-        fprintf(out, " %c %s%c", minus ? '-' : '+', minus ? s + 1 : s, unit[i]);
+        fprintf(out, " %c %s%c", minus ? '-' : '+', minus ? s + 1 : s, units[i]);
     }
+}
+
+void notation_complex(FILE *out, double re, double im, int digits)
+{
+    const double part[2] = {re, im};
+    hypercomplex(out, part, "i", digits);
+}
+
+void notation_quat(FILE *out, rast_quat q, int digits)
+{
+    const double part[4] = {q.w, q.x, q.y, q.z};
+    hypercomplex(out, part, "ijk", digits);
 }
 
 /* One row of a matrix; the columns are as wide as the longest number the

@@ -43,3 +43,9 @@ rast_calc_test(rotation_through rotation_through.txt
 # Chapter 4 tutorial 1(g): an expression, then its parts and polar form.
 rast_calc_test(complex complex.txt
                -- ${RAST_CALC} calc complex "(2 + i)(3 - 2i)(1 + 2i)/(1 - i)^2")
+# Chapter 1 example 2: T_w, S, T_v, their product and the labelled point.
+rast_calc_test(window window.txt
+               -- ${RAST_CALC} calc window 1 3 2 5 to 0.2 0.5 0.5 0.9 --point 2.5 3.5)
+# §3.2.3 example 1: the general Per, the point's image and the test.
+rast_calc_test(projection projection.txt
+               -- ${RAST_CALC} calc projection "from 1 2 1 onto 1 -2 -3 4" --point 2 -3 4)

@@ -212,8 +212,8 @@ rast_cli_test(calc_empty --code 1 --no-stdout --stderr "^calc:1:1: error: no tra
               -- ${RAST} calc " ")
 rast_cli_test(calc_point_nan --code 2 --no-stdout --stderr "^rast calc: --point wants a finite number, not 'nan'$"
               -- ${RAST} calc "translate 1 2 3" --point 1 2 nan)
-rast_cli_test(calc_point_short --code 2 --no-stdout --stderr "^rast calc: --point wants three numbers"
-              -- ${RAST} calc "translate 1 2 3" --point 1 2)
+rast_cli_test(calc_point_short --code 2 --no-stdout --stderr "^rast calc: --point wants two or three numbers"
+              -- ${RAST} calc "translate 1 2 3" --point 1)
 rast_cli_test(calc_bad_digits --code 2 --no-stdout --stderr "--digits wants a whole number from 0 to 12"
               -- ${RAST} calc "translate 1 2 3" --digits 13)
 rast_cli_test(calc_unknown_option --code 2 --no-stdout --stderr "^rast calc: unknown option '--frob'$"
@@ -234,3 +234,10 @@ rast_cli_test(calc_complex_divide_by_zero --code 1 --no-stdout
               --stderr "^calc:2:3: error: division by zero$" -- ${RAST} calc complex "1/(i - i)")
 rast_cli_test(calc_quadratic_nan --code 2 --no-stdout --stderr "quadratic wants a finite number, not 'nan'"
               -- ${RAST} calc quadratic 1 nan 2)
+rast_cli_test(calc_point_dims --code 2 --no-stdout
+              --stderr "^rast calc: transforms takes points of 3 numbers \\(--point X Y Z\\)$"
+              -- ${RAST} calc "translate 1 2 3" --point 1 2)
+rast_cli_test(calc_window_bad_rect --code 1 --no-stdout --stderr "no width or no height"
+              -- ${RAST} calc window 1 1 1 5)
+rast_cli_test(calc_projection_unknown --code 1 --no-stdout
+              --stderr "^calc:2:1: error: unknown projection" -- ${RAST} calc projection "ortho 1 2 3 4")
