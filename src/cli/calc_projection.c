@@ -23,6 +23,7 @@
 
 #include "rast/projection.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -39,12 +40,13 @@ typedef struct projection {
 typedef struct spec {
     char *word[16];
     size_t count;
-    size_t arg; /* the argument's place, for messages */
+    size_t arg;       /* the argument's place, for messages */
+    const char *text; /* the argument, which the words point into */
 } spec;
 
 static bool spec_fail(const spec *s, const char *msg)
 {
-    fprintf(stderr, "calc:%zu:1: error: %s\n", s->arg, msg);
+    calc_error_at(s->arg, 1, "%s", msg);
     return false;
 }
 
@@ -57,10 +59,9 @@ static bool spec_numbers(const spec *s, size_t from, size_t n, double *out)
     for (size_t i = 0; i < n; i++) {
         char *end = NULL;
         out[i] = strtod(s->word[from + i], &end);
-        if (*s->word[from + i] == '\0' || *end != '\0' || out[i] != out[i] ||
-            out[i] - out[i] != 0) {
-            fprintf(stderr, "calc:%zu:1: error: '%s' is not a finite number\n", s->arg,
-                    s->word[from + i]);
+        if (*s->word[from + i] == '\0' || *end != '\0' || !isfinite(out[i])) {
+            calc_error_at(s->arg, (int)(s->word[from + i] - s->text) + 1,
+                          "'%s' is not a finite number", s->word[from + i]);
             return false;
         }
     }
@@ -189,6 +190,7 @@ static bool split(char *text, size_t arg, spec *s)
 {
     s->count = 0;
     s->arg = arg;
+    s->text = text;
     for (char *w = strtok(text, " \t"); w != NULL; w = strtok(NULL, " \t")) {
         if (s->count == 16) {
             return spec_fail(s, "too many words for a projection");

@@ -116,10 +116,10 @@ static int read_turns(const calc_args *a, turn *t)
             return EXIT_RENDER;
         }
         if (!turn_of(&xf, &t[k - 1])) {
-            fprintf(stderr,
-                    "calc:%zu:1: error: '%s' is not a rotation: rotation takes rotate DEG about "
-                    "AX AY AZ [through PX PY PZ], rotate x|y|z DEG or quaternion ...\n",
-                    k + 1, a->words[k]);
+            calc_error_at(k + 1, 1,
+                          "'%s' is not a rotation: rotation takes rotate DEG about AX AY AZ "
+                          "[through PX PY PZ], rotate x|y|z DEG or quaternion ...",
+                          a->words[k]);
             return EXIT_RENDER;
         }
     }
