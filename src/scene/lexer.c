@@ -97,11 +97,12 @@ static size_t scene_hex_word_length(const char *s, size_t n)
 
 /* Whether the next token of a line whose tokens so far are tok[0..n) takes
  * the place of a colour: the first argument of the statements that take
- * one (color, background, colors), or what follows X Y Z of a vertex. */
+ * one (color, background), any argument of colors, or what follows X Y Z
+ * of a vertex. */
 static bool scene_colour_place(const scene_token *tok, size_t n)
 {
-    return (n == 1 && (scene_tok_is(&tok[0], "color") || scene_tok_is(&tok[0], "background") ||
-                       scene_tok_is(&tok[0], "colors"))) ||
+    return (n == 1 && (scene_tok_is(&tok[0], "color") || scene_tok_is(&tok[0], "background"))) ||
+           (n >= 1 && scene_tok_is(&tok[0], "colors")) ||
            (n == 4 && scene_tok_is(&tok[0], "vertex"));
 }
 

@@ -9,6 +9,7 @@
 #include "scene/object.h"
 #include "scene/shapes.h"
 
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -87,8 +88,8 @@ static rast_status scene_obj_vertex(scene_parser *p, const scene_call *call)
     const scene_stmt *st = call->st;
     size_t argc = call->argc;
     rast_status s = RAST_OK;
-    if (argc == 5 || (argc == 4 && st->tok[4].kind != SCENE_TOK_COLOR)) {
-        return scene_fail_tok(p, &st->tok[4], RAST_EPARSE,
+    if (argc == 5 || argc > 7 || (argc == 4 && st->tok[4].kind != SCENE_TOK_COLOR)) {
+        return scene_fail_tok(p, &st->tok[argc > 7 ? 8 : 4], RAST_EPARSE,
                               "'vertex' takes X Y Z, then optionally R G B [A] or a #rrggbb[aa] "
                               "colour: 3, 6 or 7 numbers, and this one has %zu",
                               argc);
@@ -239,7 +240,7 @@ static const scene_statement object_rows[] = {
      NULL},
     {"vertex",
      3,
-     7,
+     SIZE_MAX, /* scene_obj_vertex says what a vertex takes */
      SCENE_LINE,
      "vertex X Y Z | vertex X Y Z R G B [A] | vertex X Y Z #rrggbb[aa]",
      scene_obj_vertex,

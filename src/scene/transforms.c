@@ -168,6 +168,13 @@ static rast_status scene_xf_quaternion(scene_parser *p, const scene_call *c)
     const char *usage = c->row->usage;
     rast_xform *xf = c->ctx;
     xf->kind = RAST_XF_QUATERNION;
+    if (argc == 5 && !scene_tok_is(&st->tok[2], "about") && scene_tok_numeric(&st->tok[2])) {
+        /* Five numbers: one too many for W X Y Z, not the DEG about form. */
+        return scene_fail_tok(p, &st->tok[5], RAST_EPARSE,
+                              "'quaternion' takes four numbers W X Y Z, or DEG about AX AY AZ: "
+                              "this one has 5 numbers (usage: %s)",
+                              usage);
+    }
     if (argc == 5) {
         double deg = 0;
         rast_vec3 axis;

@@ -140,6 +140,15 @@ static void statements_say_what_they_take(void **state)
     fails_exactly("object points {\n  vertex 0 0 0 1\n}\n", RAST_EPARSE,
                   "t.scene:2:16: error: 'vertex' takes X Y Z, then optionally R G B [A] or a "
                   "#rrggbb[aa] colour: 3, 6 or 7 numbers, and this one has 4");
+    fails_exactly("object points {\n  vertex 0 0 0 1 0 0 1 5\n}\n", RAST_EPARSE,
+                  "t.scene:2:24: error: 'vertex' takes X Y Z, then optionally R G B [A] or a "
+                  "#rrggbb[aa] colour: 3, 6 or 7 numbers, and this one has 8");
+    fails_exactly("object cube {\n  quaternion 1 0 0 0 0\n}\n", RAST_EPARSE,
+                  "t.scene:2:22: error: 'quaternion' takes four numbers W X Y Z, or DEG about AX "
+                  "AY AZ: this one has 5 numbers (usage: quaternion W X Y Z | quaternion DEG about "
+                  "AX AY AZ)");
+    fails_exactly("object cube {\n  colors #ff0000 #00ff00 #ff00\n}\n", RAST_EPARSE,
+                  "t.scene:2:26: error: '#ff00' is not a colour (#rrggbb or #rrggbbaa)");
     fails_exactly("object cube {\n  color #ff00\n}\n", RAST_EPARSE,
                   "t.scene:2:9: error: '#ff00' is not a colour (#rrggbb or #rrggbbaa)");
     fails_exactly("background #fff\n", RAST_EPARSE,
