@@ -73,10 +73,12 @@ void rast_setup_edges(const int64_t *x, const int64_t *y, int n, rast_setup_prim
     out->edge_count = n;
     out->max_step = max_step;
     /* Pixels whose centre can pass: 256 px in [min, max). The fill rule
-     * never keeps a centre on the rightmost or topmost boundary. */
-    out->x0 = rast_floor_div_subpixel(minx);
+     * never keeps a centre on the rightmost or topmost boundary. A
+     * primitive smaller than a pixel can hold no centre at all: its box is
+     * then empty, and it is not drawn. */
+    out->x0 = rast_ceil_div_subpixel(minx);
     out->x1 = rast_floor_div_subpixel(maxx - 1) + 1;
-    out->y0 = rast_floor_div_subpixel(miny);
+    out->y0 = rast_ceil_div_subpixel(miny);
     out->y1 = rast_floor_div_subpixel(maxy - 1) + 1;
 }
 
@@ -202,6 +204,12 @@ rast_setup_result rast_setup_triangle_snapped(const rast_window_vertex *const v[
         o[1] = v[0];
     }
     rast_setup_edges(x, y, 3, out);
+    if (out->x0 >= out->x1 || out->y0 >= out->y1) {
+        /* No pixel centre can be inside: nothing will read the planes
+         * (most triangles of a dense mesh are smaller than a pixel). */
+        out->shade.constant_mask = 0xfu;
+        return RAST_SETUP_OK;
+    }
     shade_triangle(o, shading == RAST_SHADE_FLAT, &out->shade);
     return RAST_SETUP_OK;
 }

@@ -203,7 +203,9 @@ int64_t rast_snapped_area(const int64_t x[3], const int64_t y[3]);
  * (going down) or a bottom edge (horizontal, going right). */
 void rast_setup_edges(const int64_t *x, const int64_t *y, int n, rast_setup_prim *out);
 /* Triangle setup: snap, area, culling, edges, shading planes. v[2] is the
- * provoking vertex (flat shading takes its colour). */
+ * provoking vertex (flat shading takes its colour). A triangle whose box
+ * holds no pixel centre (x0 >= x1 or y0 >= y1) draws nothing, and its
+ * planes are left unset. */
 rast_setup_result rast_setup_triangle(const rast_window_vertex *const v[3], rast_cull cull,
                                       rast_shading shading, rast_setup_prim *out);
 /* The snapped position of v (rast_snap of x and y); false when a coordinate

@@ -223,6 +223,10 @@ void rast_trace_triangle_piece(rast_triangle_trace *tt, size_t piece,
         return;
     }
     const rast_setup_prim *s = &p->s;
+    if (s->x0 >= s->x1 || s->y0 >= s->y1) {
+        fprintf(out, "    box: no pixel centre lies in it, nothing to draw\n");
+        return;
+    }
     /* The pixels whose centres can be inside, then those in the image. */
     fprintf(out, "    box x %" PRId64 "..%" PRId64 ", y %" PRId64 "..%" PRId64, s->x0, s->x1 - 1,
             s->y0, s->y1 - 1);
