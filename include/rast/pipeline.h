@@ -132,8 +132,9 @@ typedef struct rast_render_options {
 typedef struct rast_object_matrices {
     rast_mat4 model; /* the object's transforms in order */
     rast_mat4 view;  /* the camera */
-    rast_mat4 fov;   /* S_fov (identity for the standard frustum) */
-    rast_mat4 n;     /* N(near, far) */
+    rast_mat4 fov;   /* S_fov (identity for the standard frustum); for a camera of
+                      * chapter 3, K: its projection keeping depth (docs/pipeline.md) */
+    rast_mat4 n;     /* N(near, far); for a camera of chapter 3, W: its window */
     rast_mat4 t;     /* T(w, h, ZR, X0, Y0) */
 } rast_object_matrices;
 

@@ -12,7 +12,8 @@
  * from (0, 0, -D) onto z = 0 and its x-z and y-z variants; §3.2.2 Per_n with
  * the centre at the origin onto any plane; §3.2.3 the general perspective from
  * any centre onto any plane and the test D_C, D_P of whether the projection
- * is possible; §3.2.4 the clipped-volume matrix N(n, f) and the viewport
+ * is possible; the axes of a view plane, in which the cameras draw these
+ * images; §3.2.4 the clipped-volume matrix N(n, f) and the viewport
  * matrix T(w, h, ZR, X0, Y0).
  *
  * N sends the near plane z = -n to z' = +1 and the far plane z = -f to
@@ -100,6 +101,16 @@ rast_projection_check rast_projection_possible(rast_vec3 centre, rast_plane plan
  * on its own see rast_plane_intersect_line. RAST_EDEGENERATE when the
  * projection is not possible or the point is the centre of projection. */
 rast_status rast_project_point(rast_vec3 centre, rast_plane plane, rast_vec3 p, rast_vec3 *out);
+
+/* The view plane's own axes, in which a camera of chapter 3 draws the image
+ * it projects onto the plane (docs/pipeline.md, "Cameras"): the unit normal
+ * n = (a, b, c)/|(a, b, c)|, right = the unit vector along y x n (or -z x n
+ * when n is along the y axis: a view from above or below), and
+ * up = n x right. (right, up, n) is right-handed, so the image is seen from
+ * the side the normal points to, not mirrored; for a plane z = const with
+ * the normal +z the axes are x, y and z themselves. RAST_EINVAL for a NaN
+ * or infinite plane, RAST_EDEGENERATE for a zero normal. */
+rast_status rast_plane_axes(rast_plane plane, rast_vec3 *right, rast_vec3 *up, rast_vec3 *normal);
 
 /* §3.2.4: N(n, f), the standard frustum between z = -n and z = -f (bounded by
  * x = ±z, y = ±z) onto the cube |x|, |y|, |z| <= 1, near plane to z' = +1:

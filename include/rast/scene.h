@@ -113,6 +113,21 @@ typedef struct rast_object {
     rast_source_loc loc;
 } rast_object;
 
+/* How the camera projects eye coordinates (docs/pipeline.md, "Cameras"):
+ * the notes' standard frustum (§3.2.4) with its optional field of view, or
+ * one of chapter 3's projections onto the view plane `plane`, each kept
+ * with depth for the z-buffer. */
+typedef enum rast_projection_kind {
+    RAST_PROJECT_FRUSTUM,      /* N(near, far), after S_fov */
+    RAST_PROJECT_ORTHOGRAPHIC, /* T_orth onto the plane (§3.1, §3.1.1): Par_i, Par_j, Par_k */
+    RAST_PROJECT_PARALLEL,     /* T_par along `direction` onto the plane (tutorial 3.13) */
+    RAST_PROJECT_PERSPECTIVE /* from `centre` onto the plane (§3.2.1-§3.2.3): Per_k, Per_n, Per */
+} rast_projection_kind;
+
+/* A parallel camera keeps the slab -10 <= distance <= 10 about its view
+ * plane unless near or far say otherwise. */
+#define RAST_PARALLEL_DEPTH_DEFAULT 10.0
+
 typedef struct rast_camera {
     /* World -> eye: the look-at frame if has_look_at, then the explicit view
      * transforms in order. With neither, the eye is the world origin looking
@@ -131,6 +146,21 @@ typedef struct rast_camera {
      * viewport's width / height. */
     double fov_deg;
     double aspect;
+    /* A projection of chapter 3 instead of the frustum. It acts on eye
+     * coordinates (world coordinates when the camera has no look-at and no
+     * view). The image lies on the view plane, a x + b y + c z = d; it is
+     * drawn in the plane's own axes (right, up: for a plane z = const with
+     * its normal along +z, the image's x and y), and the window
+     * [xmin, xmax] x [ymin, ymax] of those axes fills the viewport. Depth
+     * is kept between near and far: for a perspective camera distances from
+     * the centre towards the plane (0 < near < far); for a parallel one
+     * signed distances from the plane along the viewing direction -(a, b, c)
+     * (near < far, either may be negative). */
+    rast_projection_kind projection;
+    rast_plane plane;    /* default z = 0, normal +z */
+    rast_vec3 direction; /* RAST_PROJECT_PARALLEL: the direction of projection */
+    rast_vec3 centre;    /* RAST_PROJECT_PERSPECTIVE: the centre of projection */
+    double window[4];    /* xmin, ymin, xmax, ymax; default -1 -1 1 1 */
     rast_source_loc loc;
 } rast_camera;
 

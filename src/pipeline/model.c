@@ -1,10 +1,14 @@
 /*
  * The matrices of the pipeline (notes §2, §3.2.4): each scene transform in
- * the notes' form, and for one object M_model, M_view, S_fov, N and T.
+ * the notes' form, and for one object M_model, M_view, S_fov, N and T (for
+ * a camera of chapter 3, its K and W in place of S_fov and N:
+ * camera_matrix.c).
  *
  * Row vectors: a point goes object -> world -> eye -> clip as
  * P . M_model . M_view . S_fov . N, and window = (clip / w) . T.
  */
+#include "pipeline/stages.h"
+
 #include "rast/pipeline.h"
 #include "rast/projection.h"
 #include "rast/quaternion.h"
@@ -163,17 +167,25 @@ rast_status rast_object_matrices_of(const rast_scene *scene, size_t index,
     if (st == RAST_OK) {
         st = view_matrix(&scene->camera, &m.view, err);
     }
-    if (st == RAST_OK) {
+    const rast_camera *cam = &scene->camera;
+    if (st == RAST_OK && cam->projection != RAST_PROJECT_FRUSTUM) {
+        /* A camera of chapter 3: its keep and window matrices stand where
+         * S_fov and N stand for the frustum. */
+        rast_camera_matrix cm;
+        st = rast_camera_matrix_of(cam, &cm, err);
+        m.fov = cm.keep;
+        m.n = cm.window;
+    } else if (st == RAST_OK) {
         st = fov_matrix(scene, &m.fov, err);
+        if (st == RAST_OK &&
+            rast_mat4_clip_volume(cam->near_plane, cam->far_plane, &m.n) != RAST_OK) {
+            st = rast_error_at_loc(err, RAST_EINVAL, cam->loc,
+                                   "camera: near %g and far %g need 0 < near < far, both finite",
+                                   cam->near_plane, cam->far_plane);
+        }
     }
     if (st != RAST_OK) {
         return st;
-    }
-    const rast_camera *cam = &scene->camera;
-    if (rast_mat4_clip_volume(cam->near_plane, cam->far_plane, &m.n) != RAST_OK) {
-        return rast_error_at_loc(err, RAST_EINVAL, cam->loc,
-                                 "camera: near %g and far %g need 0 < near < far, both finite",
-                                 cam->near_plane, cam->far_plane);
     }
     const rast_viewport *vp = &scene->viewport;
     m.t = rast_mat4_viewport(vp->w, vp->h, vp->zr, vp->x0, vp->y0);

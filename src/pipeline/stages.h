@@ -3,6 +3,7 @@
  * renderer (render.c) and for the tests that drive a stage on its own.
  *
  *   vertex.c    object -> world -> eye -> clip: P . (M_model M_view S_fov N)
+ *   camera_matrix.c  a camera of chapter 3: S_fov N become K W (keep, window)
  *   clip.c      the six planes -w <= x, y, z <= w (notes §3.2.4)
  *   viewport.c  the divide by w, then T: window pixels (y up), z in [0, ZR]
  *   setup.c     snap to 1/256 pixel, area, culling, edge functions, planes
@@ -51,6 +52,25 @@ void rast_vertex_stage(const rast_mesh *mesh, const rast_mat4 *clip_matrix, rast
  * vertices among its threads). */
 void rast_vertex_stage_range(const rast_mesh *mesh, const rast_mat4 *clip_matrix,
                              rast_clip_vertex *out, size_t first, size_t end);
+
+/* ---- camera_matrix.c ------------------------------------------------- */
+
+/* A camera of chapter 3 as the pipeline draws it (docs/pipeline.md,
+ * "Cameras"): clip = eye . keep . window, where keep is the notes' matrix
+ * read in the view plane's axes, signed so that w > 0 in front, with its
+ * third column replaced by the depth column. */
+typedef struct rast_camera_matrix {
+    const char *name; /* the notes' name: "Par_k", "T_orth", "T_par", "Per_k", "Per_n", "Per" */
+    rast_mat4 notes;  /* the notes' projection matrix, as the notes write it */
+    rast_mat4 axes;   /* A: the image point to the plane's axes (right, up) */
+    bool axes_are_xy; /* A keeps x and y: the image's own x, y are drawn */
+    rast_mat4 keep;   /* K = ±(notes . A), its third column the depth */
+    rast_mat4 window; /* W: the window of the plane's axes onto the cube's x, y */
+} rast_camera_matrix;
+
+/* The matrices of a camera whose projection is not the frustum; a located
+ * error for one that has none (the scene reader refuses those first). */
+rast_status rast_camera_matrix_of(const rast_camera *cam, rast_camera_matrix *out, rast_error *err);
 
 /* ---- clip.c ---------------------------------------------------------- */
 

@@ -8,6 +8,11 @@
  * window; the clip planes it fails; and its pixel and stored depth, or that
  * it lies outside the volume. The notes' §3.2.4 example (n = 2, f = 4) reads
  * (3, -2, -3) -> clip (3, -2, -1, 3) -> cube (1, -0.6667, -0.3333).
+ *
+ * A camera of chapter 3 prints the notes' projection matrix, K and W in
+ * place of S_fov and N, and each vertex also through the notes' matrix: its
+ * image point on the view plane, whose x and y the window maps to the
+ * cube's (docs/pipeline.md, "Cameras").
  */
 #include "pipeline/stages.h"
 
@@ -85,8 +90,29 @@ static void trace_planes(FILE *out, unsigned code)
     fprintf(out, "\n");
 }
 
+/* A camera of chapter 3: the eye point through the notes' own matrix, the
+ * image point that gives on the view plane, and (when the plane's axes are
+ * not x and y) its coordinates in those axes. The window then maps these
+ * x, y to the cube's. */
+static void trace_image(FILE *out, const rast_camera_matrix *cm, rast_vec4 eye)
+{
+    rast_vec4 h = rast_vec4_mul_mat4(eye, cm->notes);
+    print_vec4(out, cm->name, h);
+    double img[3] = {h.x / h.w, h.y / h.w, h.z / h.w};
+    if (!(h.w != 0.0) || !isfinite(img[0] + img[1] + img[2])) {
+        fprintf(out, "  image   (none: projected out to infinity)\n");
+        return;
+    }
+    print_tuple(out, "image", img, 3);
+    if (!cm->axes_are_xy) {
+        rast_vec4 a = rast_vec4_mul_mat4(h, cm->axes);
+        double uv[2] = {a.x / a.w, a.y / a.w};
+        print_tuple(out, "axes", uv, 2);
+    }
+}
+
 static void trace_vertex(FILE *out, const rast_scene *scene, const rast_object_matrices *m,
-                         rast_vec3 p, size_t i)
+                         const rast_camera_matrix *cm, rast_vec3 p, size_t i)
 {
     char b[48];
     fprintf(out, "vertex %zu\n", i);
@@ -97,6 +123,9 @@ static void trace_vertex(FILE *out, const rast_scene *scene, const rast_object_m
     print_vec4(out, "object", obj);
     print_vec4(out, "world", world);
     print_vec4(out, "eye", eye);
+    if (cm != NULL) {
+        trace_image(out, cm, eye);
+    }
     print_vec4(out, "clip", clip);
     unsigned code = rast_clip_code(clip);
     trace_planes(out, code);
@@ -121,6 +150,29 @@ static void trace_vertex(FILE *out, const rast_scene *scene, const rast_object_m
     fprintf(out, "  pixel   (%s, ", rast_trace_number(px, b, sizeof b));
     fprintf(out, "%s), depth %lu%s\n", rast_trace_number(py, b, sizeof b), (unsigned long)depth,
             in_image ? "" : " (outside the image)");
+}
+
+/* The matrices of a camera of chapter 3, each with what it is. */
+static void trace_camera(FILE *out, const rast_camera *cam, const rast_camera_matrix *cm)
+{
+    char a[48], b[48], c[48], d[48];
+    fprintf(
+        out, "camera: %s onto the plane %s x + %s y + %s z = %s", cm->name,
+        rast_trace_number(cam->plane.a, a, sizeof a), rast_trace_number(cam->plane.b, b, sizeof b),
+        rast_trace_number(cam->plane.c, c, sizeof c), rast_trace_number(cam->plane.d, d, sizeof d));
+    fprintf(out, ", depth kept from near %s to far %s\n",
+            rast_trace_number(cam->near_plane, a, sizeof a),
+            rast_trace_number(cam->far_plane, b, sizeof b));
+    rast_trace_matrix(out, cm->name, &cm->notes);
+    if (!cm->axes_are_xy) {
+        fprintf(out, "(A reads the image point in the plane's axes: right, up)\n");
+        rast_trace_matrix(out, "A", &cm->axes);
+    }
+    fprintf(out, "(K is %s%s with its third column replaced by the depth column)\n", cm->name,
+            cm->axes_are_xy ? "" : " . A");
+    rast_trace_matrix(out, "K", &cm->keep);
+    fprintf(out, "(W maps the window onto the cube's x and y)\n");
+    rast_trace_matrix(out, "W", &cm->window);
 }
 
 static const char *primitive_name(rast_primitive p)
@@ -170,15 +222,22 @@ void rast_trace_object(rast_trace_state *ts, const rast_scene *scene, size_t ind
     fprintf(out, "\n");
     rast_trace_matrix(out, "M_model", &m->model);
     rast_trace_matrix(out, "M_view", &m->view);
-    rast_trace_matrix(out, "S_fov", &m->fov);
-    rast_trace_matrix(out, "N", &m->n);
+    rast_camera_matrix cm;
+    bool notes_camera = scene->camera.projection != RAST_PROJECT_FRUSTUM &&
+                        rast_camera_matrix_of(&scene->camera, &cm, NULL) == RAST_OK;
+    if (notes_camera) {
+        trace_camera(out, &scene->camera, &cm);
+    } else {
+        rast_trace_matrix(out, "S_fov", &m->fov);
+        rast_trace_matrix(out, "N", &m->n);
+    }
     rast_trace_matrix(out, "T", &m->t);
     for (size_t i = 0; i < obj->mesh.vertex_count; i++) {
         if (ts->printed >= ts->limit) {
             trace_stop(ts);
             return;
         }
-        trace_vertex(out, scene, m, obj->mesh.positions[i], i);
+        trace_vertex(out, scene, m, notes_camera ? &cm : NULL, obj->mesh.positions[i], i);
         ts->printed++;
     }
 }

@@ -2,36 +2,17 @@
  * The camera block and its table (scene/statements.h): a look-at frame (eye, at, up), explicit
  * view transforms (world -> eye, in order), a placement (eye -> world, which
  * the parser undoes into view transforms), and the notes' standard frustum
- * (§3.2.4) between z = -near and z = -far, with an optional field of view.
+ * (§3.2.4) between z = -near and z = -far, with an optional field of view,
+ * or one of chapter 3's projections onto a view plane (§3.1-§3.2.3). What
+ * the whole block must satisfy is checked by camera_check.c.
  */
-#include "scene/statements.h"
+#include "scene/camera.h"
 
 #include "rast/transform.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
-
-/* The camera table's rows, in order (scene_row_index gives these). */
-enum {
-    CAM_EYE,
-    CAM_AT,
-    CAM_UP,
-    CAM_NEAR,
-    CAM_FAR,
-    CAM_FOV,
-    CAM_ASPECT,
-    CAM_VIEW,
-    CAM_PLACEMENT,
-    CAM_ROWS
-};
-
-typedef struct scene_camera_ctx {
-    rast_camera *cam;
-    scene_token seen[CAM_ROWS]; /* where each setting was given (line 0: not) */
-    bool is_placement;          /* inside `placement {` */
-    rast_xform *list;           /* the placement's transforms, as written */
-    size_t count, cap;
-} scene_camera_ctx;
 
 /* view { ... } or placement { ... }: each transform goes straight onto the
  * camera's view list, or onto the placement's own list. */
@@ -111,16 +92,21 @@ static rast_status scene_camera_up(scene_parser *p, const scene_call *c)
     return scene_arg_vec3(p, &c->st->tok[1], &((scene_camera_ctx *)c->ctx)->cam->up);
 }
 
+/* near and far: a parallel camera takes any numbers (distances from its
+ * view plane), the others positive ones, which camera_check.c checks once
+ * the block says which camera it is. */
 static rast_status scene_camera_near(scene_parser *p, const scene_call *c)
 {
-    rast_camera *cam = ((scene_camera_ctx *)c->ctx)->cam;
-    return scene_arg_positive(p, &c->st->tok[1], "near", &cam->near_plane);
+    scene_camera_ctx *ctx = c->ctx;
+    ctx->near_arg = c->st->tok[1];
+    return scene_arg_number(p, &c->st->tok[1], &ctx->cam->near_plane);
 }
 
 static rast_status scene_camera_far(scene_parser *p, const scene_call *c)
 {
-    rast_camera *cam = ((scene_camera_ctx *)c->ctx)->cam;
-    return scene_arg_positive(p, &c->st->tok[1], "far", &cam->far_plane);
+    scene_camera_ctx *ctx = c->ctx;
+    ctx->far_arg = c->st->tok[1];
+    return scene_arg_number(p, &c->st->tok[1], &ctx->cam->far_plane);
 }
 
 static rast_status scene_camera_fov(scene_parser *p, const scene_call *c)
@@ -139,6 +125,72 @@ static rast_status scene_camera_aspect(scene_parser *p, const scene_call *c)
 {
     rast_camera *cam = ((scene_camera_ctx *)c->ctx)->cam;
     return scene_arg_positive(p, &c->st->tok[1], "the aspect", &cam->aspect);
+}
+
+/* ---- chapter 3's projections ---- */
+
+static rast_status scene_camera_plane(scene_parser *p, const scene_call *c)
+{
+    rast_camera *cam = ((scene_camera_ctx *)c->ctx)->cam;
+    double v[4];
+    for (int i = 0; i < 4; i++) {
+        rast_status s = scene_arg_number(p, &c->st->tok[1 + i], &v[i]);
+        if (s != RAST_OK) {
+            return s;
+        }
+    }
+    cam->plane = (rast_plane){v[0], v[1], v[2], v[3]};
+    return RAST_OK;
+}
+
+static rast_status scene_camera_orthographic(scene_parser *p, const scene_call *c)
+{
+    (void)p;
+    ((scene_camera_ctx *)c->ctx)->cam->projection = RAST_PROJECT_ORTHOGRAPHIC;
+    return RAST_OK;
+}
+
+static rast_status scene_camera_parallel(scene_parser *p, const scene_call *c)
+{
+    rast_camera *cam = ((scene_camera_ctx *)c->ctx)->cam;
+    cam->projection = RAST_PROJECT_PARALLEL;
+    return scene_arg_vec3(p, &c->st->tok[1], &cam->direction);
+}
+
+/* oblique cavalier|cabinet [DEG]: the receding lengths (1 or 1/2) and
+ * their angle, kept until the plane is known (camera_check.c). */
+static rast_status scene_camera_oblique(scene_parser *p, const scene_call *c)
+{
+    static const char *const styles[] = {"cavalier", "cabinet", NULL};
+    scene_camera_ctx *ctx = c->ctx;
+    int style = 0;
+    rast_status s = scene_arg_choice(p, &c->st->tok[1], styles, "the oblique projection", &style);
+    ctx->oblique_length = (style == 1) ? 0.5 : 1.0;
+    ctx->oblique_deg = 45.0;
+    if (s == RAST_OK && c->argc == 2) {
+        s = scene_arg_angle(p, &c->st->tok[2], &ctx->oblique_deg);
+    }
+    ctx->cam->projection = RAST_PROJECT_PARALLEL;
+    return s;
+}
+
+static rast_status scene_camera_centre(scene_parser *p, const scene_call *c)
+{
+    rast_camera *cam = ((scene_camera_ctx *)c->ctx)->cam;
+    cam->projection = RAST_PROJECT_PERSPECTIVE;
+    return scene_arg_vec3(p, &c->st->tok[1], &cam->centre);
+}
+
+static rast_status scene_camera_window(scene_parser *p, const scene_call *c)
+{
+    rast_camera *cam = ((scene_camera_ctx *)c->ctx)->cam;
+    for (int i = 0; i < 4; i++) {
+        rast_status s = scene_arg_number(p, &c->st->tok[1 + i], &cam->window[i]);
+        if (s != RAST_OK) {
+            return s;
+        }
+    }
+    return RAST_OK;
 }
 
 static const scene_statement camera_rows[] = {
@@ -164,6 +216,54 @@ static const scene_statement camera_rows[] = {
                        {0},
                        0,
                        NULL},
+    [CAM_PLANE] =
+        {"plane", 4, 4, SCENE_LINE, "plane A B C D", scene_camera_plane, true, NULL, {0}, 0, NULL},
+    [CAM_ORTHOGRAPHIC] = {"orthographic",
+                          0,
+                          0,
+                          SCENE_LINE,
+                          "orthographic",
+                          scene_camera_orthographic,
+                          true,
+                          NULL,
+                          {0},
+                          0,
+                          NULL},
+    [CAM_PARALLEL] = {"parallel",
+                      3,
+                      3,
+                      SCENE_LINE,
+                      "parallel VX VY VZ",
+                      scene_camera_parallel,
+                      true,
+                      NULL,
+                      {0},
+                      0,
+                      NULL},
+    [CAM_OBLIQUE] = {"oblique",
+                     1,
+                     2,
+                     SCENE_LINE,
+                     "oblique cavalier|cabinet [DEG]",
+                     scene_camera_oblique,
+                     true,
+                     NULL,
+                     {0},
+                     0,
+                     NULL},
+    [CAM_CENTRE] =
+        {"centre", 3, 3, SCENE_LINE, "centre X Y Z", scene_camera_centre, true, NULL, {0}, 0, NULL},
+    [CAM_WINDOW] = {"window",
+                    4,
+                    4,
+                    SCENE_LINE,
+                    "window XMIN YMIN XMAX YMAX",
+                    scene_camera_window,
+                    true,
+                    NULL,
+                    {0},
+                    0,
+                    NULL},
 };
 const scene_table scene_camera_table =
     SCENE_TABLE("In the camera block", "in the camera block", camera_rows);
@@ -194,56 +294,6 @@ static const scene_block scene_camera_block = {
     "camera", "in the camera block", "the camera block",     {&scene_camera_table, NULL},
     NULL,     scene_camera_before,   scene_camera_misplaced,
 };
-
-/* The token to blame for a bad setting: where it was given, else the
- * camera statement. */
-static const scene_token *scene_blame(const scene_camera_ctx *c, int which,
-                                      const scene_token *camera)
-{
-    return (c->seen[which].line != 0) ? &c->seen[which] : camera;
-}
-
-/* The frustum and the look-at frame, once the whole block is read. */
-static rast_status scene_check_camera(scene_parser *p, const scene_camera_ctx *c,
-                                      const scene_token *camera)
-{
-    const rast_camera *cam = c->cam;
-    if (!(cam->far_plane > cam->near_plane)) {
-        const scene_token *t =
-            (c->seen[CAM_FAR].line != 0) ? &c->seen[CAM_FAR] : scene_blame(c, CAM_NEAR, camera);
-        return scene_fail_tok(p, t, RAST_EINVAL, "far (%g) must be greater than near (%g)",
-                              cam->far_plane, cam->near_plane);
-    }
-    if (c->seen[CAM_ASPECT].line != 0 && c->seen[CAM_FOV].line == 0) {
-        return scene_fail_tok(p, &c->seen[CAM_ASPECT], RAST_EINVAL,
-                              "'aspect' needs 'fov' (the standard frustum has aspect 1)");
-    }
-    if (!cam->has_look_at) {
-        return RAST_OK;
-    }
-    rast_vec3 d = rast_vec3_sub(cam->at, cam->eye);
-    if (d.x == 0 && d.y == 0 && d.z == 0) {
-        const scene_token *t =
-            (c->seen[CAM_AT].line != 0) ? &c->seen[CAM_AT] : scene_blame(c, CAM_EYE, camera);
-        return scene_fail_tok(p, t, RAST_EDEGENERATE,
-                              "eye and at are the same point, so the camera looks nowhere (give "
-                              "both 'eye' and 'at')");
-    }
-    if (!rast_vec3_is_finite(d)) {
-        const scene_token *t =
-            (c->seen[CAM_AT].line != 0) ? &c->seen[CAM_AT] : scene_blame(c, CAM_EYE, camera);
-        return scene_fail_tok(p, t, RAST_EINVAL,
-                              "eye and at are so far apart that the distance between them "
-                              "overflows");
-    }
-    rast_mat4 m;
-    if (rast_mat4_look_at(cam->eye, cam->at, cam->up, &m) != RAST_OK) {
-        return scene_fail_tok(p, scene_blame(c, CAM_UP, camera), RAST_EDEGENERATE,
-                              "up (%g %g %g) is zero or parallel to the direction from eye to at",
-                              cam->up.x, cam->up.y, cam->up.z);
-    }
-    return RAST_OK;
-}
 
 rast_status scene_parse_camera(scene_parser *p, const scene_call *call)
 {

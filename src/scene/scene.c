@@ -24,6 +24,10 @@ void rast_scene_init(rast_scene *scene)
     cam->up = rast_vec3_make(0, 1, 0);
     cam->near_plane = 1.0;
     cam->far_plane = 10.0;
+    cam->projection = RAST_PROJECT_FRUSTUM;
+    cam->plane = (rast_plane){0.0, 0.0, 1.0, 0.0};
+    cam->window[0] = cam->window[1] = -1.0;
+    cam->window[2] = cam->window[3] = 1.0;
     scene->viewport = rast_viewport_default(scene->width, scene->height);
 }
 

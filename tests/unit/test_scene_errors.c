@@ -215,7 +215,7 @@ static void did_you_mean(void **state)
           "t.scene:2:11: error: ", "found 'flt'; did you mean 'flat'?");
     fails("camera {\n  zoom 2\n}\n", RAST_EPARSE, "t.scene:2:3: error: ",
           "unknown statement 'zoom' (the camera block takes eye, at, up, near, far, fov, aspect, "
-          "view, placement)");
+          "view, placement, plane, orthographic, parallel, oblique, centre, window)");
     fails("bogus\n", RAST_EPARSE, "t.scene:1:1: error: ",
           "(the top level takes size, background, viewport, camera, object, group, include)");
     fails("group {\n  bogus\n}\n", RAST_EPARSE, "t.scene:2:3: error: ",
