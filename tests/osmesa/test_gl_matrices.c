@@ -293,6 +293,92 @@ static void look_at_random(void **state)
     }
 }
 
+/* ---- the cameras of chapter 3 ---- */
+
+/* The whole chain, object to clip, scaled so that its w column has unit
+ * length: GL's w is e, rast's |(a, b, c)| e or k (the notes' scale), the
+ * same projection. */
+static rast_mat4 w_normalised(rast_mat4 m)
+{
+    double len = sqrt(m.m[0][3] * m.m[0][3] + m.m[1][3] * m.m[1][3] + m.m[2][3] * m.m[2][3] +
+                      m.m[3][3] * m.m[3][3]);
+    return rast_mat4_scale_by(m, 1.0 / len);
+}
+
+static void check_projection_camera(const rast_scene *sc, int line)
+{
+    rast_error err = {0};
+    rast_object_matrices mats;
+    assert_ok(rast_object_matrices_of(sc, 0, &mats, &err));
+    assert_ok(gl_scene_load_matrices(sc, 0, NULL, &err));
+    rast_mat4 gl = rast_mat4_mul(gl_matrix(GL_MODELVIEW_MATRIX), gl_matrix(GL_PROJECTION_MATRIX));
+    rast_mat4 want = rast_mat4_chain((rast_mat4[]){mats.model, mats.view, mats.fov, mats.n}, 4);
+    gl = w_normalised(gl);
+    want = w_normalised(want);
+    double diff = rast_mat4_max_diff(gl, want), tol = 1e-5 * (1.0 + max_abs(want));
+    if (diff > tol) {
+        print_error("camera of chapter 3: GL and rast differ by %g (tolerance %g), line %d\n", diff,
+                    tol, line);
+        fail();
+    }
+}
+
+/* A random view plane, its window and a camera of each kind on it. */
+static void random_projection_camera(rast_test_rng *rng, rast_camera *cam, int kind)
+{
+    rast_vec3 n = rast_vec3_scale(rast_test_rng_direction(rng), rast_test_rng_uniform(rng, 0.3, 4));
+    if (kind == 3) {
+        n = rast_vec3_make(0, rast_test_rng_uniform(rng, -2, 2) > 0 ? 2 : -0.5, 0); /* along y */
+    }
+    cam->plane = rast_plane_make(n.x, n.y, n.z, rast_test_rng_uniform(rng, -3, 3));
+    double x0 = rast_test_rng_uniform(rng, -3, 1), y0 = rast_test_rng_uniform(rng, -3, 1);
+    cam->window[0] = x0;
+    cam->window[1] = y0;
+    cam->window[2] = x0 + rast_test_rng_uniform(rng, 0.5, 4);
+    cam->window[3] = y0 + rast_test_rng_uniform(rng, 0.5, 4);
+    cam->near_plane = rast_test_rng_uniform(rng, -2, 1);
+    cam->far_plane = cam->near_plane + rast_test_rng_uniform(rng, 0.5, 20);
+    cam->projection = (rast_projection_kind)(1 + kind % 3);
+    rast_vec3 unit;
+    assert_ok(rast_vec3_normalize(n, &unit));
+    if (cam->projection == RAST_PROJECT_PARALLEL) {
+        /* At least 0.3 of the way along the normal, either sense. */
+        rast_vec3 side = rast_vec3_scale(rast_test_rng_direction(rng), 0.9);
+        double along =
+            rast_test_rng_uniform(rng, 0.3, 1.0) * (rast_test_rng_uniform(rng, -1, 1) > 0 ? 1 : -1);
+        cam->direction = rast_vec3_add(rast_vec3_scale(unit, along), side);
+    }
+    if (cam->projection == RAST_PROJECT_PERSPECTIVE) {
+        /* 0.5 to 5 from the plane, on either side. */
+        double dist =
+            rast_test_rng_uniform(rng, 0.5, 5) * (rast_test_rng_uniform(rng, -1, 1) > 0 ? 1 : -1);
+        rast_vec3 foot = rast_vec3_scale(unit, cam->plane.d / rast_vec3_length(n));
+        cam->centre = rast_vec3_add(rast_vec3_add(foot, rast_vec3_scale(unit, dist)),
+                                    rast_vec3_scale(rast_test_rng_direction(rng), 0.4));
+        cam->near_plane = rast_test_rng_uniform(rng, 0.1, 2);
+        cam->far_plane = cam->near_plane + rast_test_rng_uniform(rng, 0.5, 20);
+    }
+}
+
+static void projection_cameras_random(void **state)
+{
+    (void)state;
+    rast_test_rng rng = rast_test_rng_seed(313);
+    for (int i = 0; i < PROPERTY_CASES; i++) {
+        rast_xform xf = random_xform(&rng, RAST_XF_ROTATE_AXIS);
+        one_object o;
+        one_object_init(&o, &xf, 1);
+        rast_camera *cam = &o.scene.camera;
+        random_projection_camera(&rng, cam, i % 4 == 3 ? 3 : i % 3);
+        rast_xform view = random_xform(&rng, RAST_XF_TRANSLATE);
+        if (i % 2 == 1) {
+            cam->view = &view;
+            cam->view_count = 1;
+        }
+        check_projection_camera(&o.scene, __LINE__);
+    }
+}
+
 /* Straight down and straight up, where the yaw angle is undefined. */
 static void look_at_vertical(void **state)
 {
@@ -403,6 +489,7 @@ int main(void)
         cmocka_unit_test(align_parallel_and_opposite),
         cmocka_unit_test(look_at_random),
         cmocka_unit_test(look_at_vertical),
+        cmocka_unit_test(projection_cameras_random),
         cmocka_unit_test(view_transforms_then_object),
         cmocka_unit_test(zero_axis_is_refused_at_its_statement),
         cmocka_unit_test(eye_at_target_is_refused),

@@ -94,6 +94,24 @@ rast_pixel_test(clip-volume-3-2-4 edge_point_alone 481 405 0 0 0)
 rast_pixel_test(clip-volume-3-2-4 inside_point 49 212 77 255 77)
 rast_pixel_test(clip-volume-3-2-4 background 0 0 0 0 0 255)
 
+# projection-orthographic-3-1-1 (notes §3.1.1): 550 x 350, window -3 -1 8 6,
+# 50 pixels to a unit of the plane's axes. A' = (29/7, 19/7, -3/7) has
+# right . A' = -sqrt 5 = -2.2361 and up . A' = 4.3916 (right = (-1, 0, 2)/sqrt 5,
+# up = n x right for n = (-2, 4, -1)/sqrt 21): window (38.20, 269.58),
+# PNG (38, 80); B' = (-10/3, 2/3, 19/3): (7.1554, 0.1952) -> (507.77, 59.76),
+# PNG (507, 290). Both points are white, drawn without the depth test.
+rast_pixel_test(projection-orthographic-3-1-1 image_a 38 80 255 255 255)
+rast_pixel_test(projection-orthographic-3-1-1 image_b 507 290 255 255 255)
+rast_pixel_test(projection-orthographic-3-1-1 beside_a 40 80 26 26 31)
+
+# projection-per-3-2-3 (notes §3.2.3 example 2): 512 x 384, window
+# -4.5 2.5 -0.5 5.5, 128 pixels to a unit. P1' = (2, 10/3, 7/3) in the plane's
+# axes (right = (1, 0, -3)/sqrt 10, up = n x right, n = (3, -1, 1)/sqrt 11):
+# (-1.5811, 3.9728) -> window (373.6, 188.5), PNG (373, 195); P2' =
+# (13/9, 10/3, 4): (-3.3380, 3.9728) -> (148.7, 188.5), PNG (148, 195).
+rast_pixel_test(projection-per-3-2-3 image_p1 373 195 255 255 255)
+rast_pixel_test(projection-per-3-2-3 image_p2 148 195 255 255 255)
+
 # lines-points: at z = -1, w = 1 and window x = 128 + 128 x, so every point
 # written at a pixel centre lights that pixel.
 rast_pixel_test(lines-points corner_white 0 255 255 255 255)

@@ -375,14 +375,26 @@ static rast_status gl_xform(FILE *log, const rast_xform *xf, rast_error *err)
  *
  * The camera's frame in world coordinates: backward b = (eye - at)/|...|,
  * right r = up x b normalised, up' = b x r; the eye looks down its -z axis.
- * Its rotation C (columns r, up', b) factors as C = Ry(α) Rx(β) Rz(γ):
- *   C e_z = b  gives  α = atan2(b.x, b.z), β = atan2(-b.y, hypot(b.x, b.z));
- *   C e_x = r = cos γ Ry(α) e_x + sin γ Ry(α) Rx(β) e_y  gives γ.
- * World -> eye is C^-1 . (translate by -eye) = Rz(-γ) Rx(-β) Ry(-α) T(-eye),
- * issued in that order (the translation, issued last, acts first).
- * Looking straight up or down (b.x = b.z = 0) leaves α = 0 and γ takes the
- * whole turn about the view axis, so no direction is special.
+ * gl_frame issues world -> (r, up', b) about any origin. Its rotation C (columns r, up', b) factors
+ * as C = Ry(α) Rx(β) Rz(γ): C e_z = b  gives  α = atan2(b.x, b.z), β = atan2(-b.y, hypot(b.x,
+ * b.z)); C e_x = r = cos γ Ry(α) e_x + sin γ Ry(α) Rx(β) e_y  gives γ. World -> eye is C^-1 .
+ * (translate by -eye) = Rz(-γ) Rx(-β) Ry(-α) T(-eye), issued in that order (the translation, issued
+ * last, acts first). Looking straight up or down (b.x = b.z = 0) leaves α = 0 and γ takes the whole
+ * turn about the view axis, so no direction is special.
  */
+static void gl_frame(FILE *log, rast_vec3 origin, rast_vec3 b, rast_vec3 r)
+{
+    double alpha = atan2(b.x, b.z);
+    double beta = atan2(-b.y, hypot(b.x, b.z));
+    rast_vec3 ex = v3(cos(alpha), 0.0, -sin(alpha));
+    rast_vec3 ey = v3(sin(beta) * sin(alpha), cos(beta), sin(beta) * cos(alpha));
+    double gamma = atan2(v3_dot(r, ey), v3_dot(r, ex));
+    gl_rotate(log, -gamma * rad_to_deg, v3(0, 0, 1));
+    gl_rotate(log, -beta * rad_to_deg, v3(1, 0, 0));
+    gl_rotate(log, -alpha * rad_to_deg, v3(0, 1, 0));
+    gl_translate(log, v3_neg(origin));
+}
+
 static rast_status gl_look_at(FILE *log, const rast_camera *cam, rast_error *err)
 {
     rast_vec3 b, r;
@@ -396,18 +408,10 @@ static rast_status gl_look_at(FILE *log, const rast_camera *cam, rast_error *err
         return rast_error_at_loc(err, RAST_EDEGENERATE, cam->loc,
                                  "camera: 'up' is zero or along the view direction");
     }
-    double alpha = atan2(b.x, b.z);
-    double beta = atan2(-b.y, hypot(b.x, b.z));
-    rast_vec3 ex = v3(cos(alpha), 0.0, -sin(alpha));
-    rast_vec3 ey = v3(sin(beta) * sin(alpha), cos(beta), sin(beta) * cos(alpha));
-    double gamma = atan2(v3_dot(r, ey), v3_dot(r, ex));
     say(log, "    (look-at eye (%.9g, %.9g, %.9g) at (%.9g, %.9g, %.9g) up (%.9g, %.9g, %.9g))\n",
         cam->eye.x, cam->eye.y, cam->eye.z, cam->at.x, cam->at.y, cam->at.z, cam->up.x, cam->up.y,
         cam->up.z);
-    gl_rotate(log, -gamma * rad_to_deg, v3(0, 0, 1));
-    gl_rotate(log, -beta * rad_to_deg, v3(1, 0, 0));
-    gl_rotate(log, -alpha * rad_to_deg, v3(0, 1, 0));
-    gl_translate(log, v3_neg(cam->eye));
+    gl_frame(log, cam->eye, b, r);
     return RAST_OK;
 }
 
@@ -448,9 +452,15 @@ static rast_status gl_modelview(FILE *log, const rast_scene *sc, const rast_obje
  * GL_GREATER, the buffer is cleared to 0 (the far limit), exactly rast's
  * z-buffer (rast/image.h).
  */
+static void gl_notes_projection(FILE *log, const rast_camera *cam);
+
 static void gl_projection(FILE *log, const rast_scene *sc)
 {
     const rast_camera *cam = &sc->camera;
+    if (cam->projection != RAST_PROJECT_FRUSTUM) {
+        gl_notes_projection(log, cam);
+        return;
+    }
     double n = cam->near_plane, f = cam->far_plane;
     double sx = n, sy = n; /* the frustum's half-extents on the near plane */
     if (cam->fov_deg > 0.0) {
@@ -465,6 +475,81 @@ static void gl_projection(FILE *log, const rast_scene *sc)
     gl_scale(log, v3(1.0, 1.0, -1.0));
     say(log, "    glFrustum(%.9g, %.9g, %.9g, %.9g, %.9g, %.9g)\n", -sx, sx, -sy, sy, n, f);
     glFrustum(-sx, sx, -sy, sy, n, f);
+}
+
+/*
+ * A camera of chapter 3 (docs/validation.md, "Cameras"), with GL's calls.
+ * Its view plane a x + b y + c z = d has the axes right, up (rast draws the
+ * image in these) and the unit normal n; the frame (right, up, n) about a
+ * point is gl_frame's. In that frame:
+ *   - orthographic, T_orth: the frame about the plane's point (d/|N|) n
+ *     puts the plane at z = 0 facing +z, and glOrtho(window, near, far)
+ *     projects along -z with near and far as distances along -n;
+ *   - parallel, T_par along v: the same, with the shear that moves each
+ *     point along v onto z = 0, x += kx z, y += ky z with
+ *     kx = -(right . v)/(n . v), ky = -(up . v)/(n . v): GL has no shear,
+ *     so it is glMultMatrixd;
+ *   - a centre C: the frame about C, mirrored in z when the plane lies on
+ *     the +n side (GL looks down -z); the plane is then at distance
+ *     D0 = |d - N . C|/|N| ahead, so the window seen on it is the frustum
+ *     glFrustum(near (xmin - right . C)/D0, ...) on the near plane.
+ * glScaled(1, 1, -1) first, as for the standard frustum: near at +1.
+ */
+static void gl_plane_axes(const rast_camera *cam, rast_vec3 *right, rast_vec3 *up, rast_vec3 *n,
+                          double *len)
+{
+    rast_vec3 normal = v3(cam->plane.a, cam->plane.b, cam->plane.c);
+    *len = v3_len(normal);
+    *n = v3_scale(normal, 1.0 / *len);
+    rast_vec3 ref = v3(0.0, 1.0, 0.0);
+    if (v3_len(v3_cross(ref, *n)) < 1e-9) {
+        ref = v3(0.0, 0.0, -1.0);
+    }
+    rast_vec3 side = v3_cross(ref, *n);
+    *right = v3_scale(side, 1.0 / v3_len(side));
+    *up = v3_cross(*n, *right);
+}
+
+static void gl_shear(FILE *log, double kx, double ky)
+{
+    /* Column-major: x_e' = x_e + kx z_e, y_e' = y_e + ky z_e. */
+    double m[16] = {1, 0, 0, 0, 0, 1, 0, 0, kx, ky, 1, 0, 0, 0, 0, 1};
+    gl_mult(log, m, "the oblique shear along the direction of projection");
+}
+
+static void gl_notes_projection(FILE *log, const rast_camera *cam)
+{
+    rast_vec3 right, up, n;
+    double len;
+    gl_plane_axes(cam, &right, &up, &n, &len);
+    const double *w = cam->window;
+    double near = cam->near_plane, far = cam->far_plane;
+    say(log, "  glMatrixMode(GL_PROJECTION)\n    glLoadIdentity()\n");
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    gl_scale(log, v3(1.0, 1.0, -1.0));
+    if (cam->projection != RAST_PROJECT_PERSPECTIVE) {
+        say(log, "    glOrtho(%.9g, %.9g, %.9g, %.9g, %.9g, %.9g)\n", w[0], w[2], w[1], w[3], near,
+            far);
+        glOrtho(w[0], w[2], w[1], w[3], near, far);
+        if (cam->projection == RAST_PROJECT_PARALLEL) {
+            double nv = v3_dot(n, cam->direction);
+            gl_shear(log, -v3_dot(right, cam->direction) / nv, -v3_dot(up, cam->direction) / nv);
+        }
+        gl_frame(log, v3_scale(n, cam->plane.d / len), n, right);
+        return;
+    }
+    rast_vec3 c = cam->centre;
+    double d0 = cam->plane.d - (cam->plane.a * c.x + cam->plane.b * c.y + cam->plane.c * c.z);
+    double dist = fabs(d0) / len, k = near / dist;
+    double rc = v3_dot(right, c), uc = v3_dot(up, c);
+    say(log, "    glFrustum(%.9g, %.9g, %.9g, %.9g, %.9g, %.9g)\n", k * (w[0] - rc),
+        k * (w[2] - rc), k * (w[1] - uc), k * (w[3] - uc), near, far);
+    glFrustum(k * (w[0] - rc), k * (w[2] - rc), k * (w[1] - uc), k * (w[3] - uc), near, far);
+    if (d0 > 0.0) {
+        gl_scale(log, v3(1.0, 1.0, -1.0));
+    }
+    gl_frame(log, c, n, right);
 }
 
 /* ---- the viewport (the notes' T) ---- */

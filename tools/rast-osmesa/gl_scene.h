@@ -4,8 +4,9 @@
  * This is the reference half of rast's validation (docs/validation.md): it
  * reads the same scene model as rast (rast/scene.h) but never uses rast's
  * matrices. Every transform is rebuilt with GL's own calls (glTranslated,
- * glRotated, glScaled, glFrustum, glViewport, glDepthRange), and only what
- * GL has no call for (a reflection, a raw matrix) goes through glMultMatrixd,
+ * glRotated, glScaled, glFrustum, glOrtho, glViewport, glDepthRange), and only
+ * what GL has no call for (a reflection, a raw matrix, an oblique shear) goes
+ * through glMultMatrixd,
  * so the picture checks the notes' mathematics (§2.2-§2.7, §3.2.4) against an
  * independent implementation.
  *
