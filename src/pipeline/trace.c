@@ -155,11 +155,22 @@ static void trace_vertex(FILE *out, const rast_scene *scene, const rast_object_m
 /* The matrices of a camera of chapter 3, each with what it is. */
 static void trace_camera(FILE *out, const rast_camera *cam, const rast_camera_matrix *cm)
 {
-    char a[48], b[48], c[48], d[48];
-    fprintf(
-        out, "camera: %s onto the plane %s x + %s y + %s z = %s", cm->name,
-        rast_trace_number(cam->plane.a, a, sizeof a), rast_trace_number(cam->plane.b, b, sizeof b),
-        rast_trace_number(cam->plane.c, c, sizeof c), rast_trace_number(cam->plane.d, d, sizeof d));
+    char a[48], b[48];
+    fprintf(out, "camera: %s onto the plane", cm->name);
+    const double k[3] = {cam->plane.a, cam->plane.b, cam->plane.c};
+    const char *const names[3] = {"x", "y", "z"};
+    bool first = true;
+    for (int i = 0; i < 3; i++) {
+        if (k[i] == 0.0) {
+            continue;
+        }
+        const char *sign = k[i] < 0 ? (first ? " -" : " - ") : (first ? " " : " + ");
+        double mag = fabs(k[i]);
+        fprintf(out, "%s%s%s", sign, mag == 1.0 ? "" : rast_trace_number(mag, a, sizeof a),
+                names[i]);
+        first = false;
+    }
+    fprintf(out, " = %s", rast_trace_number(cam->plane.d, a, sizeof a));
     fprintf(out, ", depth kept from near %s to far %s\n",
             rast_trace_number(cam->near_plane, a, sizeof a),
             rast_trace_number(cam->far_plane, b, sizeof b));

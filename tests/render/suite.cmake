@@ -264,6 +264,33 @@ rast_trace_test(clip_volume_3_2_4
         "\\(-0\\.923[0-9]*, 0\\.192[0-9]*, 0\\.0769[0-9]*\\)"
         "^vertex 2"
         "outside")
+# Notes §3.1.1 example: T_orth for -2x + 4y - z = 3 is (17 8 -2 0; 8 5 4 0;
+# -2 4 20 0; -6 12 -3 21); A(3, 5, -1) -> (87, 57, -9, 21), the image
+# (29/7, 19/7, -3/7) = (4.1429, 2.7143, -0.4286), in the plane's axes
+# (-sqrt 5, 4.3916); the window -3 -1 8 6 takes that to the cube's
+# ((2 (-2.2361) - 5)/11, (2 (4.3916) - 5)/7) = (-0.8611, 0.5404).
+rast_trace_test(projection_orthographic_3_1_1
+  ARGS render --trace ${RENDER_SCENES}/projection-orthographic-3-1-1.scene
+       -o ${RENDER_OUT}/trace-orthographic.png
+  LINES "^camera: T_orth onto the plane -2x \\+ 4y - z = 3"
+        "^T_orth ="
+        "${ROW}17 +8 +-2 +0${END}" "${ROW}8 +5 +4 +0${END}"
+        "${ROW}-2 +4 +20 +0${END}" "${ROW}-6 +12 +-3 +21${END}"
+        "^vertex 0"
+        "^  T_orth +\\(87, 57, -9, 21\\)"
+        "^  image +\\(4\\.1429, 2\\.7143, -0\\.4286\\)"
+        "^  axes +\\(-2\\.2361, 4\\.3916\\)"
+        "^  cube +\\(-0\\.8611, 0\\.5404, ")
+# Notes §3.2.3 example 2: the notes' row (-12, -20, -14, -6) for P1, the
+# image (2, 10/3, 7/3); the camera's w is 6 (the notes' times -1).
+rast_trace_test(projection_per_3_2_3
+  ARGS render --trace ${RENDER_SCENES}/projection-per-3-2-3.scene
+       -o ${RENDER_OUT}/trace-per.png
+  LINES "^camera: Per onto the plane 3x - y \\+ z = 5"
+        "^vertex 0"
+        "^  Per +\\(-12, -20, -14, -6\\)"
+        "^  image +\\(2, 3\\.3333, 2\\.3333\\)"
+        "^  clip +\\(.*, 6\\)")
 # The default scene (near 1, far 10, 512 x 512): N(1, 10) has
 # (f + n)/(f - n) = 11/9 and 2fn/(f - n) = 20/9; T (§3.2.4) scales by
 # (256, 256, ZR/2) and moves by (256, 256, ZR/2), ZR = 2^24 - 1.
