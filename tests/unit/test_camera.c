@@ -175,6 +175,33 @@ static void oblique_moves_receding_points(void **state)
     rast_scene_free(&s);
 }
 
+/* The plane's axes: x and y for z = const, x and -z for a horizontal
+ * plane, right-handed with the normal always; none for a zero normal. */
+static void plane_axes_are_right_handed(void **state)
+{
+    (void)state;
+    rast_vec3 r, u, n;
+    assert_ok(rast_plane_axes(rast_plane_make(0, 0, 3, 1), &r, &u, &n));
+    assert_vec3_near(r, rast_vec3_make(1, 0, 0), 0);
+    assert_vec3_near(u, rast_vec3_make(0, 1, 0), 0);
+    assert_ok(rast_plane_axes(rast_plane_make(0, 2, 0, 0), &r, &u, &n));
+    assert_vec3_near(r, rast_vec3_make(1, 0, 0), 1e-15);
+    assert_vec3_near(u, rast_vec3_make(0, 0, -1), 1e-15);
+    assert_ok(rast_plane_axes(rast_plane_make(1, 0, 0, 0), &r, &u, &n));
+    assert_vec3_near(r, rast_vec3_make(0, 0, -1), 1e-15);
+    assert_vec3_near(u, rast_vec3_make(0, 1, 0), 1e-15);
+    rast_test_rng rng = rast_test_rng_seed(11);
+    for (int i = 0; i < 200; i++) {
+        rast_vec3 d = rast_test_rng_direction(&rng);
+        assert_ok(rast_plane_axes(rast_plane_make(d.x, d.y, d.z, 1), &r, &u, &n));
+        assert_near(rast_vec3_dot(rast_vec3_cross(r, u), n), 1, 1e-12);
+        assert_near(rast_vec3_dot(r, n), 0, 1e-12);
+        assert_near(rast_vec3_length(u), 1, 1e-12);
+    }
+    assert_int_equal(rast_plane_axes(rast_plane_make(0, 0, 0, 1), &r, &u, &n), RAST_EDEGENERATE);
+    assert_int_equal(rast_plane_axes(rast_plane_make(NAN, 0, 1, 1), &r, &u, &n), RAST_EINVAL);
+}
+
 /* Without a projection the frustum's matrices are as before. */
 static void frustum_is_unchanged(void **state)
 {
@@ -199,6 +226,7 @@ int main(void)
         cmocka_unit_test(per_general_examples_3_2_3),
         cmocka_unit_test(depth_runs_from_near_to_far),
         cmocka_unit_test(oblique_moves_receding_points),
+        cmocka_unit_test(plane_axes_are_right_handed),
         cmocka_unit_test(frustum_is_unchanged),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
