@@ -26,7 +26,22 @@ static const reason beyond_plane[6] = {
      "lower the camera's near, or move it away from the eye"},
 };
 
-static reason why_nothing(const rast_object_outcome *o)
+/* The same for a camera of chapter 3, whose volume is its window swept
+ * along the projectors between near and far (docs/pipeline.md). */
+static const reason beyond_window[6] = {
+    {"it lies beyond the right edge of the camera's window (x > w)",
+     "move it left, or widen the camera's window"},
+    {"it lies beyond the left edge of the camera's window (x < -w)",
+     "move it right, or widen the camera's window"},
+    {"it lies beyond the top edge of the camera's window (y > w)",
+     "move it down, or widen the camera's window"},
+    {"it lies beyond the bottom edge of the camera's window (y < -w)",
+     "move it up, or widen the camera's window"},
+    {"it lies farther than the camera's far", "raise the camera's far, or bring it nearer"},
+    {"it lies nearer than the camera's near", "lower the camera's near, or move it away"},
+};
+
+static reason why_nothing(const rast_camera *cam, const rast_object_outcome *o)
 {
     uint64_t outside = 0;
     int most = 0;
@@ -34,13 +49,18 @@ static reason why_nothing(const rast_object_outcome *o)
         outside += o->outside[p];
         most = o->outside[p] > o->outside[most] ? p : most;
     }
+    bool notes_camera = cam->projection != RAST_PROJECT_FRUSTUM;
+    if (o->behind_eye && notes_camera) {
+        return (reason){"it lies behind the centre of projection (w <= 0 at every vertex)",
+                        "move it to the view plane's side of the centre"};
+    }
     if (o->behind_eye) {
         return (reason){"it lies behind the eye (w <= 0 at every vertex)",
                         "turn the camera towards it ('at' in the camera block) or move it "
                         "in front of the eye"};
     }
     if (outside == o->primitives) {
-        return beyond_plane[most];
+        return notes_camera ? beyond_window[most] : beyond_plane[most];
     }
     if (o->culled == o->primitives) {
         return (reason){"every triangle is culled as a back face (clockwise in window "
@@ -63,7 +83,7 @@ void cli_warn_nothing_drawn(FILE *out, const rast_scene *scene, const rast_objec
         if (o[i].primitives == 0 || o[i].drawn > 0) {
             continue;
         }
-        reason r = why_nothing(&o[i]);
+        reason r = why_nothing(&scene->camera, &o[i]);
         if (obj->loc.file != NULL) {
             fprintf(out, "%s:%d:%d: ", obj->loc.file, obj->loc.line, obj->loc.col);
         } else {

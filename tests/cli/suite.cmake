@@ -170,6 +170,12 @@ rast_cli_test(nothing_far --code 0 --exists ${W}/nothing-far.png
 rast_cli_test(nothing_left --code 0 --exists ${W}/nothing-left.png
   --stderr "^${N}/left\\.scene:5:1: warning: object 0 \\(cube\\) draws nothing: it lies outside the left plane of the view volume \\(x < -w\\). move it right, or widen the camera's fov$"
   -- ${RAST} render ${N}/left.scene -o ${W}/nothing-left.png)
+rast_cli_test(nothing_window --code 0 --exists ${W}/nothing-window.png
+  --stderr "^${N}/window\\.scene:6:1: warning: object 0 \\(cube\\) draws nothing: it lies beyond the left edge of the camera's window \\(x < -w\\). move it right, or widen the camera's window$"
+  -- ${RAST} render ${N}/window.scene -o ${W}/nothing-window.png)
+rast_cli_test(nothing_behind_centre --code 0 --exists ${W}/nothing-behind-centre.png
+  --stderr "^${N}/behind-centre\\.scene:5:1: warning: object 0 \\(cube\\) draws nothing: it lies behind the centre of projection \\(w <= 0 at every vertex\\). move it to the view plane's side of the centre$"
+  -- ${RAST} render ${N}/behind-centre.scene -o ${W}/nothing-behind-centre.png)
 rast_cli_test(nothing_culled --code 0 --exists ${W}/nothing-culled.png
   --stderr "^${N}/culled\\.scene:5:1: warning: object 0 \\(triangles\\) draws nothing: every triangle is culled as a back face \\(clockwise in window coordinates\\). give it 'cull none', or reverse the order of its vertices$"
   -- ${RAST} render ${N}/culled.scene -o ${W}/nothing-culled.png)

@@ -11,6 +11,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 /* The scene of a camera block (its body) and one point object. */
 static void load(const char *camera, rast_scene *s)
@@ -202,6 +203,31 @@ static void plane_axes_are_right_handed(void **state)
     assert_int_equal(rast_plane_axes(rast_plane_make(NAN, 0, 1, 1), &r, &u, &n), RAST_EINVAL);
 }
 
+/* A camera built in code that no scene could give is an error located at
+ * the camera block, not a matrix of NaNs. */
+static void degenerate_camera_is_refused(void **state)
+{
+    (void)state;
+    rast_scene s;
+    load("centre 0 0 -1\n", &s);
+    rast_object_matrices m;
+    rast_error err = {0};
+    s.camera.centre = rast_vec3_make(3, 4, 0); /* on the plane z = 0 */
+    assert_int_equal(rast_object_matrices_of(&s, 0, &m, &err), RAST_EDEGENERATE);
+    assert_non_null(strstr(err.message, "t.scene:1:1: error: camera:"));
+    s.camera.centre = rast_vec3_make(0, 0, -1);
+    s.camera.near_plane = 0;
+    assert_int_equal(rast_object_matrices_of(&s, 0, &m, &err), RAST_EINVAL);
+    s.camera.near_plane = 1;
+    s.camera.window[2] = s.camera.window[0];
+    assert_int_equal(rast_object_matrices_of(&s, 0, &m, &err), RAST_EINVAL);
+    s.camera.window[2] = 1;
+    s.camera.projection = RAST_PROJECT_PARALLEL;
+    s.camera.direction = rast_vec3_make(1, 0, 0); /* along the plane */
+    assert_int_equal(rast_object_matrices_of(&s, 0, &m, &err), RAST_EDEGENERATE);
+    rast_scene_free(&s);
+}
+
 /* Without a projection the frustum's matrices are as before. */
 static void frustum_is_unchanged(void **state)
 {
@@ -227,6 +253,7 @@ int main(void)
         cmocka_unit_test(depth_runs_from_near_to_far),
         cmocka_unit_test(oblique_moves_receding_points),
         cmocka_unit_test(plane_axes_are_right_handed),
+        cmocka_unit_test(degenerate_camera_is_refused),
         cmocka_unit_test(frustum_is_unchanged),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
