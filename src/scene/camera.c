@@ -10,7 +10,6 @@
 
 #include "rast/transform.h"
 
-#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -129,18 +128,22 @@ static rast_status scene_camera_aspect(scene_parser *p, const scene_call *c)
 
 /* ---- chapter 3's projections ---- */
 
+/* The statement's four numbers. */
+static rast_status scene_four_numbers(scene_parser *p, const scene_call *c, double v[4])
+{
+    rast_status s = RAST_OK;
+    for (int i = 0; i < 4 && s == RAST_OK; i++) {
+        s = scene_arg_number(p, &c->st->tok[1 + i], &v[i]);
+    }
+    return s;
+}
+
 static rast_status scene_camera_plane(scene_parser *p, const scene_call *c)
 {
-    rast_camera *cam = ((scene_camera_ctx *)c->ctx)->cam;
-    double v[4];
-    for (int i = 0; i < 4; i++) {
-        rast_status s = scene_arg_number(p, &c->st->tok[1 + i], &v[i]);
-        if (s != RAST_OK) {
-            return s;
-        }
-    }
-    cam->plane = (rast_plane){v[0], v[1], v[2], v[3]};
-    return RAST_OK;
+    double v[4] = {0.0, 0.0, 0.0, 0.0};
+    rast_status s = scene_four_numbers(p, c, v);
+    ((scene_camera_ctx *)c->ctx)->cam->plane = (rast_plane){v[0], v[1], v[2], v[3]};
+    return s;
 }
 
 static rast_status scene_camera_orthographic(scene_parser *p, const scene_call *c)
@@ -183,14 +186,7 @@ static rast_status scene_camera_centre(scene_parser *p, const scene_call *c)
 
 static rast_status scene_camera_window(scene_parser *p, const scene_call *c)
 {
-    rast_camera *cam = ((scene_camera_ctx *)c->ctx)->cam;
-    for (int i = 0; i < 4; i++) {
-        rast_status s = scene_arg_number(p, &c->st->tok[1 + i], &cam->window[i]);
-        if (s != RAST_OK) {
-            return s;
-        }
-    }
-    return RAST_OK;
+    return scene_four_numbers(p, c, ((scene_camera_ctx *)c->ctx)->cam->window);
 }
 
 static const scene_statement camera_rows[] = {

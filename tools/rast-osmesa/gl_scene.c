@@ -371,16 +371,15 @@ static rast_status gl_xform(FILE *log, const rast_xform *xf, rast_error *err)
 /* ---- the camera ---- */
 
 /*
- * World -> eye for an eye at `eye` looking at `at`, built from GL calls.
- *
- * The camera's frame in world coordinates: backward b = (eye - at)/|...|,
- * right r = up x b normalised, up' = b x r; the eye looks down its -z axis.
- * gl_frame issues world -> (r, up', b) about any origin. Its rotation C (columns r, up', b) factors
- * as C = Ry(α) Rx(β) Rz(γ): C e_z = b  gives  α = atan2(b.x, b.z), β = atan2(-b.y, hypot(b.x,
- * b.z)); C e_x = r = cos γ Ry(α) e_x + sin γ Ry(α) Rx(β) e_y  gives γ. World -> eye is C^-1 .
- * (translate by -eye) = Rz(-γ) Rx(-β) Ry(-α) T(-eye), issued in that order (the translation, issued
- * last, acts first). Looking straight up or down (b.x = b.z = 0) leaves α = 0 and γ takes the whole
- * turn about the view axis, so no direction is special.
+ * World -> a frame with the axes r, up' = b x r and b (unit, right-handed)
+ * about `origin`, from GL calls: its rotation C (columns r, up', b)
+ * factors as C = Ry(α) Rx(β) Rz(γ):
+ *   C e_z = b  gives  α = atan2(b.x, b.z), β = atan2(-b.y, hypot(b.x, b.z));
+ *   C e_x = r = cos γ Ry(α) e_x + sin γ Ry(α) Rx(β) e_y  gives γ.
+ * World -> frame is C^-1 . (translate by -origin) = Rz(-γ) Rx(-β) Ry(-α)
+ * T(-origin), issued in that order (the translation, issued last, acts
+ * first). Looking straight up or down (b.x = b.z = 0) leaves α = 0 and γ
+ * takes the whole turn about the view axis, so no direction is special.
  */
 static void gl_frame(FILE *log, rast_vec3 origin, rast_vec3 b, rast_vec3 r)
 {
@@ -395,6 +394,9 @@ static void gl_frame(FILE *log, rast_vec3 origin, rast_vec3 b, rast_vec3 r)
     gl_translate(log, v3_neg(origin));
 }
 
+/* World -> eye for an eye at `eye` looking at `at`: the frame about the eye
+ * with backward b = (eye - at)/|...| and right r = up x b normalised; the
+ * eye looks down its -z axis. */
 static rast_status gl_look_at(FILE *log, const rast_camera *cam, rast_error *err)
 {
     rast_vec3 b, r;
@@ -478,7 +480,7 @@ static void gl_projection(FILE *log, const rast_scene *sc)
 }
 
 /*
- * A camera of chapter 3 (docs/validation.md, "Cameras"), with GL's calls.
+ * A camera of chapter 3 (docs/validation.md, the camera rows), with GL's calls.
  * Its view plane a x + b y + c z = d has the axes right, up (rast draws the
  * image in these) and the unit normal n; the frame (right, up, n) about a
  * point is gl_frame's. In that frame:
