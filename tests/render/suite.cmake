@@ -94,6 +94,24 @@ rast_pixel_test(clip-volume-3-2-4 edge_point_alone 481 405 0 0 0)
 rast_pixel_test(clip-volume-3-2-4 inside_point 49 212 77 255 77)
 rast_pixel_test(clip-volume-3-2-4 background 0 0 0 0 0 255)
 
+# projection-orthographic-3-1-1 (notes §3.1.1): 550 x 350, window -3 -1 8 6,
+# 50 pixels to a unit of the plane's axes. A' = (29/7, 19/7, -3/7) has
+# right . A' = -sqrt 5 = -2.2361 and up . A' = 4.3916 (right = (-1, 0, 2)/sqrt 5,
+# up = n x right for n = (-2, 4, -1)/sqrt 21): window (38.20, 269.58),
+# PNG (38, 80); B' = (-10/3, 2/3, 19/3): (7.1554, 0.1952) -> (507.77, 59.76),
+# PNG (507, 290). Both points are white, drawn without the depth test.
+rast_pixel_test(projection-orthographic-3-1-1 image_a 38 80 255 255 255)
+rast_pixel_test(projection-orthographic-3-1-1 image_b 507 290 255 255 255)
+rast_pixel_test(projection-orthographic-3-1-1 beside_a 40 80 26 26 31)
+
+# projection-per-3-2-3 (notes §3.2.3 example 2): 512 x 384, window
+# -4.5 2.5 -0.5 5.5, 128 pixels to a unit. P1' = (2, 10/3, 7/3) in the plane's
+# axes (right = (1, 0, -3)/sqrt 10, up = n x right, n = (3, -1, 1)/sqrt 11):
+# (-1.5811, 3.9728) -> window (373.6, 188.5), PNG (373, 195); P2' =
+# (13/9, 10/3, 4): (-3.3380, 3.9728) -> (148.7, 188.5), PNG (148, 195).
+rast_pixel_test(projection-per-3-2-3 image_p1 373 195 255 255 255)
+rast_pixel_test(projection-per-3-2-3 image_p2 148 195 255 255 255)
+
 # lines-points: at z = -1, w = 1 and window x = 128 + 128 x, so every point
 # written at a pixel centre lights that pixel.
 rast_pixel_test(lines-points corner_white 0 255 255 255 255)
@@ -246,6 +264,33 @@ rast_trace_test(clip_volume_3_2_4
         "\\(-0\\.923[0-9]*, 0\\.192[0-9]*, 0\\.0769[0-9]*\\)"
         "^vertex 2"
         "outside")
+# Notes §3.1.1 example: T_orth for -2x + 4y - z = 3 is (17 8 -2 0; 8 5 4 0;
+# -2 4 20 0; -6 12 -3 21); A(3, 5, -1) -> (87, 57, -9, 21), the image
+# (29/7, 19/7, -3/7) = (4.1429, 2.7143, -0.4286), in the plane's axes
+# (-sqrt 5, 4.3916); the window -3 -1 8 6 takes that to the cube's
+# ((2 (-2.2361) - 5)/11, (2 (4.3916) - 5)/7) = (-0.8611, 0.5404).
+rast_trace_test(projection_orthographic_3_1_1
+  ARGS render --trace ${RENDER_SCENES}/projection-orthographic-3-1-1.scene
+       -o ${RENDER_OUT}/trace-orthographic.png
+  LINES "^camera: T_orth onto the plane -2x \\+ 4y - z = 3"
+        "^T_orth ="
+        "${ROW}17 +8 +-2 +0${END}" "${ROW}8 +5 +4 +0${END}"
+        "${ROW}-2 +4 +20 +0${END}" "${ROW}-6 +12 +-3 +21${END}"
+        "^vertex 0"
+        "^  T_orth +\\(87, 57, -9, 21\\)"
+        "^  image +\\(4\\.1429, 2\\.7143, -0\\.4286\\)"
+        "^  axes +\\(-2\\.2361, 4\\.3916\\)"
+        "^  cube +\\(-0\\.8611, 0\\.5404, ")
+# Notes §3.2.3 example 2: the notes' row (-12, -20, -14, -6) for P1, the
+# image (2, 10/3, 7/3); the camera's w is 6 (the notes' times -1).
+rast_trace_test(projection_per_3_2_3
+  ARGS render --trace ${RENDER_SCENES}/projection-per-3-2-3.scene
+       -o ${RENDER_OUT}/trace-per.png
+  LINES "^camera: Per onto the plane 3x - y \\+ z = 5"
+        "^vertex 0"
+        "^  Per +\\(-12, -20, -14, -6\\)"
+        "^  image +\\(2, 3\\.3333, 2\\.3333\\)"
+        "^  clip +\\(.*, 6\\)")
 # The default scene (near 1, far 10, 512 x 512): N(1, 10) has
 # (f + n)/(f - n) = 11/9 and 2fn/(f - n) = 20/9; T (§3.2.4) scales by
 # (256, 256, ZR/2) and moves by (256, 256, ZR/2), ZR = 2^24 - 1.
