@@ -149,6 +149,28 @@ static rast_status world_object(stage_writer *w, const rast_scene *scene, size_t
     return RAST_OK;
 }
 
+/* What the outside camera frames: the objects (in *box), and the eye and
+ * the corners of the viewing volume that are not far beyond them (a far
+ * plane a hundred times away would leave the objects a dot). */
+static void frame_volume(box3 *box, const rast_vec3 corners[8], rast_vec3 eye)
+{
+    if (box->empty) {
+        for (int k = 0; k < 8; k++) {
+            box_add(box, corners[k]);
+        }
+        return;
+    }
+    rast_vec3 centre = rast_vec3_scale(rast_vec3_add(box->lo, box->hi), 0.5);
+    double radius = 0.5 * rast_vec3_length(rast_vec3_sub(box->hi, box->lo));
+    double reach = 4.0 * (radius > 1e-6 ? radius : 1.0);
+    for (int k = 0; k < 9; k++) {
+        rast_vec3 p = k < 8 ? corners[k] : eye;
+        if (rast_vec3_length(rast_vec3_sub(p, centre)) <= reach) {
+            box_add(box, p);
+        }
+    }
+}
+
 rast_status rast_stage_world_scene(const rast_scene *scene, const char *name, FILE *out,
                                    rast_error *err)
 {
@@ -173,12 +195,8 @@ rast_status rast_stage_world_scene(const rast_scene *scene, const char *name, FI
     for (int k = 0; k < 8; k++) {
         rast_vec3 c = cube_corner(k);
         corners[k] = point_of(rast_vec4_mul_mat4(rast_vec4_make(c.x, c.y, c.z, 1.0), from_clip));
-        if (k & 4) {
-            box_add(&box, corners[k]); /* the near face; the far one may lie far away */
-        }
     }
     rast_vec3 eye = point_of(rast_vec4_mul_mat4(rast_vec4_make(0, 0, 0, 1), from_eye));
-    box_add(&box, eye);
     put_header(&w, scene, name, "The world");
     /* The objects first, for their box; the camera is written after them
      * (a scene may place its camera block anywhere at the top level). */
@@ -188,6 +206,7 @@ rast_status rast_stage_world_scene(const rast_scene *scene, const char *name, FI
     if (st != RAST_OK) {
         return st;
     }
+    frame_volume(&box, corners, eye);
     put_cube_edges(&w, corners,
                    "the viewing volume: the cube's corners through (M_view S_fov N)^-1");
     /* The outside camera: behind, right of and above the scene's eye, in
