@@ -27,12 +27,14 @@ static inline double rast_round_half_even(double v)
 {
     int64_t t = (int64_t)v;   /* towards zero */
     double d = v - (double)t; /* exact: the fraction, with v's sign */
-    if (d > 0.5 || (d == 0.5 && (t & 1) != 0)) {
-        t += 1; /* past halfway up, or halfway with t odd */
-    } else if (d < -0.5 || (d == -0.5 && (t & 1) != 0)) {
-        t -= 1;
-    }
-    return (double)t;
+    /* Past halfway, or halfway with t odd, moves one step away from zero.
+     * Written with & and | on the comparisons, not branches: the fraction
+     * of a snapped coordinate is as good as random, and a branch on it is
+     * mispredicted half the time. */
+    int64_t odd = t & 1;
+    int64_t up = (int64_t)(d > 0.5) | ((int64_t)(d == 0.5) & odd);
+    int64_t down = (int64_t)(d < -0.5) | ((int64_t)(d == -0.5) & odd);
+    return (double)(t + up - down);
 }
 
 /* One channel to 0..255. */

@@ -2,6 +2,7 @@
  * [0, ZR], larger is nearer, the buffer starts at 0 and keeps the larger. */
 #include "check.h"
 
+#include "pipeline/color.h"
 #include "pipeline/depth.h"
 #include "pipeline/stages.h"
 
@@ -170,9 +171,34 @@ static void depth_off_always_draws_and_never_writes(void **state)
     rast_framebuffer_free(&c.fb);
 }
 
+/* The rounding every stage shares (snapping, depth, colours): the nearest
+ * integer, ties to even, for halves, near-halves and large values of both
+ * signs, against the FPU's own round-to-nearest-even (nearbyint in the
+ * default mode). */
+static void round_half_even_everywhere(void **state)
+{
+    (void)state;
+    for (int k = -2000; k <= 2000; k++) {
+        double half = (double)k + 0.5;
+        assert_true(rast_round_half_even(half) == nearbyint(half));
+        assert_true(rast_round_half_even(nextafter(half, 0.0)) == nearbyint(nextafter(half, 0.0)));
+        assert_true(rast_round_half_even(nextafter(half, 1e9)) == nearbyint(nextafter(half, 1e9)));
+        assert_true(rast_round_half_even((double)k) == (double)k);
+    }
+    unsigned seed = 7u;
+    for (int i = 0; i < 100000; i++) {
+        seed = seed * 1103515245u + 12345u;
+        double v = ((double)seed / 4294967296.0 - 0.5) * 1e12;
+        assert_true(rast_round_half_even(v) == nearbyint(v));
+    }
+    assert_true(rast_round_half_even(4503599627370495.5) == 4503599627370496.0);
+    assert_true(rast_round_half_even(-2.5) == -2.0 && rast_round_half_even(-3.5) == -4.0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(round_half_even_everywhere),
         cmocka_unit_test(quantize_rounds_and_clamps),
         cmocka_unit_test(test_keeps_the_larger),
         cmocka_unit_test(intersecting_planes_nearer_wins),
