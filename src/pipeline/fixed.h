@@ -22,18 +22,24 @@ static inline bool rast_window_coord_ok(double c)
     return isfinite(c) && fabs(c) <= RAST_MAX_WINDOW_COORD;
 }
 
-/* floor(v / 256) for any sign (>> on a negative value is not portable C). */
+/* An offset that makes every value setup divides positive: they are
+ * below 2^61 in size (products of coordinates within 2^29 and deltas
+ * within 2^30, docs/pipeline.md), and it is a multiple of 256. */
+#define RAST_DIV_OFFSET (UINT64_C(1) << 62)
+
+/* floor(v / 256) for |v| < 2^62, either sign: shifted after moving v up by
+ * RAST_DIV_OFFSET (>> on a negative value is not portable C, and a branch
+ * on the sign would be mispredicted as often as the signs change). */
 static inline int64_t rast_floor_div_subpixel(int64_t v)
 {
-    int64_t q = v / RAST_SUBPIXEL_ONE;
-    return (v % RAST_SUBPIXEL_ONE != 0 && v < 0) ? q - 1 : q;
+    uint64_t up = (uint64_t)v + RAST_DIV_OFFSET;
+    return (int64_t)(up >> RAST_SUBPIXEL_BITS) - (int64_t)(RAST_DIV_OFFSET >> RAST_SUBPIXEL_BITS);
 }
 
-/* ceil(v / 256) for any sign. */
+/* ceil(v / 256) for |v| < 2^62. */
 static inline int64_t rast_ceil_div_subpixel(int64_t v)
 {
-    int64_t q = v / RAST_SUBPIXEL_ONE;
-    return (v % RAST_SUBPIXEL_ONE != 0 && v > 0) ? q + 1 : q;
+    return -rast_floor_div_subpixel(-v);
 }
 
 #endif

@@ -5,6 +5,7 @@
 #include "raster_canvas.h"
 
 #include "pipeline/color.h"
+#include "pipeline/fixed.h"
 #include "pipeline/stages.h"
 
 #include <math.h>
@@ -502,9 +503,50 @@ static void flat_takes_the_last_vertex(void **state)
     canvas_free(&c);
 }
 
+/* floor and ceil of v / 256 as setup takes them, against the division
+ * written out, for both signs, multiples of 256 and their neighbours, and
+ * values up to the 2^61 setup can produce. */
+static void subpixel_division_floors_and_ceils(void **state)
+{
+    (void)state;
+    int64_t probes[] = {0,
+                        1,
+                        -1,
+                        255,
+                        256,
+                        257,
+                        -255,
+                        -256,
+                        -257,
+                        511,
+                        -511,
+                        512,
+                        -512,
+                        (INT64_C(1) << 61) - 1,
+                        -(INT64_C(1) << 61) + 1,
+                        INT64_C(1) << 61,
+                        -(INT64_C(1) << 61)};
+    unsigned seed = 99u;
+    for (int i = 0; i < 200000; i++) {
+        int64_t v;
+        if (i < (int)(sizeof probes / sizeof probes[0])) {
+            v = probes[i];
+        } else {
+            seed = seed * 1103515245u + 12345u;
+            int64_t hi = (int64_t)(seed >> 4) - (1 << 27);
+            v = (i % 2) ? hi * 256 + (i % 7) - 3 : hi * (int64_t)(seed % 1000003u);
+        }
+        int64_t q = v / 256, r = v % 256;
+        int64_t floor_q = (r != 0 && v < 0) ? q - 1 : q, ceil_q = (r != 0 && v > 0) ? q + 1 : q;
+        assert_true(rast_floor_div_subpixel(v) == floor_q);
+        assert_true(rast_ceil_div_subpixel(v) == ceil_q);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(subpixel_division_floors_and_ceils),
         cmocka_unit_test(snap_rounds_to_nearest_even),
         cmocka_unit_test(fill_rule_on_centres_rectangle),
         cmocka_unit_test(fill_rule_diagonals),
