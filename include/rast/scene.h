@@ -53,6 +53,7 @@
 #define RAST_SCENE_MAX_FILE_BYTES      (256L * 1024L * 1024L)
 #define RAST_SCENE_MAX_STATEMENT_WORDS 1000000 /* words and numbers in one statement */
 #define RAST_SCENE_MAX_WARNINGS        100     /* kept; later ones are dropped */
+#define RAST_SCENE_MAX_LIGHTS          8       /* OpenGL's GL_MAX_LIGHTS minimum */
 /* A viewport may reach at most this many pixels from the origin (|X0| + W/2,
  * |Y0| + H/2), so that window coordinates fit setup's integers; its depth
  * range ZR at most this (a 32-bit depth buffer). */
@@ -98,7 +99,18 @@ typedef struct rast_mesh {
     rast_color *colors; /* one per vertex */
     size_t index_count;
     uint32_t *indices;
+    /* One normal per vertex in object coordinates (not necessarily of unit
+     * length), or NULL. The loader gives every triangle mesh its normals
+     * when the scene has a light, and only then (docs/scene-format.md,
+     * "Lighting"); lines and points are never lit. */
+    rast_vec3 *normals;
 } rast_mesh;
+
+/* A material as OpenGL's glMaterial takes it (OpenGL 2.1 §2.14.1). */
+typedef struct rast_material {
+    rast_color ambient, diffuse, specular, emission;
+    double shininess; /* 0 .. 128 */
+} rast_material;
 
 typedef struct rast_object {
     char kind[16]; /* "cube", "pyramid", "sphere", "obj", "triangles", ... */
@@ -110,8 +122,43 @@ typedef struct rast_object {
     rast_shading shading; /* flat: each triangle takes its last vertex's colour, as GL does */
     rast_cull cull;       /* which faces to discard; the front is counter-clockwise */
     bool depth_test;
+    /* How a lit object reflects light. With colors_material the vertex
+     * colours stand for the ambient and the diffuse colour (OpenGL's
+     * GL_COLOR_MATERIAL with GL_AMBIENT_AND_DIFFUSE); the rest comes from
+     * material. Without a `material` block material is OpenGL's default
+     * and colors_material is true. */
+    rast_material material;
+    bool colors_material;
     rast_source_loc loc;
 } rast_object;
+
+/* A light (OpenGL 2.1 §2.14.1), in world coordinates as the scene gives it.
+ * It reaches eye coordinates through M_view alone: a point light's position
+ * as the point (v, 1) . M_view, a directional light's direction as the
+ * direction (v, 0) . M_view, which is what OpenGL does with a position given
+ * to glLightfv while the modelview matrix holds the view alone. */
+typedef enum rast_light_kind {
+    RAST_LIGHT_DIRECTIONAL, /* v: the direction towards the light (GL's w = 0) */
+    RAST_LIGHT_POINT        /* v: where the light is (GL's w = 1) */
+} rast_light_kind;
+
+typedef struct rast_light {
+    rast_light_kind kind;
+    rast_vec3 v;
+    rast_color ambient, diffuse, specular;
+    /* The attenuation 1 / (constant + linear d + quadratic d^2) of a point
+     * light at distance d; a directional light is never attenuated. */
+    double constant, linear, quadratic;
+    rast_source_loc loc;
+} rast_light;
+
+/* The scene's lights. Without one nothing is lit and every object keeps its
+ * vertex colours. */
+typedef struct rast_lighting {
+    rast_light lights[RAST_SCENE_MAX_LIGHTS];
+    size_t light_count;
+    rast_color ambient; /* the global ambient light (GL_LIGHT_MODEL_AMBIENT) */
+} rast_lighting;
 
 typedef struct rast_camera {
     /* World -> eye: the look-at frame if has_look_at, then the explicit view
@@ -155,6 +202,7 @@ typedef struct rast_scene {
     rast_camera camera;
     rast_viewport viewport; /* the whole image with ZR = 2^24 - 1 unless given */
     bool viewport_given;    /* false: follow the image size (rast render --size) */
+    rast_lighting lighting;
     rast_object *objects;
     size_t object_count;
     /* Every file name the scene came from (the scene, its includes, its
@@ -192,13 +240,21 @@ rast_status rast_scene_load_string(const char *text, const char *name, rast_scen
 rast_status rast_scene_load_default(rast_scene *out, rast_error *err);
 void rast_scene_free(rast_scene *scene);
 
+/* OpenGL's default material: ambient (0.2, 0.2, 0.2, 1), diffuse
+ * (0.8, 0.8, 0.8, 1), no specular, no emission, shininess 0. */
+rast_material rast_material_default(void);
+/* A light as a `light` block starts: directional from +z, no ambient,
+ * white diffuse and specular, no attenuation (1 0 0). */
+rast_light rast_light_default(void);
+
 /* The word of the scene statement that writes a transform of this kind
  * ("translate", "rotate", ...; docs/scene-format.md, Transforms), for
  * messages about it; NULL for a kind no statement writes. */
 const char *rast_xform_statement(rast_xform_kind kind);
 
 /* The defaults a scene starts with before any statement: 512 x 512, black,
- * near 1, far 10, the whole-image viewport. */
+ * near 1, far 10, the whole-image viewport, no light and OpenGL's global
+ * ambient (0.2, 0.2, 0.2, 1). */
 void rast_scene_init(rast_scene *scene);
 /* The viewport the scene's statements leave for an image of w x h. */
 rast_viewport rast_viewport_default(int width, int height);

@@ -457,6 +457,7 @@ typedef struct vertex_job {
     const rast_mesh *mesh;
     rast_mat4 to_clip, t;
     work *w;
+    const rast_vertex_lighting *lit; /* NULL: the object is not lit */
 } vertex_job;
 
 static void vertex_task(void *ctx, size_t task)
@@ -467,6 +468,9 @@ static void vertex_task(void *ctx, size_t task)
     size_t end = first + VERTEX_TASK < job->mesh->vertex_count ? first + VERTEX_TASK
                                                                : job->mesh->vertex_count;
     rast_vertex_stage_range(job->mesh, &job->to_clip, w->clip, first, end);
+    if (job->lit != NULL) {
+        rast_light_vertices(job->lit, job->mesh, w->clip, first, end);
+    }
     for (size_t i = first; i < end; i++) {
         w->code[i] = rast_clip_code(w->clip[i].clip);
         if (w->code[i] == 0 && window_vertex(w, i, &w->clip[i], &job->t) != RAST_OK) {
@@ -531,7 +535,9 @@ static rast_status render_object(render_ctx *c, size_t index, rast_error *err)
     if (st != RAST_OK) {
         return st;
     }
-    vertex_job job = {m, rast_object_clip_matrix(&mats), mats.t, w};
+    rast_vertex_lighting lit;
+    bool lit_on = rast_lighting_prepare(c->scene, obj, &mats, &lit);
+    vertex_job job = {m, rast_object_clip_matrix(&mats), mats.t, w, lit_on ? &lit : NULL};
     size_t tasks = (m->vertex_count + VERTEX_TASK - 1) / VERTEX_TASK;
     if (tasks > 1) {
         rast_tiler_parallel(c->tiler, vertex_task, &job, tasks);

@@ -3,6 +3,7 @@
  * renderer (render.c) and for the tests that drive a stage on its own.
  *
  *   vertex.c    object -> world -> eye -> clip: P . (M_model M_view S_fov N)
+ *   lighting.c  a lit object's vertex colours, in eye coordinates (GL 2.1 §2.14.1)
  *   clip.c      the six planes -w <= x, y, z <= w (notes §3.2.4)
  *   viewport.c  the divide by w, then T: window pixels (y up), z in [0, ZR]
  *   setup.c     snap to 1/256 pixel, area, culling, edge functions, planes
@@ -51,6 +52,57 @@ void rast_vertex_stage(const rast_mesh *mesh, const rast_mat4 *clip_matrix, rast
  * vertices among its threads). */
 void rast_vertex_stage_range(const rast_mesh *mesh, const rast_mat4 *clip_matrix,
                              rast_clip_vertex *out, size_t first, size_t end);
+
+/* ---- lighting.c ------------------------------------------------------ */
+
+/* One object's lighting, ready for its vertices (OpenGL 2.1 §2.14.1 with
+ * the local viewer off, no spotlights, one-sided): everything in eye
+ * coordinates. */
+typedef struct rast_vertex_lighting {
+    rast_mat4 model_view; /* M_model . M_view: object -> eye */
+    /* The normal matrix: ((M_model . M_view)_3x3)^-T, the inverse transpose
+     * of the upper-left 3x3, so that a row normal n goes to n . normal. */
+    double normal[3][3];
+    /* The scene's lights with v in eye coordinates: a directional light's
+     * unit direction towards it, a point light's position. */
+    rast_light lights[RAST_SCENE_MAX_LIGHTS];
+    size_t light_count;
+    rast_color scene_ambient;
+    rast_material material;
+    bool colors_material;
+} rast_vertex_lighting;
+
+/* What one light gives one vertex, term by term (for the trace). */
+typedef struct rast_light_terms {
+    rast_vec3 l, h;                        /* unit: towards the light, the half vector */
+    double n_dot_l, n_dot_h;               /* n . l and n . h */
+    double attenuation;                    /* 1 for a directional light */
+    rast_color ambient, diffuse, specular; /* before attenuation */
+} rast_light_terms;
+
+typedef struct rast_lit_vertex {
+    rast_vec3 eye;                      /* the vertex in eye coordinates */
+    rast_vec3 normal;                   /* n . normal matrix, before normalising */
+    rast_vec3 unit;                     /* normalised (GL_NORMALIZE): the n of the equation */
+    rast_color emission, scene_ambient; /* e_cm and a_cs * a_cm */
+    rast_light_terms light[RAST_SCENE_MAX_LIGHTS];
+    rast_color sum;   /* before clamping */
+    rast_color color; /* clamped to [0, 1]: the vertex's colour */
+} rast_lit_vertex;
+
+/* Prepare object obj (with matrices m) for lighting; false when it is not
+ * lit (the scene has no light, or its mesh has no normals). */
+bool rast_lighting_prepare(const rast_scene *scene, const rast_object *obj,
+                           const rast_object_matrices *m, rast_vertex_lighting *out);
+/* Light one vertex: position p, normal n (object coordinates), vertex colour
+ * c (the ambient and diffuse colour when the object's colours are its
+ * material). */
+void rast_light_vertex(const rast_vertex_lighting *lit, rast_vec3 p, rast_vec3 n, rast_color c,
+                       rast_lit_vertex *out);
+/* The lit colour of vertices first .. end - 1 of the mesh into out[i].color:
+ * what the vertex stage hands on when the object is lit. */
+void rast_light_vertices(const rast_vertex_lighting *lit, const rast_mesh *mesh,
+                         rast_clip_vertex *out, size_t first, size_t end);
 
 /* ---- clip.c ---------------------------------------------------------- */
 

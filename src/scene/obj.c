@@ -6,6 +6,8 @@
 #include "scene/shown.h"
 #include "scene/triangulate.h"
 
+#include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -26,9 +28,17 @@ typedef struct obj_reader {
     size_t nv, pos_cap, col_cap, colored;
     obj_list kind[3]; /* by rast_primitive */
     size_t ni;        /* indices of all kinds */
-    size_t nvt, nvn;  /* texture coordinates and normals seen (ignored) */
+    size_t nvt, nvn;  /* texture coordinates and normals seen */
+    rast_vec3 *vn;    /* the normals */
+    size_t vn_cap;
+    /* For each index of the faces' triangles, its corner's normal (x NaN:
+     * none given), and how many corners gave one. */
+    rast_vec3 *tri_vn;
+    size_t tri_vn_cap, tri_vn_given;
     uint32_t *corner; /* the face being read: its vertices */
     size_t corner_cap;
+    size_t *corner_vn; /* and their normals (SIZE_MAX: none) */
+    size_t corner_vn_cap;
     uint32_t *tri; /* and its triangles, as corner numbers */
     size_t tri_cap;
     scene_tri_work work;
@@ -205,6 +215,38 @@ static rast_status obj_vertex(obj_reader *r, const obj_token *v)
     return RAST_OK;
 }
 
+/* vn X Y Z: a normal, of any length (the pipeline normalises). */
+static rast_status obj_normal(obj_reader *r, const obj_token *vn)
+{
+    double c[3];
+    size_t n = 0;
+    obj_token t;
+    bool got;
+    rast_status s;
+    while ((s = obj_next(r, &t, &got)) == RAST_OK && got) {
+        if (n == 3) {
+            return scene_fail(r->err, r->file, t.line, t.col, RAST_EPARSE,
+                              "a normal is 'vn X Y Z': too many numbers");
+        }
+        s = obj_number(r, &t, &c[n++]);
+        if (s != RAST_OK) {
+            return s;
+        }
+    }
+    if (s == RAST_OK && n != 3) {
+        return scene_fail(r->err, r->file, vn->line, vn->col, RAST_EPARSE,
+                          "a normal is 'vn X Y Z', this one has %zu numbers", n);
+    }
+    if (s == RAST_OK &&
+        !scene_reserve(r->mem, (void **)&r->vn, &r->vn_cap, r->nvn + 1, sizeof *r->vn)) {
+        return obj_nomem(r, vn);
+    }
+    if (s == RAST_OK) {
+        r->vn[r->nvn++] = rast_vec3_make(c[0], c[1], c[2]);
+    }
+    return s;
+}
+
 /* ---- corners ---- */
 
 static rast_status obj_malformed(obj_reader *r, const obj_token *t, const char *noun)
@@ -243,8 +285,10 @@ static rast_status obj_index(obj_reader *r, const obj_token *corner, const char 
 }
 
 /* v, v/vt, v//vn or v/vt/vn (a face corner, a line or a point vertex, as
- * noun says): the vertex index, the others checked. */
-static rast_status obj_corner(obj_reader *r, const obj_token *t, const char *noun, uint32_t *vertex)
+ * noun says): the vertex index and the normal's (SIZE_MAX: none), the
+ * texture coordinate's checked. */
+static rast_status obj_corner(obj_reader *r, const obj_token *t, const char *noun, uint32_t *vertex,
+                              size_t *normal)
 {
     const char *field[3] = {t->s, NULL, NULL};
     size_t len[3] = {t->n, 0, 0};
@@ -265,15 +309,16 @@ static rast_status obj_corner(obj_reader *r, const obj_token *t, const char *nou
         (fields == 3 && len[2] == 0)) {
         return obj_malformed(r, t, noun);
     }
-    size_t v = 0, unused = 0;
+    size_t v = 0, unused = 0, vn = SIZE_MAX;
     rast_status s = obj_index(r, t, noun, field[0], len[0], r->nv, "vertex ", &v);
     if (s == RAST_OK && fields >= 2 && len[1] > 0) {
         s = obj_index(r, t, noun, field[1], len[1], r->nvt, "texture coordinate ", &unused);
     }
     if (s == RAST_OK && fields == 3) {
-        s = obj_index(r, t, noun, field[2], len[2], r->nvn, "normal ", &unused);
+        s = obj_index(r, t, noun, field[2], len[2], r->nvn, "normal ", &vn);
     }
     *vertex = (uint32_t)v;
+    *normal = vn;
     return s;
 }
 
@@ -302,6 +347,19 @@ static rast_status obj_push(obj_reader *r, rast_primitive kind, uint32_t i, cons
     return s;
 }
 
+/* The normal of the triangle index just pushed: normal vn of the file, or
+ * none (SIZE_MAX). */
+static rast_status obj_push_normal(obj_reader *r, size_t vn, const obj_token *at)
+{
+    size_t n = r->kind[RAST_TRIANGLES].n;
+    if (!scene_reserve(r->mem, (void **)&r->tri_vn, &r->tri_vn_cap, n, sizeof *r->tri_vn)) {
+        return obj_nomem(r, at);
+    }
+    r->tri_vn[n - 1] = (vn == SIZE_MAX) ? rast_vec3_make(NAN, 0, 0) : r->vn[vn];
+    r->tri_vn_given += (vn != SIZE_MAX);
+    return RAST_OK;
+}
+
 /* ---- faces, lines, points ---- */
 
 /* The corners of a face into r->corner; *n says how many. */
@@ -313,14 +371,18 @@ static rast_status obj_face_corners(obj_reader *r, size_t *n)
     *n = 0;
     while ((s = obj_next(r, &t, &got)) == RAST_OK && got) {
         uint32_t v = 0;
-        s = obj_corner(r, &t, "face corner", &v);
-        if (s == RAST_OK && !scene_reserve(r->mem, (void **)&r->corner, &r->corner_cap, *n + 1,
-                                           sizeof *r->corner)) {
+        size_t vn = SIZE_MAX;
+        s = obj_corner(r, &t, "face corner", &v, &vn);
+        if (s == RAST_OK && (!scene_reserve(r->mem, (void **)&r->corner, &r->corner_cap, *n + 1,
+                                            sizeof *r->corner) ||
+                             !scene_reserve(r->mem, (void **)&r->corner_vn, &r->corner_vn_cap,
+                                            *n + 1, sizeof *r->corner_vn))) {
             s = obj_nomem(r, &t);
         }
         if (s != RAST_OK) {
             return s;
         }
+        r->corner_vn[*n] = vn;
         r->corner[(*n)++] = v;
     }
     return s;
@@ -357,6 +419,9 @@ static rast_status obj_face(obj_reader *r, const obj_token *f)
     s = obj_room(r, 3 * count, f);
     for (size_t k = 0; s == RAST_OK && k < 3 * count; k++) {
         s = obj_push(r, RAST_TRIANGLES, r->corner[r->tri[k]], f);
+        if (s == RAST_OK) {
+            s = obj_push_normal(r, r->corner_vn[r->tri[k]], f);
+        }
     }
     return s;
 }
@@ -371,7 +436,8 @@ static rast_status obj_polyline(obj_reader *r, const obj_token *l)
     rast_status s;
     while ((s = obj_next(r, &t, &got)) == RAST_OK && got) {
         uint32_t v = 0;
-        s = obj_corner(r, &t, "line vertex", &v);
+        size_t vn = 0;
+        s = obj_corner(r, &t, "line vertex", &v, &vn);
         if (s == RAST_OK && n > 0) {
             s = obj_push(r, RAST_LINES, prev, &t);
         }
@@ -400,7 +466,8 @@ static rast_status obj_points(obj_reader *r, const obj_token *p)
     rast_status s;
     while ((s = obj_next(r, &t, &got)) == RAST_OK && got) {
         uint32_t v = 0;
-        s = obj_corner(r, &t, "point vertex", &v);
+        size_t vn = 0;
+        s = obj_corner(r, &t, "point vertex", &v, &vn);
         if (s == RAST_OK) {
             s = obj_push(r, RAST_POINTS, v, &t);
         }
@@ -474,9 +541,11 @@ static rast_status obj_statement(obj_reader *r, const obj_token *t)
     if (obj_is(t, "p")) {
         return obj_points(r, t);
     }
-    if (obj_is(t, "vt") || obj_is(t, "vn")) {
-        size_t *count = obj_is(t, "vt") ? &r->nvt : &r->nvn;
-        (*count)++;
+    if (obj_is(t, "vn")) {
+        return obj_normal(r, t);
+    }
+    if (obj_is(t, "vt")) {
+        r->nvt++;
         return RAST_OK;
     }
     for (size_t i = 0; i < sizeof ignored / sizeof ignored[0]; i++) {
@@ -488,9 +557,10 @@ static rast_status obj_statement(obj_reader *r, const obj_token *t)
     if (obj_skip(r, t, &s)) {
         return s;
     }
-    return obj_fail(r, t, RAST_EPARSE, "unsupported OBJ statement ", t,
-                    " (rast draws v, f, l and p, ignores vt, vn, o, g, s, usemtl and mtllib, and "
-                    "skips display and free-form statements with a warning)");
+    return obj_fail(
+        r, t, RAST_EPARSE, "unsupported OBJ statement ", t,
+        " (rast draws v, f, l and p, reads vn, ignores vt, o, g, s, usemtl and mtllib, and "
+        "skips display and free-form statements with a warning)");
 }
 
 /* ---- the meshes ---- */
@@ -547,6 +617,10 @@ static rast_status obj_parts(obj_reader *r, scene_obj *out)
     out->part[first].colors = r->col;
     r->pos = NULL;
     r->col = NULL;
+    if (r->tri_vn_given > 0) {
+        out->corner_normals = r->tri_vn;
+        r->tri_vn = NULL;
+    }
     return RAST_OK;
 }
 
@@ -579,6 +653,7 @@ void scene_obj_free(scene_obj *obj)
         free(obj->part[k].colors);
         free(obj->part[k].indices);
     }
+    free(obj->corner_normals);
     memset(obj, 0, sizeof *obj);
 }
 
@@ -631,6 +706,9 @@ rast_status scene_obj_parse(const char *text, size_t len, const scene_file *file
         free(r.kind[k].idx);
     }
     free(r.corner);
+    free(r.corner_vn);
+    free(r.vn);
+    free(r.tri_vn);
     free(r.tri);
     scene_tri_work_free(&r.work);
     return s;

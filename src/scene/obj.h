@@ -12,8 +12,9 @@
  * A corner is v, v/vt, v//vn or v/vt/vn, with indices from 1 or negative
  * (relative: -1 is the latest written), naming only what is written above.
  *
- * Read and ignored: vt, vn (counted, for the indices), o, g, s, usemtl,
- * mtllib. Skipped with one warning per kind and file: the display and
+ * Read: vn, the normals a face corner v//vn or v/vt/vn names (used when
+ * the scene is lit). Read and ignored: vt (counted, for the indices), o,
+ * g, s, usemtl, mtllib. Skipped with one warning per kind and file: the display and
  * render attributes (usemap, maplib, lod, bevel, c_interp, d_interp,
  * shadow_obj, trace_obj, ctech, stech) and the free-form geometry (vp,
  * cstype, deg, bmat, step, curv, curv2, surf, parm, trim, hole, scrv, sp,
@@ -40,6 +41,10 @@
 typedef struct scene_obj {
     rast_mesh part[3];
     bool has_colors; /* every vertex gave a colour; else all are white */
+    /* The faces' normals from `vn`: one per index of part[RAST_TRIANGLES]
+     * (x NaN where the corner named none), or NULL when no corner named
+     * one. */
+    rast_vec3 *corner_normals;
 } scene_obj;
 
 /* Parse OBJ text. The vertex copies of all kinds together are at most

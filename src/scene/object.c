@@ -7,6 +7,7 @@
  * colours it.
  */
 #include "scene/object.h"
+#include "scene/lighting.h"
 #include "scene/shapes.h"
 
 #include <stdio.h>
@@ -20,6 +21,7 @@ static void scene_object_ctx_free(scene_object_ctx *c)
     free(c->colors);
     free(c->verts);
     scene_mesh_free(&c->obj.mesh);
+    free(c->corner_normals);
 }
 
 /* ---- statements ---- */
@@ -180,11 +182,20 @@ static rast_status scene_obj_divisions(scene_parser *p, const scene_call *call)
     return scene_obj_count(p, call, 1, &((scene_object_ctx *)call->ctx)->divisions);
 }
 
+static rast_status scene_obj_material(scene_parser *p, const scene_call *call)
+{
+    scene_object_ctx *c = call->ctx;
+    return scene_parse_material(p, call, &c->obj.material, &c->obj.colors_material);
+}
+
 /* ---- the table ---- */
 
 static const char *const for_sphere[] = {"sphere", NULL};
 static const char *const for_grid[] = {"grid", NULL};
 static const char *const for_vertices[] = {"triangles", "lines", "points", NULL};
+/* What lighting reaches: every kind made of triangles. */
+static const char *const for_triangles[] = {"cube", "pyramid",   "quad", "sphere",
+                                            "grid", "triangles", "obj",  NULL};
 
 static const scene_statement object_rows[] = {
     {"color",
@@ -234,6 +245,17 @@ static const scene_statement object_rows[] = {
      scene_obj_divisions,
      true,
      for_grid,
+     {0},
+     0,
+     NULL},
+    {"material",
+     0,
+     0,
+     SCENE_BLOCK,
+     "material {",
+     scene_obj_material,
+     true,
+     for_triangles,
      {0},
      0,
      NULL},
@@ -338,6 +360,8 @@ rast_status scene_parse_object(scene_parser *p, const scene_call *call)
     c.obj.shading = RAST_SHADE_SMOOTH;
     c.obj.cull = RAST_CULL_NONE;
     c.obj.depth_test = true;
+    c.obj.material = rast_material_default();
+    c.obj.colors_material = true;
     c.obj.loc = scene_loc_of(p, &c.at);
     rast_status s = scene_object_head(p, call, &c);
     if (s == RAST_OK) {

@@ -46,6 +46,8 @@ struct scene_object_ctx {
     /* While an OBJ file is read: the kinds it draws after the first, which
      * become objects of their own (scene_object_build). */
     struct scene_obj *extra;
+    /* The file's normals, one per index of the mesh (scene_obj), or NULL. */
+    rast_vec3 *corner_normals;
     rast_xform *xforms;
     size_t xform_count, xform_cap;
     scene_token seen[SCENE_OBJECT_ROWS_MAX]; /* where each statement was given (line 0: not) */

@@ -101,6 +101,11 @@ static rast_status scene_obj_file_mesh(scene_parser *p, scene_object_ctx *c)
             break;
         }
     }
+    /* The faces' normals, when the faces are the object's mesh. */
+    if (s == RAST_OK && c->obj.mesh.primitive == RAST_TRIANGLES) {
+        c->corner_normals = extra->corner_normals;
+        extra->corner_normals = NULL;
+    }
     free(text.data);
     free(path);
     return s;
@@ -237,9 +242,13 @@ static rast_status scene_push_object(scene_parser *p, scene_object_ctx *c)
                               RAST_SCENE_MAX_OBJECTS);
     }
     if (!scene_reserve(p->mem, (void **)&sc->objects, &p->object_cap, sc->object_count + 1,
-                       sizeof *sc->objects)) {
+                       sizeof *sc->objects) ||
+        !scene_reserve(p->mem, (void **)&p->corner_normals, &p->corner_normals_cap,
+                       sc->object_count + 1, sizeof *p->corner_normals)) {
         return scene_nomem(p, &c->at);
     }
+    p->corner_normals[sc->object_count] = c->corner_normals;
+    c->corner_normals = NULL;
     c->obj.xforms = c->xforms;
     c->obj.xform_count = c->xform_count;
     sc->objects[sc->object_count++] = c->obj;

@@ -9,7 +9,9 @@
  * the transforms apply (the notes' P . M1 . M2 ..., §2.5).
  */
 #include "scene/files.h"
+#include "scene/lighting.h"
 #include "scene/loader.h"
+#include "scene/normals.h"
 #include "scene/statements.h"
 
 #include <math.h>
@@ -131,6 +133,18 @@ static const scene_statement settings_rows[] = {
      0,
      NULL},
     {"camera", 0, 0, SCENE_BLOCK, "camera {", scene_parse_camera, true, NULL, {0}, 0, NULL},
+    {"light", 0, 0, SCENE_BLOCK, "light {", scene_parse_light, false, NULL, {0}, 0, NULL},
+    {"ambient",
+     1,
+     4,
+     SCENE_LINE,
+     "ambient R G B [A] | ambient #rrggbb[aa]",
+     scene_parse_global_ambient,
+     true,
+     NULL,
+     {0},
+     0,
+     NULL},
 };
 const scene_table scene_settings_table = SCENE_TABLE(
     "The main scene file's settings", "at the top level of the scene file", settings_rows);
@@ -256,7 +270,8 @@ static rast_status scene_outside_misplaced(scene_parser *p, const scene_call *c)
     if (scene_table_find(&scene_settings_table, w) != NULL) {
         return scene_fail_tok(p, w, RAST_EPARSE,
                               "'%.*s' cannot appear in an included file: only the main scene "
-                              "file sets the image size, background, camera and viewport",
+                              "file sets the image size, background, camera, viewport, lights "
+                              "and ambient light",
                               SCENE_TOK_ARGS(w));
     }
     return RAST_OK;
@@ -301,7 +316,7 @@ rast_status scene_parse_file_members(scene_parser *p, const scene_file *file, co
 /* What the statements leave for the pipeline: the viewport follows the
  * image unless one was given; the camera's location names the scene file
  * when there was no camera block. */
-static void scene_finish(scene_parser *p, const scene_file *root)
+static rast_status scene_finish(scene_parser *p, const scene_file *root)
 {
     rast_scene *sc = p->scene;
     if (!sc->viewport_given) {
@@ -310,6 +325,20 @@ static void scene_finish(scene_parser *p, const scene_file *root)
     if (sc->camera.loc.file == NULL) {
         sc->camera.loc = (rast_source_loc){root->name, 0, 0};
     }
+    rast_status s = RAST_OK;
+    for (size_t i = 0; s == RAST_OK && sc->lighting.light_count > 0 && i < sc->object_count; i++) {
+        s = scene_object_normals(p, i, p->corner_normals[i]);
+    }
+    return s;
+}
+
+static void scene_corner_normals_free(scene_parser *p)
+{
+    for (size_t i = 0; p->corner_normals != NULL && i < p->scene->object_count; i++) {
+        free(p->corner_normals[i]);
+    }
+    free(p->corner_normals);
+    p->corner_normals = NULL;
 }
 
 /* Parse text as the scene file `name`. read is the identity of the file the
@@ -340,11 +369,14 @@ static rast_status scene_load(const char *text, size_t len, const char *name,
         s = scene_parse_block(&p, &lx, NULL, &scene_root_block, &m);
         scene_lexer_free(&lx);
     }
+    if (s == RAST_OK) {
+        s = scene_finish(&p, &root);
+    }
+    scene_corner_normals_free(&p);
     if (s != RAST_OK) {
         rast_scene_free(&sc);
         return s;
     }
-    scene_finish(&p, &root);
     *out = sc;
     return RAST_OK;
 }

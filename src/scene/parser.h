@@ -35,6 +35,10 @@ typedef struct scene_parser {
     /* Where each scene setting was given (line 0: not yet), by its row in
      * scene_settings_table. */
     scene_token setting_at[SCENE_SETTINGS_MAX]; /* where each setting was given */
+    /* For each object of the scene, its OBJ file's normals (scene/normals.h)
+     * or NULL, until the scene is read. */
+    rast_vec3 **corner_normals;
+    size_t corner_normals_cap;
 } scene_parser;
 
 /* ---- errors ---- */

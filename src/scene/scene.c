@@ -25,6 +25,27 @@ void rast_scene_init(rast_scene *scene)
     cam->near_plane = 1.0;
     cam->far_plane = 10.0;
     scene->viewport = rast_viewport_default(scene->width, scene->height);
+    scene->lighting.ambient = (rast_color){0.2, 0.2, 0.2, 1.0};
+}
+
+rast_material rast_material_default(void)
+{
+    rast_material m = {
+        {0.2, 0.2, 0.2, 1.0}, {0.8, 0.8, 0.8, 1.0}, {0, 0, 0, 1.0}, {0, 0, 0, 1.0}, 0.0};
+    return m;
+}
+
+rast_light rast_light_default(void)
+{
+    rast_light l;
+    memset(&l, 0, sizeof l);
+    l.kind = RAST_LIGHT_DIRECTIONAL;
+    l.v = rast_vec3_make(0, 0, 1);
+    l.ambient = (rast_color){0, 0, 0, 1};
+    l.diffuse = (rast_color){1, 1, 1, 1};
+    l.specular = (rast_color){1, 1, 1, 1};
+    l.constant = 1.0;
+    return l;
 }
 
 void rast_scene_free(rast_scene *scene)
@@ -37,6 +58,7 @@ void rast_scene_free(rast_scene *scene)
         free(o->mesh.positions);
         free(o->mesh.colors);
         free(o->mesh.indices);
+        free(o->mesh.normals);
         free(o->xforms);
     }
     free(scene->objects);

@@ -8,7 +8,7 @@
 rast_status scene_mesh_alloc(scene_mem *mem, rast_primitive prim, size_t nv, size_t ni,
                              rast_mesh *out)
 {
-    rast_mesh m = {prim, nv, NULL, NULL, ni, NULL};
+    rast_mesh m = {prim, nv, NULL, NULL, ni, NULL, NULL};
     m.positions = scene_alloc_array(mem, nv, sizeof *m.positions);
     m.colors = (m.positions != NULL) ? scene_alloc_array(mem, nv, sizeof *m.colors) : NULL;
     m.indices = (m.colors != NULL) ? scene_alloc_array(mem, ni, sizeof *m.indices) : NULL;
@@ -29,6 +29,7 @@ void scene_mesh_free(rast_mesh *mesh)
     free(mesh->positions);
     free(mesh->colors);
     free(mesh->indices);
+    free(mesh->normals);
     *mesh = (rast_mesh){0};
 }
 

@@ -9,9 +9,9 @@
 #include <stdio.h>
 #include <string.h>
 
-const scene_table *const scene_tables[] = {&scene_settings_table, &scene_camera_table,
-                                           &scene_object_table,   &scene_transform_table,
-                                           &scene_members_table,  NULL};
+const scene_table *const scene_tables[] = {
+    &scene_settings_table, &scene_camera_table, &scene_object_table,   &scene_transform_table,
+    &scene_members_table,  &scene_light_table,  &scene_material_table, NULL};
 
 const scene_statement *scene_table_find(const scene_table *table, const scene_token *t)
 {

@@ -11,7 +11,8 @@
  * public API.
  *
  * The tables: settings and members (parser.c), the camera (camera.c), an
- * object (object.c), the transforms (transforms.c); and the object kinds,
+ * object (object.c), the transforms (transforms.c), a light and a material
+ * (lighting.c); and the object kinds,
  * the argument of `object` (object_mesh.c).
  */
 #ifndef RAST_SCENE_STATEMENTS_H
@@ -91,6 +92,8 @@ extern const scene_table scene_members_table;   /* object group include */
 extern const scene_table scene_camera_table;    /* eye at up near far fov aspect view placement */
 extern const scene_table scene_object_table;    /* color colors shading ... vertex */
 extern const scene_table scene_transform_table; /* translate scale rotate ... matrix */
+extern const scene_table scene_light_table;     /* directional point ambient ... attenuation */
+extern const scene_table scene_material_table;  /* ambient diffuse specular emission shininess */
 
 /* Every table, in the order a misplaced word is looked up (so `size` is
  * the image size before the grid's), NULL-terminated. */

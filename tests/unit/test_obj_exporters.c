@@ -191,10 +191,11 @@ static void byte_order_marks(void **state)
     /* Columns count from after it. */
     parse_fails("\xEF\xBB\xBFv 0 x 0\n", "m.obj:1:5: error: expected a finite number, found 'x'");
     /* One anywhere else is shown for what it is. */
-    parse_fails("v 0 0 0\n\xEF\xBB\xBFv 1 0 0\n",
-                "m.obj:2:1: error: unsupported OBJ statement '<U+FEFF>v' (rast draws v, f, l and "
-                "p, ignores vt, vn, o, g, s, usemtl and mtllib, and skips display and free-form "
-                "statements with a warning)");
+    parse_fails(
+        "v 0 0 0\n\xEF\xBB\xBFv 1 0 0\n",
+        "m.obj:2:1: error: unsupported OBJ statement '<U+FEFF>v' (rast draws v, f, l and "
+        "p, reads vn, ignores vt, o, g, s, usemtl and mtllib, and skips display and free-form "
+        "statements with a warning)");
     parse_fails("\xFF\xFE"
                 "v\0 0\0",
                 "m.obj:1:1: error: this file is UTF-16 text (it starts with a UTF-16 byte-order "

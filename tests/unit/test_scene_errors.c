@@ -217,13 +217,14 @@ static void did_you_mean(void **state)
           "unknown statement 'zoom' (the camera block takes eye, at, up, near, far, fov, aspect, "
           "view, placement)");
     fails("bogus\n", RAST_EPARSE, "t.scene:1:1: error: ",
-          "(the top level takes size, background, viewport, camera, object, group, include)");
+          "(the top level takes size, background, viewport, camera, light, ambient, object, group, "
+          "include)");
     fails("group {\n  bogus\n}\n", RAST_EPARSE, "t.scene:2:3: error: ",
           "(a group takes object, group, include and the transforms translate, scale, rotate, "
           "reflect, align, quaternion, matrix)");
     fails("object cube {\n  frobnicate\n}\n", RAST_EPARSE, "t.scene:2:3: error: ",
           "(an object block takes color, colors, shading, cull, depth, radius, slices, stacks, "
-          "size, divisions, vertex and the transforms translate, ");
+          "size, divisions, material, vertex and the transforms translate, ");
     /* Nothing is close to a one-letter word: no guess. */
     rast_scene s;
     rast_error err = {0};
@@ -514,7 +515,8 @@ static void errors_in_includes_name_the_chain(void **state)
     test_write_file(WORK "/cam.scene", "include sub/cam.scene\n");
     file_fails(WORK "/cam.scene", RAST_EPARSE,
                WORK "/sub/cam.scene:1:1: error: 'camera' cannot appear in an included file: only "
-                    "the main scene file sets the image size, background, camera and viewport\n"
+                    "the main scene file sets the image size, background, camera, viewport, lights "
+                    "and ambient light\n"
                     "  included from " WORK "/cam.scene:1:1");
     /* Braces must balance inside each file. */
     test_write_file(WORK "/sub/open.scene", "group {\n  object cube\n");

@@ -202,7 +202,7 @@ static void vertex_stage_is_one_product(void **state)
     rast_mat4 all = rast_object_clip_matrix(&m);
     rast_vec3 pos[2] = {{1, 2, 0}, {3, -2, 0}};
     rast_color col[2] = {{2, -1, 0.5, NAN}, {0.25, 0.5, 0.75, 1}};
-    rast_mesh mesh = {RAST_POINTS, 2, pos, col, 0, NULL};
+    rast_mesh mesh = {RAST_POINTS, 2, pos, col, 0, NULL, NULL};
     rast_clip_vertex out[2];
     rast_vertex_stage(&mesh, &all, out);
     for (int i = 0; i < 2; i++) {

@@ -35,6 +35,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* Buffer objects per object: positions, colours, indices, normals. */
+#define GL_SCENE_BUFFERS 4
+
 /* The largest value of a 24-bit depth buffer: the notes' ZR that fills it. */
 #define GL_SCENE_DEPTH_MAX 16777215.0
 
@@ -535,6 +538,114 @@ static rast_status gl_viewport(FILE *log, const rast_scene *sc, rast_error *err)
     return check_gl("setting the viewport", NULL, err);
 }
 
+/* ---- lighting (OpenGL 2.1 §2.14.1) ---- */
+
+static void gl_color4(GLfloat out[4], rast_color c)
+{
+    out[0] = (GLfloat)c.r;
+    out[1] = (GLfloat)c.g;
+    out[2] = (GLfloat)c.b;
+    out[3] = (GLfloat)c.a;
+}
+
+static void say_color(FILE *log, const char *call, const char *what, rast_color c)
+{
+    say(log, "    %s(%s, %.9g %.9g %.9g %.9g)\n", call, what, c.r, c.g, c.b, c.a);
+}
+
+/* The scene's lights, given while the modelview matrix holds the view alone
+ * (Vm ... V1, L): GL takes a light's position through the current
+ * modelview matrix when glLightfv is called, which puts the scene's world
+ * coordinates into eye coordinates once, as the scene format says. */
+static rast_status gl_lights(FILE *log, const rast_scene *sc, rast_error *err)
+{
+    const rast_lighting *lit = &sc->lighting;
+    if (lit->light_count == 0) {
+        return RAST_OK;
+    }
+    rast_object none;
+    memset(&none, 0, sizeof none);
+    say(log, "lights (the modelview matrix holds the view alone):\n");
+    rast_status st = gl_modelview(log, sc, &none, err);
+    if (st != RAST_OK) {
+        return st;
+    }
+    GLfloat c[4];
+    gl_color4(c, lit->ambient);
+    say_color(log, "glLightModelfv", "GL_LIGHT_MODEL_AMBIENT", lit->ambient);
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, c);
+    say(log, "    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_FALSE) "
+             "glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE)\n");
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_FALSE);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+    for (size_t i = 0; i < lit->light_count; i++) {
+        const rast_light *l = &lit->lights[i];
+        GLenum id = GL_LIGHT0 + (GLenum)i;
+        bool point = l->kind == RAST_LIGHT_POINT;
+        GLfloat pos[4] = {(GLfloat)l->v.x, (GLfloat)l->v.y, (GLfloat)l->v.z, point ? 1.0f : 0.0f};
+        say(log,
+            "    glEnable(GL_LIGHT%zu) glLightfv(GL_LIGHT%zu, GL_POSITION, %.9g %.9g %.9g %d)\n", i,
+            i, l->v.x, l->v.y, l->v.z, point ? 1 : 0);
+        glEnable(id);
+        glLightfv(id, GL_POSITION, pos);
+        gl_color4(c, l->ambient);
+        say_color(log, "glLightfv", "GL_AMBIENT", l->ambient);
+        glLightfv(id, GL_AMBIENT, c);
+        gl_color4(c, l->diffuse);
+        say_color(log, "glLightfv", "GL_DIFFUSE", l->diffuse);
+        glLightfv(id, GL_DIFFUSE, c);
+        gl_color4(c, l->specular);
+        say_color(log, "glLightfv", "GL_SPECULAR", l->specular);
+        glLightfv(id, GL_SPECULAR, c);
+        say(log, "    glLightf(GL_LIGHT%zu, GL_*_ATTENUATION, %.9g %.9g %.9g)\n", i, l->constant,
+            l->linear, l->quadratic);
+        glLightf(id, GL_CONSTANT_ATTENUATION, (GLfloat)l->constant);
+        glLightf(id, GL_LINEAR_ATTENUATION, (GLfloat)l->linear);
+        glLightf(id, GL_QUADRATIC_ATTENUATION, (GLfloat)l->quadratic);
+    }
+    return check_gl("setting the lights", NULL, err);
+}
+
+/* Lighting for one object: on for a mesh with normals (the scene gives
+ * them to every triangle mesh of a lit scene), with its material; the
+ * vertex colours as the ambient and diffuse colour through
+ * GL_COLOR_MATERIAL when the object says so. */
+static bool gl_object_lighting(FILE *log, const rast_object *obj)
+{
+    if (obj->mesh.normals == NULL) {
+        say(log, "  glDisable(GL_LIGHTING)\n");
+        glDisable(GL_LIGHTING);
+        return false;
+    }
+    const rast_material *m = &obj->material;
+    GLfloat c[4];
+    say(log, "  glEnable(GL_LIGHTING) glEnable(GL_NORMALIZE)\n");
+    glEnable(GL_LIGHTING);
+    glEnable(GL_NORMALIZE);
+    glDisable(GL_COLOR_MATERIAL);
+    gl_color4(c, m->ambient);
+    say_color(log, "glMaterialfv", "GL_FRONT_AND_BACK, GL_AMBIENT", m->ambient);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, c);
+    gl_color4(c, m->diffuse);
+    say_color(log, "glMaterialfv", "GL_FRONT_AND_BACK, GL_DIFFUSE", m->diffuse);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, c);
+    gl_color4(c, m->specular);
+    say_color(log, "glMaterialfv", "GL_FRONT_AND_BACK, GL_SPECULAR", m->specular);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, c);
+    gl_color4(c, m->emission);
+    say_color(log, "glMaterialfv", "GL_FRONT_AND_BACK, GL_EMISSION", m->emission);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, c);
+    say(log, "    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, %.9g)\n", m->shininess);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, (GLfloat)m->shininess);
+    if (obj->colors_material) {
+        say(log, "    glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE) "
+                 "glEnable(GL_COLOR_MATERIAL)\n");
+        glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+        glEnable(GL_COLOR_MATERIAL);
+    }
+    return true;
+}
+
 /* ---- per-object state and drawing ---- */
 
 static void gl_object_state(FILE *log, const rast_object *obj)
@@ -612,8 +723,8 @@ static GLenum mesh_mode(const rast_mesh *m, size_t *per, const char **name)
 /* The mesh through vertex arrays: each vertex's position and colour go to
  * GL as doubles (glVertex3d / glColor4d per vertex, in effect), the indices
  * in the model's order, so the last vertex of each triangle or line is GL's
- * provoking vertex for flat shading. With `names` (three buffer objects from
- * gl_scene_upload: positions, colours, indices), the same arrays are read
+ * provoking vertex for flat shading. With `names` (the buffer objects from
+ * gl_scene_upload: positions, colours, indices, normals), the same arrays are read
  * from those buffers instead, already checked and in floats. */
 static rast_status gl_draw_mesh(FILE *log, const rast_object *obj, const GLuint *names,
                                 rast_error *err)
@@ -630,20 +741,33 @@ static rast_status gl_draw_mesh(FILE *log, const rast_object *obj, const GLuint 
         m->vertex_count, names != NULL ? " from buffer objects" : "");
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_COLOR_ARRAY);
+    bool normals = gl_object_lighting(log, obj);
+    if (normals) {
+        say(log, "  glNormalPointer(%s)\n", names != NULL ? "from a buffer object" : "GL_DOUBLE");
+        glEnableClientState(GL_NORMAL_ARRAY);
+    }
     if (names == NULL) {
         glVertexPointer(3, GL_DOUBLE, (GLsizei)sizeof(rast_vec3), m->positions);
         glColorPointer(4, GL_DOUBLE, (GLsizei)sizeof(rast_color), m->colors);
+        if (normals) {
+            glNormalPointer(GL_DOUBLE, (GLsizei)sizeof(rast_vec3), m->normals);
+        }
         glDrawElements(mode, (GLsizei)m->index_count, GL_UNSIGNED_INT, m->indices);
     } else {
         glBindBuffer(GL_ARRAY_BUFFER, names[0]);
         glVertexPointer(3, GL_FLOAT, 0, NULL);
         glBindBuffer(GL_ARRAY_BUFFER, names[1]);
         glColorPointer(4, GL_FLOAT, 0, NULL);
+        if (normals) {
+            glBindBuffer(GL_ARRAY_BUFFER, names[3]);
+            glNormalPointer(GL_FLOAT, 0, NULL);
+        }
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, names[2]);
         glDrawElements(mode, (GLsizei)m->index_count, GL_UNSIGNED_INT, NULL);
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
         glBindBuffer(GL_ARRAY_BUFFER, 0);
     }
+    glDisableClientState(GL_NORMAL_ARRAY);
     glDisableClientState(GL_COLOR_ARRAY);
     glDisableClientState(GL_VERTEX_ARRAY);
     return RAST_OK;
@@ -676,7 +800,7 @@ static rast_status gl_object(FILE *log, const rast_scene *sc, size_t index, cons
     return st;
 }
 
-/* What every object shares: no lighting, blending, dithering, smoothing or
+/* What every object shares (lighting is set per object): no blending, dithering, smoothing or
  * multisampling; points and lines one pixel wide; filled polygons. */
 static void gl_fixed_state(FILE *log)
 {
@@ -712,6 +836,9 @@ static rast_status draw_scene(const rast_scene *scene, const gl_scene_buffers *b
     }
     gl_fixed_state(log);
     rast_status st = gl_viewport(log, scene, err);
+    if (st == RAST_OK) {
+        st = gl_lights(log, scene, err);
+    }
     if (st != RAST_OK) {
         return st;
     }
@@ -724,7 +851,8 @@ static rast_status draw_scene(const rast_scene *scene, const gl_scene_buffers *b
     glClearDepth(0.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     for (size_t i = 0; i < scene->object_count && st == RAST_OK; i++) {
-        st = gl_object(log, scene, i, buffers != NULL ? buffers->names + 3 * i : NULL, err);
+        st = gl_object(log, scene, i,
+                       buffers != NULL ? buffers->names + GL_SCENE_BUFFERS * i : NULL, err);
     }
     if (st == RAST_OK) {
         glFinish();
@@ -751,7 +879,7 @@ rast_status gl_scene_draw_buffers(const rast_scene *scene, const gl_scene_buffer
 
 /* A mesh's positions (3 per vertex) or colours (4 per vertex) as floats, in
  * a new array: what GL's vertex stage reads, since it works in floats. */
-typedef enum float_source { FLOATS_POSITIONS = 3, FLOATS_COLORS = 4 } float_source;
+typedef enum float_source { FLOATS_POSITIONS, FLOATS_COLORS, FLOATS_NORMALS } float_source;
 
 /* v as a float in *out; false when it is beyond a float's range (it would
  * turn into an infinity) or not a number. */
@@ -766,8 +894,8 @@ static bool as_float(double v, float *out)
 
 static bool vertex_floats(const rast_mesh *m, size_t i, float_source what, float *f)
 {
-    if (what == FLOATS_POSITIONS) {
-        const rast_vec3 *p = &m->positions[i];
+    if (what != FLOATS_COLORS) {
+        const rast_vec3 *p = (what == FLOATS_POSITIONS) ? &m->positions[i] : &m->normals[i];
         return as_float(p->x, f) && as_float(p->y, f + 1) && as_float(p->z, f + 2);
     }
     const rast_color *c = &m->colors[i];
@@ -780,7 +908,7 @@ static rast_status upload_floats(GLuint name, const rast_object *obj, float_sour
                                  rast_error *err)
 {
     const rast_mesh *m = &obj->mesh;
-    size_t k = (size_t)what;
+    size_t k = (what == FLOATS_COLORS) ? 4 : 3;
     if (m->vertex_count > SIZE_MAX / (k * sizeof(float))) {
         return rast_error_at_loc(err, RAST_ELIMIT, obj->loc, "%s: too many vertices", obj->kind);
     }
@@ -795,7 +923,10 @@ static rast_status upload_floats(GLuint name, const rast_object *obj, float_sour
             free(f);
             return rast_error_at_loc(err, RAST_ELIMIT, obj->loc,
                                      "%s: vertex %zu has a %s that does not fit a float", obj->kind,
-                                     i + 1, what == FLOATS_POSITIONS ? "coordinate" : "colour");
+                                     i + 1,
+                                     what == FLOATS_POSITIONS ? "coordinate"
+                                     : what == FLOATS_COLORS  ? "colour"
+                                                              : "normal");
         }
     }
     glBindBuffer(GL_ARRAY_BUFFER, name);
@@ -805,7 +936,8 @@ static rast_status upload_floats(GLuint name, const rast_object *obj, float_sour
     return RAST_OK;
 }
 
-static rast_status upload_object(const rast_object *obj, const GLuint names[3], rast_error *err)
+static rast_status upload_object(const rast_object *obj, const GLuint names[GL_SCENE_BUFFERS],
+                                 rast_error *err)
 {
     const rast_mesh *m = &obj->mesh;
     size_t per = 3;
@@ -818,6 +950,9 @@ static rast_status upload_object(const rast_object *obj, const GLuint names[3], 
     st = upload_floats(names[0], obj, FLOATS_POSITIONS, err);
     if (st == RAST_OK) {
         st = upload_floats(names[1], obj, FLOATS_COLORS, err);
+    }
+    if (st == RAST_OK && m->normals != NULL) {
+        st = upload_floats(names[3], obj, FLOATS_NORMALS, err);
     }
     if (st == RAST_OK) {
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, names[2]);
@@ -839,21 +974,21 @@ rast_status gl_scene_upload(const rast_scene *scene, gl_scene_buffers *out, rast
         return rast_error_set(err, RAST_EINVAL, "no scene");
     }
     size_t n = scene->object_count;
-    if (n > (size_t)INT_MAX / 3) {
+    if (n > (size_t)INT_MAX / GL_SCENE_BUFFERS) {
         return rast_error_set(err, RAST_ELIMIT, "too many objects for OpenGL's buffer objects");
     }
     if (n == 0) {
         return RAST_OK;
     }
-    out->names = calloc(3 * n, sizeof *out->names);
+    out->names = calloc(GL_SCENE_BUFFERS * n, sizeof *out->names);
     if (out->names == NULL) {
         return rast_error_set(err, RAST_ENOMEM, "out of memory for the buffer objects");
     }
     out->object_count = n;
-    glGenBuffers((GLsizei)(3 * n), out->names);
+    glGenBuffers((GLsizei)(GL_SCENE_BUFFERS * n), out->names);
     rast_status st = check_gl("creating the buffer objects", NULL, err);
     for (size_t i = 0; i < n && st == RAST_OK; i++) {
-        st = upload_object(&scene->objects[i], out->names + 3 * i, err);
+        st = upload_object(&scene->objects[i], out->names + GL_SCENE_BUFFERS * i, err);
     }
     if (st != RAST_OK) {
         gl_scene_buffers_free(out);
@@ -867,7 +1002,7 @@ void gl_scene_buffers_free(gl_scene_buffers *buffers)
         return;
     }
     if (buffers->names != NULL && buffers->object_count > 0) {
-        glDeleteBuffers((GLsizei)(3 * buffers->object_count), buffers->names);
+        glDeleteBuffers((GLsizei)(GL_SCENE_BUFFERS * buffers->object_count), buffers->names);
     }
     free(buffers->names);
     memset(buffers, 0, sizeof *buffers);

@@ -46,11 +46,11 @@
 rast_status gl_scene_draw(const rast_scene *scene, FILE *log, rast_error *err);
 
 /* The meshes of a scene in GL buffer objects, for drawing it many times
- * (rast-bench): three per object, its positions and its colours as floats
- * and its indices as they are. */
+ * (rast-bench): four per object, its positions and its colours as floats,
+ * its indices as they are, and its normals as floats (a lit mesh only). */
 typedef struct gl_scene_buffers {
     size_t object_count;
-    unsigned *names; /* 3 * object_count GL buffer names: positions, colours, indices */
+    unsigned *names; /* 4 * object_count GL buffer names: positions, colours, indices, normals */
 } gl_scene_buffers;
 
 /* Check every mesh and copy it into new buffer objects of the current

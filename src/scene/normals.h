@@ -1,0 +1,38 @@
+/*
+ * scene/normals.h - the normals of a lit scene's triangle meshes
+ * (normals.c), given once the whole scene is read, since a light may come
+ * after the objects it lights.
+ *
+ * Each corner of each triangle gets a normal, in object coordinates:
+ *   sphere                 the exact one, the direction from the centre;
+ *   cube, pyramid, quad,   the exact one, the face's own (their faces are
+ *   grid                   flat);
+ *   obj, corners with vn   the file's;
+ *   any other corner       computed: with `shading flat` the face's normal;
+ *                          with `shading smooth` the sum of the normals
+ *                          (each as long as twice its face's area) of the
+ *                          faces meeting at that place (vertices at the very
+ *                          same position count as one place) whose normal
+ *                          lies within SCENE_CREASE_DEG of this face's, so
+ *                          an edge sharper than that stays sharp.
+ * A vertex whose corners got different normals is then split into one
+ * vertex per normal (same position and colour), since OpenGL gives a vertex
+ * one normal. Not part of the public API.
+ */
+#ifndef RAST_SCENE_NORMALS_H
+#define RAST_SCENE_NORMALS_H
+
+#include "scene/parser.h"
+
+#include "rast/scene.h"
+
+/* Faces meeting at more than this angle keep their own normals. */
+#define SCENE_CREASE_DEG 60.0
+
+/* Normals for object `index` of the scene (a triangle mesh): corners holds
+ * one normal per index from the file (x NaN: none), or is NULL. Splitting
+ * vertices counts against RAST_SCENE_MAX_VERTICES (RAST_ELIMIT, located at
+ * the object). */
+rast_status scene_object_normals(scene_parser *p, size_t index, const rast_vec3 *corners);
+
+#endif
