@@ -6,7 +6,8 @@
  * row, then for each vertex its homogeneous coordinates after each stage:
  * object, world, eye, clip (x y z w), the cube coordinates after the divide,
  * window; the clip planes it fails; and its pixel and stored depth, or that
- * it lies outside the volume. The notes' §3.2.4 example (n = 2, f = 4) reads
+ * it lies outside the volume; for a lit object, its normal in eye
+ * coordinates and each term of its lit colour. The notes' §3.2.4 example (n = 2, f = 4) reads
  * (3, -2, -3) -> clip (3, -2, -1, 3) -> cube (1, -0.6667, -0.3333).
  */
 #include "pipeline/stages.h"
@@ -83,6 +84,46 @@ static void trace_planes(FILE *out, unsigned code)
         }
     }
     fprintf(out, "\n");
+}
+
+static void print_rgb(FILE *out, const char *label, rast_color c)
+{
+    double a[3] = {c.r, c.g, c.b};
+    print_tuple(out, label, a, 3);
+}
+
+static void print_vec3(FILE *out, const char *label, rast_vec3 v)
+{
+    double a[3] = {v.x, v.y, v.z};
+    print_tuple(out, label, a, 3);
+}
+
+/* A lit vertex: its normal into eye coordinates, then every term of the
+ * lighting equation (pipeline/lighting.c) and their sum. */
+static void trace_lighting(FILE *out, const rast_vertex_lighting *lit, const rast_mesh *mesh,
+                           size_t i)
+{
+    char b[3][48];
+    rast_lit_vertex v;
+    rast_light_vertex(lit, mesh->positions[i], mesh->normals[i], mesh->colors[i], &v);
+    print_vec3(out, "normal", mesh->normals[i]);
+    print_vec3(out, "eye n", v.normal);
+    print_vec3(out, "unit n", v.unit);
+    print_rgb(out, "emit", v.emission);
+    print_rgb(out, "ambient", v.scene_ambient);
+    for (size_t k = 0; k < lit->light_count; k++) {
+        const rast_light_terms *t = &v.light[k];
+        fprintf(out, "  light %zu  n.l %s, n.h %s, attenuation %s\n", k,
+                rast_trace_number(t->n_dot_l, b[0], sizeof b[0]),
+                rast_trace_number(t->n_dot_h, b[1], sizeof b[1]),
+                rast_trace_number(t->attenuation, b[2], sizeof b[2]));
+        print_rgb(out, "  amb", t->ambient);
+        print_rgb(out, "  diff", t->diffuse);
+        print_rgb(out, "  spec", t->specular);
+    }
+    print_rgb(out, "sum", v.sum);
+    double c[4] = {v.color.r, v.color.g, v.color.b, v.color.a};
+    print_tuple(out, "colour", c, 4);
 }
 
 static void trace_vertex(FILE *out, const rast_scene *scene, const rast_object_matrices *m,
@@ -173,12 +214,22 @@ void rast_trace_object(rast_trace_state *ts, const rast_scene *scene, size_t ind
     rast_trace_matrix(out, "S_fov", &m->fov);
     rast_trace_matrix(out, "N", &m->n);
     rast_trace_matrix(out, "T", &m->t);
+    rast_vertex_lighting lit;
+    bool lit_on = rast_lighting_prepare(scene, obj, m, &lit);
+    if (lit_on) {
+        fprintf(out, "lit: n goes to eye coordinates as n . (M_model . M_view)_3x3^-T, then is "
+                     "normalised; colour = emit + ambient + the sum over lights of "
+                     "attenuation (amb + diff + spec), clamped\n");
+    }
     for (size_t i = 0; i < obj->mesh.vertex_count; i++) {
         if (ts->printed >= ts->limit) {
             trace_stop(ts);
             return;
         }
         trace_vertex(out, scene, m, obj->mesh.positions[i], i);
+        if (lit_on) {
+            trace_lighting(out, &lit, &obj->mesh, i);
+        }
         ts->printed++;
     }
 }
