@@ -2,6 +2,7 @@
 #include "scene/obj.h"
 
 #include "scene/lexer.h"
+#include "scene/mtl.h"
 #include "scene/numbers.h"
 #include "scene/shown.h"
 #include "scene/triangulate.h"
@@ -42,7 +43,11 @@ typedef struct obj_reader {
     uint32_t *tri; /* and its triangles, as corner numbers */
     size_t tri_cap;
     scene_tri_work work;
-    uint32_t warned; /* the skipped statements already warned of, a bit each */
+    uint32_t warned;          /* the skipped statements already warned of, a bit each */
+    scene_mtl_list mtls;      /* every material of the files `mtllib` named */
+    const scene_mtl *current; /* what `usemtl` picked (NULL: none) */
+    const scene_mtl *used;    /* the first a face was drawn with */
+    bool warned_materials;    /* that faces use more than one */
     /* The physical line being read, without a final backslash. */
     scene_lines lines;
     const char *text;
@@ -483,6 +488,83 @@ static rast_status obj_points(obj_reader *r, const obj_token *p)
     return s;
 }
 
+/* ---- materials ---- */
+
+/* mtllib FILE...: read each MTL file (a missing one is a warning). */
+static rast_status obj_mtllib(obj_reader *r, const obj_token *at)
+{
+    obj_token t;
+    bool got;
+    rast_status s;
+    size_t n = 0;
+    while ((s = obj_next(r, &t, &got)) == RAST_OK && got) {
+        char *name = scene_strndup(r->mem, t.s, t.n);
+        if (name == NULL) {
+            return obj_nomem(r, &t);
+        }
+        s = scene_mtl_read(&r->mtls, name, r->file, t.line, t.col, r->mem, r->warn, r->err);
+        free(name);
+        if (s != RAST_OK) {
+            return s;
+        }
+        n++;
+    }
+    if (s == RAST_OK && n == 0) {
+        return scene_fail(r->err, r->file, at->line, at->col, RAST_EPARSE,
+                          "'mtllib' needs the name of an MTL file");
+    }
+    return s;
+}
+
+/* usemtl NAME: the material of the faces that follow (a name left out is
+ * the empty name, which `newmtl` may give too). */
+static rast_status obj_usemtl(obj_reader *r, const obj_token *at)
+{
+    obj_token t = *at;
+    bool got;
+    rast_status s = obj_next(r, &t, &got);
+    if (s != RAST_OK) {
+        return s;
+    }
+    if (!got) {
+        t.s = "";
+        t.n = 0;
+    }
+    r->current = scene_mtl_find(&r->mtls, t.s, t.n);
+    char shown[SCENE_SHOWN_SIZE];
+    if (r->current == NULL &&
+        !scene_warn(r->warn, r->mem, r->file, t.line, t.col,
+                    "material '%s' is in no MTL file read: the faces after it keep the "
+                    "object's colours",
+                    scene_shown(t.s, t.n, shown))) {
+        return obj_nomem(r, &t);
+    }
+    return RAST_OK;
+}
+
+/* A face drawn with the current material: the object takes the first; a
+ * second is a warning, once. */
+static rast_status obj_face_material(obj_reader *r, const obj_token *f)
+{
+    if (r->current == NULL || r->current == r->used) {
+        return RAST_OK;
+    }
+    if (r->used == NULL) {
+        r->used = r->current;
+        return RAST_OK;
+    }
+    if (r->warned_materials) {
+        return RAST_OK;
+    }
+    r->warned_materials = true;
+    return scene_warn(r->warn, r->mem, r->file, f->line, f->col,
+                      "these faces use material '%s' but rast gives an OBJ object one material: "
+                      "all its faces use the first, '%s'",
+                      r->current->name, r->used->name)
+               ? RAST_OK
+               : obj_nomem(r, f);
+}
+
 /* ---- statements ---- */
 
 /* Statements rast skips, with a warning the first time each is met in a
@@ -528,12 +610,19 @@ static bool obj_skip(obj_reader *r, const obj_token *t, rast_status *s)
 
 static rast_status obj_statement(obj_reader *r, const obj_token *t)
 {
-    static const char *const ignored[] = {"o", "g", "s", "usemtl", "mtllib"};
+    static const char *const ignored[] = {"o", "g", "s"};
     if (obj_is(t, "v")) {
         return obj_vertex(r, t);
     }
     if (obj_is(t, "f")) {
-        return obj_face(r, t);
+        rast_status s = obj_face(r, t);
+        return s == RAST_OK ? obj_face_material(r, t) : s;
+    }
+    if (obj_is(t, "mtllib")) {
+        return obj_mtllib(r, t);
+    }
+    if (obj_is(t, "usemtl")) {
+        return obj_usemtl(r, t);
     }
     if (obj_is(t, "l")) {
         return obj_polyline(r, t);
@@ -559,7 +648,7 @@ static rast_status obj_statement(obj_reader *r, const obj_token *t)
     }
     return obj_fail(
         r, t, RAST_EPARSE, "unsupported OBJ statement ", t,
-        " (rast draws v, f, l and p, reads vn, ignores vt, o, g, s, usemtl and mtllib, and "
+        " (rast draws v, f, l and p, reads vn, mtllib and usemtl, ignores vt, o, g and s, and "
         "skips display and free-form statements with a warning)");
 }
 
@@ -640,6 +729,10 @@ static rast_status obj_finish(obj_reader *r, scene_obj *out)
                           r->nv, RAST_SCENE_MAX_VERTICES);
     }
     out->has_colors = (r->colored == r->nv);
+    if (r->used != NULL) {
+        out->has_material = true;
+        out->material = r->used->m;
+    }
     for (size_t i = 0; !out->has_colors && r->colored > 0 && i < r->nv; i++) {
         r->col[i] = (rast_color){1, 1, 1, 1};
     }
@@ -705,6 +798,7 @@ rast_status scene_obj_parse(const char *text, size_t len, const scene_file *file
     for (int k = 0; k < 3; k++) {
         free(r.kind[k].idx);
     }
+    scene_mtl_free(&r.mtls);
     free(r.corner);
     free(r.corner_vn);
     free(r.vn);

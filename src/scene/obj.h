@@ -13,12 +13,14 @@
  * (relative: -1 is the latest written), naming only what is written above.
  *
  * Read: vn, the normals a face corner v//vn or v/vt/vn names (used when
- * the scene is lit). Read and ignored: vt (counted, for the indices), o,
- * g, s, usemtl, mtllib. Skipped with one warning per kind and file: the display and
- * render attributes (usemap, maplib, lod, bevel, c_interp, d_interp,
- * shadow_obj, trace_obj, ctech, stech) and the free-form geometry (vp,
- * cstype, deg, bmat, step, curv, curv2, surf, parm, trim, hole, scrv, sp,
- * end, con, mg). Anything else is an error.
+ * the scene is lit); mtllib FILE..., each an MTL file (scene/mtl.h; one
+ * that cannot be read is a warning), and usemtl NAME, the material of the
+ * faces after it (an unknown name is a warning): the object takes the first
+ * material a face is drawn with, and a face drawn with another is a
+ * warning, once. Read and ignored: vt (counted, for the indices), o, g, s. Skipped with one warning
+ * per kind and file: the display and render attributes (usemap, maplib, lod, bevel, c_interp,
+ * d_interp, shadow_obj, trace_obj, ctech, stech) and the free-form geometry (vp, cstype, deg, bmat,
+ * step, curv, curv2, surf, parm, trim, hole, scrv, sp, end, con, mg). Anything else is an error.
  *
  * Text: lines end in LF or CRLF, the last may have no line end, a UTF-8
  * byte-order mark at the start is skipped, `#` starts a comment, and a
@@ -45,6 +47,10 @@ typedef struct scene_obj {
      * (x NaN where the corner named none), or NULL when no corner named
      * one. */
     rast_vec3 *corner_normals;
+    /* The material of the faces (scene/mtl.h): the first one a face was
+     * drawn with, when any was. */
+    bool has_material;
+    rast_material material;
 } scene_obj;
 
 /* Parse OBJ text. The vertex copies of all kinds together are at most

@@ -185,6 +185,7 @@ static rast_status scene_obj_divisions(scene_parser *p, const scene_call *call)
 static rast_status scene_obj_material(scene_parser *p, const scene_call *call)
 {
     scene_object_ctx *c = call->ctx;
+    c->material_given = true;
     return scene_parse_material(p, call, &c->obj.material, &c->obj.colors_material);
 }
 

@@ -60,7 +60,8 @@ struct scene_object_ctx {
     size_t vert_count, vert_cap;
     double radius, size;
     long slices, stacks, divisions;
-    rast_object obj; /* what is being built */
+    bool material_given; /* a `material` block: it wins over an MTL file's */
+    rast_object obj;     /* what is being built */
 };
 
 /* Make the object's mesh, colour it, and add it to the scene (which then

@@ -101,10 +101,15 @@ static rast_status scene_obj_file_mesh(scene_parser *p, scene_object_ctx *c)
             break;
         }
     }
-    /* The faces' normals, when the faces are the object's mesh. */
+    /* The faces' normals and material, when the faces are the object's
+     * mesh; a material block of the scene wins over the file's. */
     if (s == RAST_OK && c->obj.mesh.primitive == RAST_TRIANGLES) {
         c->corner_normals = extra->corner_normals;
         extra->corner_normals = NULL;
+        if (extra->has_material && !c->material_given) {
+            c->obj.material = extra->material;
+            c->obj.colors_material = false;
+        }
     }
     free(text.data);
     free(path);

@@ -282,6 +282,62 @@ static void the_trace_shows_a_lit_vertex_term_by_term(void **state)
     free(t);
 }
 
+/* ---- MTL files ---- */
+
+static bool has_warning(const rast_scene *s, const char *text)
+{
+    for (size_t i = 0; i < s->warning_count; i++) {
+        if (strstr(s->warnings[i], text) != NULL) {
+            return true;
+        }
+    }
+    return false;
+}
+
+static void mtl_materials_are_read(void **state)
+{
+    (void)state;
+    work_dir();
+    test_write_file(WORK "/m.mtl", "# two materials\nnewmtl red\nKa 0.1 0.2 0.3\nKd 0.9 0.1 0.1\n"
+                                   "Ks 0.5\nNs 500\nd 0.75\nillum 2\nmap_Kd red.png\n"
+                                   "newmtl blue\nKd 0 0 1\n");
+    test_write_file(WORK "/m.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\n"
+                                   "f 1 2 3\nusemtl blue\nf 1 3 2\n");
+    rast_scene s;
+    load("object obj \"m.obj\"\n", &s);
+    const rast_object *o = &s.objects[0];
+    assert_false(o->colors_material);
+    const rast_material *m = &o->material;
+    check_near(m->ambient.g, 0.2, 0, "Ka", __FILE__, __LINE__);
+    check_near(m->diffuse.r, 0.9, 0, "Kd", __FILE__, __LINE__);
+    check_near(m->specular.b, 0.5, 0, "Ks, one number for three", __FILE__, __LINE__);
+    check_near(m->shininess, 128, 0, "Ns, clamped to GL's range", __FILE__, __LINE__);
+    check_near(m->diffuse.a, 0.75, 0, "d", __FILE__, __LINE__);
+    assert_true(has_warning(&s, "m.mtl:8:1: warning: 'illum' skipped"));
+    assert_true(has_warning(&s, "m.mtl:9:1: warning: 'map_Kd' skipped"));
+    assert_true(has_warning(&s, "m.obj:8:1: warning: these faces use material 'blue'"));
+    rast_scene_free(&s);
+    /* The scene's own material wins over the file's. */
+    load("object obj \"m.obj\" {\n  material {\n    shininess 3\n  }\n}\n", &s);
+    check_near(s.objects[0].material.shininess, 3, 0, "the scene's", __FILE__, __LINE__);
+    check_near(s.objects[0].material.diffuse.r, 0.8, 0, "GL's default", __FILE__, __LINE__);
+    rast_scene_free(&s);
+}
+
+static void a_missing_mtl_is_a_warning(void **state)
+{
+    (void)state;
+    work_dir();
+    test_write_file(WORK "/lost.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nmtllib  gone.mtl\n"
+                                      "usemtl red\nf 1 2 3\n");
+    rast_scene s;
+    load("object obj \"lost.obj\"\n", &s);
+    assert_true(has_warning(&s, "lost.obj:4:9: warning: cannot read MTL file"));
+    assert_true(has_warning(&s, "lost.obj:5:8: warning: material 'red' is in no MTL file read"));
+    assert_true(s.objects[0].colors_material);
+    rast_scene_free(&s);
+}
+
 /* ---- errors ---- */
 
 static void fails(const char *text, const char *want)
@@ -334,6 +390,8 @@ int main(void)
         cmocka_unit_test(unlit_scenes_keep_their_meshes),
         cmocka_unit_test(a_light_from_plus_z_lights_a_face_facing_plus_z),
         cmocka_unit_test(the_trace_shows_a_lit_vertex_term_by_term),
+        cmocka_unit_test(mtl_materials_are_read),
+        cmocka_unit_test(a_missing_mtl_is_a_warning),
         cmocka_unit_test(bad_lighting_is_a_located_error),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -194,7 +194,7 @@ static void byte_order_marks(void **state)
     parse_fails(
         "v 0 0 0\n\xEF\xBB\xBFv 1 0 0\n",
         "m.obj:2:1: error: unsupported OBJ statement '<U+FEFF>v' (rast draws v, f, l and "
-        "p, reads vn, ignores vt, o, g, s, usemtl and mtllib, and skips display and free-form "
+        "p, reads vn, mtllib and usemtl, ignores vt, o, g and s, and skips display and free-form "
         "statements with a warning)");
     parse_fails("\xFF\xFE"
                 "v\0 0\0",
