@@ -20,7 +20,8 @@ picture. Each run must either
 
 and never crash, abort, hang or (in the sanitizer build) report a leak or
 any other error. The cases: the default scene on one worker thread, and on
-two with --depth-out; an OBJ model; a scene of includes and groups; lines
+two with --depth-out; an OBJ model; a lit OBJ model with normals and an MTL
+material; a scene of includes and groups; lines
 and points; rast-diff comparing two of those pictures, one read from
 standard input, with --diff. Small images keep it quick; the runs go two
 at a time.
@@ -55,6 +56,8 @@ def cases(src, work):
              ["render", "-q", "--threads", "2"] + SIZE + ["-o", "{OUT}", "--depth-out", "{DEPTH}"],
              None, 1),
         Case("obj", "rast", ["render", os.path.join(scenes, "obj-house.scene")] + one, None, 1),
+        Case("lit-obj", "rast", ["render", os.path.join(scenes, "lit-mesh-vn.scene")] + one,
+             None, 1),
         Case("includes", "rast", ["render", os.path.join(scenes, "include-demo.scene")] + one,
              None, 1),
         Case("lines-points", "rast", ["render", os.path.join(scenes, "lines-points.scene")] + one,
