@@ -157,9 +157,12 @@ rast_status scene_read_file(scene_mem *mem, const char *path, bool allow_stdin, 
     size_t size = sb.st_size > 0 ? (size_t)sb.st_size : 0; /* a regular file's */
     FILE *f = fdopen(fd, "rb");
     if (f == NULL) {
-        scene_reason(errno, why, why_size);
+        int e = errno;
+        scene_reason(e, why, why_size);
         close(fd);
-        return RAST_EIO;
+        /* Out of memory is not a file that cannot be read: a reader that
+         * only warns about a missing file must still fail. */
+        return e == ENOMEM ? RAST_ENOMEM : RAST_EIO;
     }
     errno = 0;
     rast_status st = scene_read_stream(mem, f, size, out, why, why_size);
