@@ -206,12 +206,12 @@ typedef struct rast_scene {
     rast_object *objects;
     size_t object_count;
     /* Every file name the scene came from (the scene, its includes, its
-     * OBJ files); rast_source_loc.file points into these. */
+     * OBJ and MTL files); rast_source_loc.file points into these. */
     char **files;
     size_t file_count;
     /* Every file the loader opened and read, once each: the scene file (and
      * standard input when it was redirected from a regular file), each
-     * included file and each OBJ file. Text from rast_scene_load_string is
+     * included file, each OBJ file and each MTL file. Text from rast_scene_load_string is
      * not among them (only the files it includes are); the default scene
      * has none. */
     rast_scene_input *inputs;
@@ -220,8 +220,10 @@ typedef struct rast_scene {
      * (`FILE:LINE:COL: warning: ...`, then the include chain that first
      * reached it), in the order met, each place once, at most
      * RAST_SCENE_MAX_WARNINGS: today the
-     * statements of an OBJ file that rast does not draw (docs/scene-format.md,
-     * "OBJ files"). A program shows them; rendering does not depend on them. */
+     * statements of an OBJ or MTL file that rast does not read, an MTL file
+     * that cannot be read and a material that is not there
+     * (docs/scene-format.md, "OBJ files"). A program shows them; rendering
+     * does not depend on them. */
     char **warnings;
     size_t warning_count;
 } rast_scene;

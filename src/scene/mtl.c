@@ -244,6 +244,14 @@ rast_status scene_mtl_read(scene_mtl_list *list, const char *path, const scene_f
     r.err = err;
     s = mtl_parse(&r, text.data, text.len);
     free(text.data);
+    if (s == RAST_OK && !scene_reserve(mem, (void **)&list->inputs, &list->input_cap,
+                                       list->input_count + 1, sizeof *list->inputs)) {
+        s = scene_fail_nomem(err, obj, line, col);
+    }
+    if (s == RAST_OK) {
+        list->inputs[list->input_count++] = (scene_mtl_input){full, text.id};
+        return RAST_OK;
+    }
     free(full);
     return s;
 }
@@ -263,6 +271,10 @@ void scene_mtl_free(scene_mtl_list *list)
     for (size_t i = 0; i < list->count; i++) {
         free(list->items[i].name);
     }
+    for (size_t i = 0; i < list->input_count; i++) {
+        free(list->inputs[i].path);
+    }
     free(list->items);
+    free(list->inputs);
     memset(list, 0, sizeof *list);
 }

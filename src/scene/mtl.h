@@ -23,15 +23,22 @@ typedef struct scene_mtl {
     rast_material m;
 } scene_mtl;
 
+/* An MTL file that was read, for the scene's list of inputs. */
+typedef struct scene_mtl_input {
+    char *path;
+    scene_file_id id;
+} scene_mtl_input;
+
 typedef struct scene_mtl_list {
     scene_mtl *items;
     size_t count, cap;
+    scene_mtl_input *inputs;
+    size_t input_count, input_cap;
 } scene_mtl_list;
 
 /* Read the MTL file `path` (as the OBJ file `obj` names it on line
- * line, column col) into list. A file that cannot be read is a warning at
- * that place, not an error; a malformed statement is an error located in
- * the MTL file. */
+ * line, column col) into list, and add it to list->inputs. A file that cannot be read is a warning
+ * at that place, not an error; a malformed statement is an error located in the MTL file. */
 rast_status scene_mtl_read(scene_mtl_list *list, const char *path, const scene_file *obj, int line,
                            int col, scene_mem *mem, scene_warnings *warn, rast_error *err);
 /* The material called name[0..n), or NULL. */

@@ -733,6 +733,8 @@ static rast_status obj_finish(obj_reader *r, scene_obj *out)
         out->has_material = true;
         out->material = r->used->m;
     }
+    out->mtls = r->mtls;
+    r->mtls = (scene_mtl_list){0};
     for (size_t i = 0; !out->has_colors && r->colored > 0 && i < r->nv; i++) {
         r->col[i] = (rast_color){1, 1, 1, 1};
     }
@@ -747,6 +749,7 @@ void scene_obj_free(scene_obj *obj)
         free(obj->part[k].indices);
     }
     free(obj->corner_normals);
+    scene_mtl_free(&obj->mtls);
     memset(obj, 0, sizeof *obj);
 }
 

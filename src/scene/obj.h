@@ -31,6 +31,7 @@
 #define RAST_SCENE_OBJ_H
 
 #include "scene/context.h"
+#include "scene/mtl.h"
 
 #include "rast/scene.h"
 
@@ -51,6 +52,7 @@ typedef struct scene_obj {
      * drawn with, when any was. */
     bool has_material;
     rast_material material;
+    scene_mtl_list mtls; /* every MTL file read (mtls.inputs), for the scene's inputs */
 } scene_obj;
 
 /* Parse OBJ text. The vertex copies of all kinds together are at most

@@ -111,6 +111,14 @@ static rast_status scene_obj_file_mesh(scene_parser *p, scene_object_ctx *c)
             c->obj.colors_material = false;
         }
     }
+    /* The MTL files are inputs of the scene too. */
+    for (size_t i = 0; s == RAST_OK && i < extra->mtls.input_count; i++) {
+        const scene_mtl_input *in = &extra->mtls.inputs[i];
+        const char *mtl = scene_add_file(p, in->path);
+        if (mtl == NULL || !scene_add_input(p, mtl, in->id)) {
+            s = scene_nomem(p, &c->at);
+        }
+    }
     free(text.data);
     free(path);
     return s;

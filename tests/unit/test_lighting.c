@@ -316,6 +316,12 @@ static void mtl_materials_are_read(void **state)
     assert_true(has_warning(&s, "m.mtl:8:1: warning: 'illum' skipped"));
     assert_true(has_warning(&s, "m.mtl:9:1: warning: 'map_Kd' skipped"));
     assert_true(has_warning(&s, "m.obj:8:1: warning: these faces use material 'blue'"));
+    /* The MTL file is one of the scene's inputs (an output may not be it). */
+    bool listed = false;
+    for (size_t i = 0; i < s.input_count; i++) {
+        listed |= strstr(s.inputs[i].name, "/m.mtl") != NULL;
+    }
+    assert_true(listed);
     rast_scene_free(&s);
     /* The scene's own material wins over the file's. */
     load("object obj \"m.obj\" {\n  material {\n    shininess 3\n  }\n}\n", &s);
