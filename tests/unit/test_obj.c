@@ -33,6 +33,8 @@ static rast_status parse_n(const char *text, size_t len, size_t max_v, size_t ma
     if (colored != NULL) {
         *colored = obj.has_colors;
     }
+    obj.part[RAST_TRIANGLES] = (rast_mesh){0};
+    scene_obj_free(&obj); /* what else it read: normals, materials */
     return st;
 }
 
