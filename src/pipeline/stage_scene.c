@@ -101,6 +101,20 @@ static rast_vec3 point_of(rast_vec4 h)
     return rast_vec3_make(h.x / h.w, h.y / h.w, h.z / h.w);
 }
 
+/* The vertex stage as the renderer runs it: clip coordinates and the
+ * colours the pipeline draws, lit when the object is (so a derived scene
+ * needs no lights of its own). */
+static void vertex_colours(const rast_scene *scene, const rast_object *obj,
+                           const rast_object_matrices *mats, rast_clip_vertex *cv)
+{
+    rast_mat4 clip = rast_object_clip_matrix(mats);
+    rast_vertex_stage(&obj->mesh, &clip, cv);
+    rast_vertex_lighting lit;
+    if (rast_lighting_prepare(scene, obj, mats, &lit)) {
+        rast_light_vertices(&lit, &obj->mesh, cv, 0, obj->mesh.vertex_count);
+    }
+}
+
 /* ---- the world scene ----------------------------------------------------- */
 
 typedef struct box3 {
@@ -135,8 +149,7 @@ static rast_status world_object(stage_writer *w, const rast_scene *scene, size_t
     if (cv == NULL) {
         return rast_error_set(w->err, RAST_ENOMEM, "error: out of memory for the stage scenes");
     }
-    rast_mat4 clip = rast_object_clip_matrix(&mats);
-    rast_vertex_stage(m, &clip, cv); /* the colours the pipeline draws */
+    vertex_colours(scene, obj, &mats, cv);
     open_object(w, obj, index);
     for (size_t i = 0; i < m->index_count && w->vertices < STAGE_MAX_VERTICES; i++) {
         uint32_t v = m->indices[i];
@@ -306,8 +319,7 @@ static rast_status cube_object(stage_writer *w, const rast_scene *scene, size_t 
     if (cv == NULL) {
         return rast_error_set(w->err, RAST_ENOMEM, "error: out of memory for the stage scenes");
     }
-    rast_mat4 clip = rast_object_clip_matrix(&mats);
-    rast_vertex_stage(m, &clip, cv);
+    vertex_colours(scene, obj, &mats, cv);
     open_object(w, obj, index);
     bool flat = obj->shading == RAST_SHADE_FLAT;
     size_t per = m->primitive == RAST_TRIANGLES ? 3 : m->primitive == RAST_LINES ? 2 : 1;

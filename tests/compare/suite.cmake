@@ -87,7 +87,8 @@ endforeach()
 # The stage scenes of `rast render --stages` (rast/stages.h): world.scene
 # and cube.scene derived from a few scenes of scenes/ at test time, then
 # compared like any other scene. compare_stages_<scene> writes them.
-set(CMP_STAGE_SOURCES clip-all-six cube-perspective-solid culling lines-points shading-flat-smooth)
+set(CMP_STAGE_SOURCES clip-all-six cube-perspective-solid culling lines-points lit-specular
+  shading-flat-smooth)
 foreach(src IN LISTS CMP_STAGE_SOURCES)
   set(dir ${CMP_OUT}/stages-of-${src})
   add_test(NAME compare_stages_${src}
