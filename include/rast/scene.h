@@ -173,6 +173,9 @@ typedef struct rast_lighting {
     rast_light lights[RAST_SCENE_MAX_LIGHTS];
     size_t light_count;
     rast_color ambient; /* the global ambient light (GL_LIGHT_MODEL_AMBIENT) */
+    /* GL_LIGHT_MODEL_TWO_SIDE: a triangle seen from behind (clockwise in
+     * window coordinates) takes the colours lit with its normals reversed. */
+    bool two_sided;
 } rast_lighting;
 
 typedef struct rast_camera {

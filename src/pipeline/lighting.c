@@ -159,3 +159,16 @@ void rast_light_vertices(const rast_vertex_lighting *lit, const rast_mesh *mesh,
         out[i].color = v.color;
     }
 }
+
+void rast_light_vertices_back(const rast_vertex_lighting *lit, const rast_mesh *mesh,
+                              rast_color *out, size_t first, size_t end)
+{
+    for (size_t i = first; i < end; i++) {
+        /* GL's back colour: the same material lit with the normal reversed. */
+        rast_vec3 n = mesh->normals[i];
+        rast_vec3 back = {-n.x, -n.y, -n.z};
+        rast_lit_vertex v;
+        rast_light_vertex(lit, mesh->positions[i], back, mesh->colors[i], &v);
+        out[i] = v.color;
+    }
+}

@@ -43,6 +43,11 @@ typedef struct work {
      * pieces of one clipped triangle are counted as that one triangle. */
     uint32_t *source;
     size_t source_cap;
+    /* Two-sided lighting (back_on): for each window vertex, its colour lit
+     * with the normal reversed, which a triangle seen from behind takes. */
+    rast_color *back;
+    size_t back_cap;
+    bool back_on;
 } work;
 
 struct rast_renderer {
@@ -122,6 +127,10 @@ static rast_status reserve_win(work *w, size_t n, rast_error *err)
         st = grow(w->snap, &w->snap_cap, 2 * n, sizeof *w->snap, &p, err);
         w->snap = p;
     }
+    if (st == RAST_OK && w->back_on) {
+        st = grow(w->back, &w->back_cap, n, sizeof *w->back, &p, err);
+        w->back = p;
+    }
     return st;
 }
 
@@ -143,6 +152,7 @@ static void work_free(work *w)
     free(w->snap);
     free(w->prim);
     free(w->source);
+    free(w->back);
     memset(w, 0, sizeof *w);
 }
 
@@ -234,6 +244,29 @@ static rast_status check_mesh(const rast_object *obj, rast_error *err)
     return RAST_OK;
 }
 
+/* Two-sided lighting: the back colours of a clipped triangle's new window
+ * vertices first .. first + n - 1. The clipper runs again on the same
+ * positions with the back colours: its vertices and their t are the same,
+ * so each new vertex gets the back colour interpolated as its colour was. */
+static void clip_back_colours(work *w, const uint32_t *idx, unsigned planes, bool flat,
+                              uint32_t first, size_t n)
+{
+    rast_clip_vertex in[3], poly[RAST_CLIP_MAX_VERTICES];
+    for (int k = 0; k < 3; k++) {
+        in[k] = w->clip[idx[k]];
+        in[k].color = w->back[idx[k]];
+    }
+    if (rast_clip_polygon(in, planes, poly) != n) {
+        return; /* cannot happen: the same positions clip the same way */
+    }
+    if (flat) {
+        poly[0].color = in[2].color;
+    }
+    for (size_t k = 0; k < n; k++) {
+        w->back[first + k] = poly[k].color;
+    }
+}
+
 /* Pass 2 for one triangle that is not wholly inside: its pieces, or none
  * (then it counts as outside the volume). */
 static rast_status clip_triangle(render_ctx *c, const rast_object *obj, size_t source,
@@ -260,6 +293,9 @@ static rast_status clip_triangle(render_ctx *c, const rast_object *obj, size_t s
     rast_status st = append_window(c, poly, n, t, &first, &ok, err);
     if (st == RAST_OK && !ok) {
         c->stats->triangles_outside++;
+    }
+    if (st == RAST_OK && ok && w->back_on) {
+        clip_back_colours(c->w, idx, planes, obj->shading == RAST_SHADE_FLAT, first, n);
     }
     for (size_t k = 2; st == RAST_OK && ok && k < n; k++) {
         uint32_t tri[3] = {first + (uint32_t)k - 1, first + (uint32_t)k, first};
@@ -384,6 +420,16 @@ static rast_status emit(render_ctx *c, rast_prim *p, bool depth_test, rast_error
     return rast_tiler_commit(c->tiler, err);
 }
 
+/* Whether a triangle is clockwise in window coordinates: GL's back face,
+ * which two-sided lighting gives its back colours (setup decides the same
+ * facing from the same snapped corners). */
+static bool seen_from_behind(const int64_t *const snapped[3])
+{
+    int64_t x[3] = {snapped[0][0], snapped[1][0], snapped[2][0]};
+    int64_t y[3] = {snapped[0][1], snapped[1][1], snapped[2][1]};
+    return rast_snapped_area(x, y) < 0;
+}
+
 /* Pass 3 for the triangle pieces from piece `from` on. */
 static rast_status raster_triangles(render_ctx *c, const rast_object *obj, size_t from,
                                     rast_error *err)
@@ -407,6 +453,14 @@ static rast_status raster_triangles(render_ctx *c, const rast_object *obj, size_
         rast_prim *slot = rast_tiler_next(c->tiler); /* set up in place */
         if (slot == NULL) {
             return out_of_memory(err);
+        }
+        rast_window_vertex behind[3];
+        if (r == RAST_SETUP_OK && w->back_on && seen_from_behind(snapped)) {
+            for (int k = 0; k < 3; k++) {
+                behind[k] = *v[k];
+                behind[k].color = w->back[idx[k]];
+                v[k] = &behind[k];
+            }
         }
         if (r == RAST_SETUP_OK) {
             r = rast_setup_triangle_snapped(v, snapped, obj->cull, obj->shading, &slot->s);
@@ -500,6 +554,9 @@ static void vertex_task(void *ctx, size_t task)
     rast_vertex_stage_range(job->mesh, &job->to_clip, w->clip, first, end);
     if (job->lit != NULL) {
         rast_light_vertices(job->lit, job->mesh, w->clip, first, end);
+    }
+    if (job->lit != NULL && w->back_on) {
+        rast_light_vertices_back(job->lit, job->mesh, w->back, first, end);
     }
     for (size_t i = first; i < end; i++) {
         w->code[i] = rast_clip_code(w->clip[i].clip);
@@ -597,6 +654,9 @@ static rast_status render_object(render_ctx *c, size_t index, rast_error *err)
     memset(&c->outcome, 0, sizeof c->outcome);
 
     double t0 = now_ms();
+    rast_vertex_lighting lit;
+    bool lit_on = rast_lighting_prepare(c->scene, obj, &mats, &lit);
+    w->back_on = lit_on && c->scene->lighting.two_sided;
     st = reserve_clip(w, m->vertex_count, err);
     if (st == RAST_OK) {
         st = reserve_win(w, m->vertex_count, err);
@@ -604,8 +664,6 @@ static rast_status render_object(render_ctx *c, size_t index, rast_error *err)
     if (st != RAST_OK) {
         return st;
     }
-    rast_vertex_lighting lit;
-    bool lit_on = rast_lighting_prepare(c->scene, obj, &mats, &lit);
     vertex_job job = {m, rast_object_clip_matrix(&mats), mats.t, w, lit_on ? &lit : NULL};
     size_t tasks = (m->vertex_count + VERTEX_TASK - 1) / VERTEX_TASK;
     if (tasks > 1) {

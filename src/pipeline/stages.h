@@ -123,6 +123,10 @@ void rast_light_vertex(const rast_vertex_lighting *lit, rast_vec3 p, rast_vec3 n
  * what the vertex stage hands on when the object is lit. */
 void rast_light_vertices(const rast_vertex_lighting *lit, const rast_mesh *mesh,
                          rast_clip_vertex *out, size_t first, size_t end);
+/* Two-sided lighting: the colours of the same vertices lit with their
+ * normals reversed (GL_LIGHT_MODEL_TWO_SIDE's back colour), into out[i]. */
+void rast_light_vertices_back(const rast_vertex_lighting *lit, const rast_mesh *mesh,
+                              rast_color *out, size_t first, size_t end);
 
 /* ---- clip.c ---------------------------------------------------------- */
 

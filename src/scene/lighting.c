@@ -210,6 +210,15 @@ rast_status scene_parse_global_ambient(scene_parser *p, const scene_call *call)
     return scene_color_arg(p, call, &p->scene->lighting.ambient);
 }
 
+rast_status scene_parse_two_sided(scene_parser *p, const scene_call *call)
+{
+    static const char *const onoff[] = {"off", "on", NULL};
+    int choice = 0;
+    rast_status s = scene_arg_choice(p, &call->st->tok[1], onoff, "'two-sided'", &choice);
+    p->scene->lighting.two_sided = (choice == 1);
+    return s;
+}
+
 /* ---- the material block ---- */
 
 enum { MAT_AMBIENT, MAT_DIFFUSE, MAT_SPECULAR, MAT_EMISSION, MAT_SHININESS, MAT_ROWS };

@@ -16,6 +16,8 @@
 rast_status scene_parse_light(scene_parser *p, const scene_call *call);
 /* ambient R G B [A]: the global ambient light. */
 rast_status scene_parse_global_ambient(scene_parser *p, const scene_call *call);
+/* two-sided on|off: GL_LIGHT_MODEL_TWO_SIDE. */
+rast_status scene_parse_two_sided(scene_parser *p, const scene_call *call);
 /* material { ... } into *m; *colors_material says whether the vertex
  * colours still stand for the ambient and diffuse colour (the block gave
  * neither). */

@@ -145,6 +145,17 @@ static const scene_statement settings_rows[] = {
      {0},
      0,
      NULL},
+    {"two-sided",
+     1,
+     1,
+     SCENE_LINE,
+     "two-sided on|off",
+     scene_parse_two_sided,
+     true,
+     NULL,
+     {0},
+     0,
+     NULL},
 };
 const scene_table scene_settings_table = SCENE_TABLE(
     "The main scene file's settings", "at the top level of the scene file", settings_rows);

@@ -20,7 +20,7 @@
 #include <stddef.h>
 
 /* Room for this many top-level settings (size, background, ...). */
-#define SCENE_SETTINGS_MAX 8
+#define SCENE_SETTINGS_MAX 12
 
 typedef struct scene_parser {
     rast_scene *scene;

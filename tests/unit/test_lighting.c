@@ -161,15 +161,18 @@ static void unlit_scenes_keep_their_meshes(void **state)
 /* ---- the direction of a directional light ---- */
 
 /* The centre pixel of a quad facing +z (towards the default camera),
- * lit by a white directional light with the given direction. */
-static void centre_of_lit_quad(const char *direction, uint8_t rgb[3])
+ * lit by a white directional light with the given direction; `settings`
+ * are more top-level statements, `turn` transforms about the quad's centre
+ * (it then sits 2 in front of the camera). */
+static void centre_of_turned_quad(const char *settings, const char *direction, const char *turn,
+                                  uint8_t rgb[3])
 {
     char text[512];
     snprintf(text, sizeof text,
-             "size 32 32\nambient 0 0 0\nlight {\n  directional %s\n}\n"
+             "size 32 32\nambient 0 0 0\n%s\nlight {\n  directional %s\n}\n"
              "object quad {\n  material {\n    ambient 0 0 0\n    diffuse 0.8 0.6 0.4\n  }\n"
-             "  translate -0.5 -0.5 -2\n}\n",
-             direction);
+             "  translate -0.5 -0.5 0\n  %s\n  translate 0 0 -2\n}\n",
+             settings, direction, turn);
     rast_scene s;
     load(text, &s);
     rast_framebuffer fb;
@@ -182,6 +185,29 @@ static void centre_of_lit_quad(const char *direction, uint8_t rgb[3])
     memcpy(rgb, &fb.rgba[at], 3);
     rast_framebuffer_free(&fb);
     rast_scene_free(&s);
+}
+
+static void centre_of_lit_quad(const char *direction, uint8_t rgb[3])
+{
+    centre_of_turned_quad("", direction, "", rgb);
+}
+
+/* Seen from behind (turned away from the camera, the light behind the
+ * camera): without two-sided lighting the back shows the front's colour,
+ * whose normal faces away from the light (black); with it, the colour lit
+ * with the normal reversed, which faces the light (the diffuse colour). */
+static void two_sided_lighting_lights_the_back(void **state)
+{
+    (void)state;
+    uint8_t off[3], on[3];
+    centre_of_turned_quad("", "0 0 1", "rotate y 180", off);
+    centre_of_turned_quad("two-sided on", "0 0 1", "rotate y 180", on);
+    assert_int_equal(off[0], 0);
+    assert_int_equal(off[1], 0);
+    assert_int_equal(off[2], 0);
+    assert_int_equal(on[0], 204);
+    assert_int_equal(on[1], 153);
+    assert_int_equal(on[2], 102);
 }
 
 /* `directional 0 0 1` is the direction towards the light: from +z it
@@ -395,6 +421,7 @@ int main(void)
         cmocka_unit_test(obj_vn_in_every_form),
         cmocka_unit_test(unlit_scenes_keep_their_meshes),
         cmocka_unit_test(a_light_from_plus_z_lights_a_face_facing_plus_z),
+        cmocka_unit_test(two_sided_lighting_lights_the_back),
         cmocka_unit_test(the_trace_shows_a_lit_vertex_term_by_term),
         cmocka_unit_test(mtl_materials_are_read),
         cmocka_unit_test(a_missing_mtl_is_a_warning),

@@ -226,8 +226,8 @@ static void did_you_mean(void **state)
           "unknown statement 'zoom' (the camera block takes eye, at, up, near, far, fov, aspect, "
           "view, placement, plane, orthographic, parallel, oblique, centre, window)");
     fails("bogus\n", RAST_EPARSE, "t.scene:1:1: error: ",
-          "(the top level takes size, background, viewport, camera, light, ambient, object, group, "
-          "include)");
+          "(the top level takes size, background, viewport, camera, light, ambient, two-sided, "
+          "object, group, include)");
     fails("group {\n  bogus\n}\n", RAST_EPARSE, "t.scene:2:3: error: ",
           "(a group takes object, group, include and the transforms translate, scale, rotate, "
           "reflect, align, quaternion, matrix)");

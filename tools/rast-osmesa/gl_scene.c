@@ -661,10 +661,13 @@ static rast_status gl_lights(FILE *log, const rast_scene *sc, rast_error *err)
     gl_color4(c, lit->ambient);
     say_color(log, "glLightModelfv", "GL_LIGHT_MODEL_AMBIENT", lit->ambient);
     glLightModelfv(GL_LIGHT_MODEL_AMBIENT, c);
-    say(log, "    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_FALSE) "
-             "glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE)\n");
+    const char *two = lit->two_sided ? "GL_TRUE" : "GL_FALSE";
+    say(log,
+        "    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_FALSE) "
+        "glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, %s)\n",
+        two);
     glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_FALSE);
-    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, lit->two_sided ? GL_TRUE : GL_FALSE);
     for (size_t i = 0; i < lit->light_count; i++) {
         const rast_light *l = &lit->lights[i];
         GLenum id = GL_LIGHT0 + (GLenum)i;
