@@ -115,6 +115,27 @@ static void vertex_colours(const rast_scene *scene, const rast_object *obj,
     }
 }
 
+/* Object `index` through the vertex stage: its matrices into *mats, its
+ * clip vertices into *out (freed by the caller), and its object block
+ * opened in the derived scene. */
+static rast_status begin_object(stage_writer *w, const rast_scene *scene, size_t index,
+                                rast_object_matrices *mats, rast_clip_vertex **out)
+{
+    const rast_object *obj = &scene->objects[index];
+    size_t n = obj->mesh.vertex_count;
+    rast_status st = rast_object_matrices_of(scene, index, mats, w->err);
+    if (st != RAST_OK) {
+        return st;
+    }
+    *out = malloc((n > 0 ? n : 1) * sizeof **out);
+    if (*out == NULL) {
+        return rast_error_set(w->err, RAST_ENOMEM, "error: out of memory for the stage scenes");
+    }
+    vertex_colours(scene, obj, mats, *out);
+    open_object(w, obj, index);
+    return RAST_OK;
+}
+
 /* ---- the world scene ----------------------------------------------------- */
 
 typedef struct box3 {
@@ -141,16 +162,11 @@ static rast_status world_object(stage_writer *w, const rast_scene *scene, size_t
     const rast_object *obj = &scene->objects[index];
     const rast_mesh *m = &obj->mesh;
     rast_object_matrices mats;
-    rast_status st = rast_object_matrices_of(scene, index, &mats, w->err);
+    rast_clip_vertex *cv = NULL;
+    rast_status st = begin_object(w, scene, index, &mats, &cv);
     if (st != RAST_OK) {
         return st;
     }
-    rast_clip_vertex *cv = malloc((m->vertex_count > 0 ? m->vertex_count : 1) * sizeof *cv);
-    if (cv == NULL) {
-        return rast_error_set(w->err, RAST_ENOMEM, "error: out of memory for the stage scenes");
-    }
-    vertex_colours(scene, obj, &mats, cv);
-    open_object(w, obj, index);
     for (size_t i = 0; i < m->index_count && w->vertices < STAGE_MAX_VERTICES; i++) {
         uint32_t v = m->indices[i];
         rast_vec3 p = point_of(rast_vec4_mul_mat4(rast_vec4_point(m->positions[v]), mats.model));
@@ -311,16 +327,11 @@ static rast_status cube_object(stage_writer *w, const rast_scene *scene, size_t 
     const rast_object *obj = &scene->objects[index];
     const rast_mesh *m = &obj->mesh;
     rast_object_matrices mats;
-    rast_status st = rast_object_matrices_of(scene, index, &mats, w->err);
+    rast_clip_vertex *cv = NULL;
+    rast_status st = begin_object(w, scene, index, &mats, &cv);
     if (st != RAST_OK) {
         return st;
     }
-    rast_clip_vertex *cv = malloc((m->vertex_count > 0 ? m->vertex_count : 1) * sizeof *cv);
-    if (cv == NULL) {
-        return rast_error_set(w->err, RAST_ENOMEM, "error: out of memory for the stage scenes");
-    }
-    vertex_colours(scene, obj, &mats, cv);
-    open_object(w, obj, index);
     bool flat = obj->shading == RAST_SHADE_FLAT;
     size_t per = m->primitive == RAST_TRIANGLES ? 3 : m->primitive == RAST_LINES ? 2 : 1;
     for (size_t p = 0; p + per <= m->index_count && w->vertices < STAGE_MAX_VERTICES; p += per) {
