@@ -22,10 +22,13 @@ cd "$here"
 mode=${1:-run}
 jobs=$(nproc 2>/dev/null || echo 2)
 
+# What building and running needs.
+packages=(gcc make cmake pkg-config python3 libpng-dev libosmesa6-dev libcmocka-dev)
 # clang and its runtime libraries (libFuzzer, the sanitizers) for the fuzz
-# targets; the rest for everything else.
-packages=(gcc make cmake pkg-config python3 libpng-dev libosmesa6-dev libcmocka-dev
-    clang libclang-rt-dev)
+# targets, which the test mode's CI run goes on to.
+if [ "$mode" = test ] || [ "$mode" = fuzz ]; then
+    packages+=(clang libclang-rt-dev)
+fi
 # Only the tests need these: real-world OBJ files (tests/obj, test_obj_render).
 if [ "$mode" = test ]; then
     packages+=(assimp-testmodels glmark2-data)
