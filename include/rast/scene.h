@@ -29,6 +29,7 @@
 #include "rast/quaternion.h"
 #include "rast/status.h"
 #include "rast/vec.h"
+#include "rast/viewing2d.h"
 
 #include <stdbool.h>
 #include <stddef.h>
@@ -121,8 +122,27 @@ typedef enum rast_projection_kind {
     RAST_PROJECT_FRUSTUM,      /* N(near, far), after S_fov */
     RAST_PROJECT_ORTHOGRAPHIC, /* T_orth onto the plane (§3.1, §3.1.1): Par_i, Par_j, Par_k */
     RAST_PROJECT_PARALLEL,     /* T_par along `direction` onto the plane (tutorial 3.13) */
-    RAST_PROJECT_PERSPECTIVE /* from `centre` onto the plane (§3.2.1-§3.2.3): Per_k, Per_n, Per */
+    RAST_PROJECT_PERSPECTIVE, /* from `centre` onto the plane (§3.2.1-§3.2.3): Per_k, Per_n, Per */
+    RAST_PROJECT_WINDOW2D     /* chapter 1: a world window onto a viewport, T_w . S . T_v */
 } rast_projection_kind;
+
+/* Chapter 1's viewing transformation (§1.1-§1.4; docs/scene-format.md,
+ * "2D scenes"): the part of the plane z = 0 inside the world window goes
+ * onto the viewport, which is given in normalised device coordinates of the
+ * scene's viewport (0 0 1 1 is all of it). The window is axis-aligned, or a
+ * rectangle at any angle (example 3): corners A B C D in order round it, A
+ * going to the viewport's lower left corner and the edge AB along its
+ * bottom. With `subviewport` the window goes onto the largest part of the
+ * viewport with the window's aspect ratio (§1.3), placed by align_x and
+ * align_y (0 low, 0.5 centred, 1 high). */
+typedef struct rast_window2d {
+    bool rotated;
+    rast_rect2 window;   /* axis-aligned: xmin ymin xmax ymax */
+    rast_vec2 corner[4]; /* rotated: A B C D */
+    rast_rect2 viewport; /* in NDC, default the unit square */
+    bool subviewport;
+    double align_x, align_y;
+} rast_window2d;
 
 /* A parallel camera keeps the slab -10 <= distance <= 10 about its view
  * plane unless near or far say otherwise. */
@@ -157,10 +177,11 @@ typedef struct rast_camera {
      * signed distances from the plane along the viewing direction -(a, b, c)
      * (near < far, either may be negative). */
     rast_projection_kind projection;
-    rast_plane plane;    /* default z = 0, normal +z */
-    rast_vec3 direction; /* RAST_PROJECT_PARALLEL: the direction of projection */
-    rast_vec3 centre;    /* RAST_PROJECT_PERSPECTIVE: the centre of projection */
-    double window[4];    /* xmin, ymin, xmax, ymax; default -1 -1 1 1 */
+    rast_plane plane;     /* default z = 0, normal +z */
+    rast_vec3 direction;  /* RAST_PROJECT_PARALLEL: the direction of projection */
+    rast_vec3 centre;     /* RAST_PROJECT_PERSPECTIVE: the centre of projection */
+    double window[4];     /* xmin, ymin, xmax, ymax; default -1 -1 1 1 */
+    rast_window2d view2d; /* RAST_PROJECT_WINDOW2D */
     rast_source_loc loc;
 } rast_camera;
 

@@ -71,6 +71,7 @@ static rast_status notes_matrix(const rast_camera *cam, rast_mat4 *out, const ch
         return rast_mat4_perspective(c, pl, out);
     }
     case RAST_PROJECT_FRUSTUM:
+    case RAST_PROJECT_WINDOW2D:
         break;
     }
     return RAST_EINVAL;

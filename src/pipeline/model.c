@@ -168,6 +168,19 @@ rast_status rast_object_matrices_of(const rast_scene *scene, size_t index,
         st = view_matrix(&scene->camera, &m.view, err);
     }
     const rast_camera *cam = &scene->camera;
+    if (st == RAST_OK && cam->projection == RAST_PROJECT_WINDOW2D) {
+        /* Chapter 1: T_w . S . T_v onto the viewport, V onto the cube, and
+         * the viewport's own T (window2d_matrix.c). */
+        rast_window2d_matrix wm;
+        st = rast_window2d_matrix_of(scene, &wm, err);
+        if (st == RAST_OK) {
+            m.fov = wm.keep;
+            m.n = wm.onto_cube;
+            m.t = wm.t;
+            *out = m;
+        }
+        return st;
+    }
     if (st == RAST_OK && cam->projection != RAST_PROJECT_FRUSTUM) {
         /* A camera of chapter 3: its keep and window matrices stand where
          * S_fov and N stand for the frustum. */

@@ -72,6 +72,30 @@ typedef struct rast_camera_matrix {
  * error for one that has none (the scene reader refuses those first). */
 rast_status rast_camera_matrix_of(const rast_camera *cam, rast_camera_matrix *out, rast_error *err);
 
+/* ---- window2d_matrix.c ---------------------------------------------- */
+
+/* A 2D camera of chapter 1 as the pipeline draws it (docs/pipeline.md,
+ * "2D scenes"): the notes' stages, their product M = T_w . R . S . T_v
+ * (R the identity for an axis-aligned window) onto the viewport in NDC, and
+ * clip = P . keep . onto_cube, window = clip . t. */
+typedef struct rast_window2d_matrix {
+    bool rotated;
+    rast_mat3 t_w, r, s, t_v; /* §1.2, example 3 */
+    rast_mat3 product;        /* t_w . r . s . t_v */
+    rast_rect2 viewport;      /* the (sub)viewport in NDC */
+    rast_rect2 pixels;        /* the same in window pixels */
+    rast_mat3 to_frame;       /* world -> the window's frame (identity, or t_w . r) */
+    rast_rect2 frame_window;  /* the window in that frame: what clip2d clips against */
+    rast_mat4 keep;           /* product on (x, y, z, 1), z kept */
+    rast_mat4 onto_cube;      /* V: the NDC viewport onto the cube's x, y */
+    rast_mat4 t;              /* T of the viewport's pixels */
+} rast_window2d_matrix;
+
+/* The matrices of the scene's 2D camera; a located error at the camera
+ * when the window or viewport has none. */
+rast_status rast_window2d_matrix_of(const rast_scene *scene, rast_window2d_matrix *out,
+                                    rast_error *err);
+
 /* ---- clip.c ---------------------------------------------------------- */
 
 /* The six planes, in the order the clipper visits them (Mesa's order, so

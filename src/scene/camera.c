@@ -189,6 +189,68 @@ static rast_status scene_camera_window(scene_parser *p, const scene_call *c)
     return scene_four_numbers(p, c, ((scene_camera_ctx *)c->ctx)->cam->window);
 }
 
+/* ---- chapter 1's 2D viewing ---- */
+
+/* window2d XMIN YMIN XMAX YMAX, or window2d AX AY BX BY CX CY DX DY (a
+ * rectangle at any angle, corners in order round it). */
+static rast_status scene_camera_window2d(scene_parser *p, const scene_call *c)
+{
+    rast_camera *cam = ((scene_camera_ctx *)c->ctx)->cam;
+    rast_window2d *w = &cam->view2d;
+    double v[8] = {0};
+    if (c->argc != 4 && c->argc != 8) {
+        return scene_fail_tok(p, &c->st->tok[c->argc < 4 ? 0 : 5], RAST_EPARSE,
+                              "'window2d' takes XMIN YMIN XMAX YMAX or the four corners "
+                              "AX AY BX BY CX CY DX DY: 4 or 8 numbers, and this one has %zu",
+                              c->argc);
+    }
+    rast_status s = RAST_OK;
+    for (size_t i = 0; i < c->argc && s == RAST_OK; i++) {
+        s = scene_arg_number(p, &c->st->tok[1 + i], &v[i]);
+    }
+    cam->projection = RAST_PROJECT_WINDOW2D;
+    w->rotated = c->argc == 8;
+    if (w->rotated) {
+        for (int k = 0; k < 4; k++) {
+            w->corner[k] = rast_vec2_make(v[2 * k], v[2 * k + 1]);
+        }
+    } else {
+        w->window = rast_rect2_make(v[0], v[1], v[2], v[3]);
+    }
+    return s;
+}
+
+static rast_status scene_camera_viewport2d(scene_parser *p, const scene_call *c)
+{
+    double v[4] = {0.0, 0.0, 0.0, 0.0};
+    rast_status s = scene_four_numbers(p, c, v);
+    ((scene_camera_ctx *)c->ctx)->cam->view2d.viewport = rast_rect2_make(v[0], v[1], v[2], v[3]);
+    return s;
+}
+
+/* subviewport [ALIGNX ALIGNY]: keep the window's aspect (§1.3), at the
+ * lower left unless told. */
+static rast_status scene_camera_subviewport(scene_parser *p, const scene_call *c)
+{
+    rast_window2d *w = &((scene_camera_ctx *)c->ctx)->cam->view2d;
+    w->subviewport = true;
+    w->align_x = w->align_y = RAST_ALIGN_LOW;
+    if (c->argc == 1) {
+        return scene_fail_tok(p, &c->st->tok[1], RAST_EPARSE,
+                              "'subviewport' takes no numbers, or ALIGNX ALIGNY (each 0 to 1)");
+    }
+    rast_status s = RAST_OK;
+    double *a[2] = {&w->align_x, &w->align_y};
+    for (size_t i = 0; i < c->argc && s == RAST_OK; i++) {
+        s = scene_arg_number(p, &c->st->tok[1 + i], a[i]);
+        if (s == RAST_OK && !(*a[i] >= 0.0 && *a[i] <= 1.0)) {
+            s = scene_fail_tok(p, &c->st->tok[1 + i], RAST_EINVAL,
+                               "a subviewport's alignment lies from 0 (low) to 1 (high)");
+        }
+    }
+    return s;
+}
+
 static const scene_statement camera_rows[] = {
     [CAM_EYE] = {"eye", 3, 3, SCENE_LINE, "eye X Y Z", scene_camera_eye, true, NULL, {0}, 0, NULL},
     [CAM_AT] = {"at", 3, 3, SCENE_LINE, "at X Y Z", scene_camera_at, true, NULL, {0}, 0, NULL},
@@ -260,6 +322,39 @@ static const scene_statement camera_rows[] = {
                     {0},
                     0,
                     NULL},
+    [CAM_WINDOW2D] = {"window2d",
+                      4,
+                      8,
+                      SCENE_LINE,
+                      "window2d XMIN YMIN XMAX YMAX | window2d AX AY BX BY CX CY DX DY",
+                      scene_camera_window2d,
+                      true,
+                      NULL,
+                      {0},
+                      0,
+                      NULL},
+    [CAM_VIEWPORT2D] = {"viewport2d",
+                        4,
+                        4,
+                        SCENE_LINE,
+                        "viewport2d XMIN YMIN XMAX YMAX",
+                        scene_camera_viewport2d,
+                        true,
+                        NULL,
+                        {0},
+                        0,
+                        NULL},
+    [CAM_SUBVIEWPORT] = {"subviewport",
+                         0,
+                         2,
+                         SCENE_LINE,
+                         "subviewport [ALIGNX ALIGNY]",
+                         scene_camera_subviewport,
+                         true,
+                         NULL,
+                         {0},
+                         0,
+                         NULL},
 };
 const scene_table scene_camera_table =
     SCENE_TABLE("In the camera block", "in the camera block", camera_rows);

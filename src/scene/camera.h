@@ -28,6 +28,9 @@ enum {
     CAM_OBLIQUE,
     CAM_CENTRE,
     CAM_WINDOW,
+    CAM_WINDOW2D,
+    CAM_VIEWPORT2D,
+    CAM_SUBVIEWPORT,
     CAM_ROWS
 };
 

@@ -216,8 +216,60 @@ static rast_status check_look_at(scene_parser *p, const scene_camera_ctx *c,
     return RAST_OK;
 }
 
+/* Chapter 1's 2D camera: a window with area (a true rectangle when it is
+ * turned), a viewport with area, and nothing of the 3D cameras. */
+static const int not_2d_rows[] = {CAM_EYE,       CAM_AT,     CAM_UP,           CAM_NEAR,
+                                  CAM_FAR,       CAM_FOV,    CAM_ASPECT,       CAM_VIEW,
+                                  CAM_PLACEMENT, CAM_PLANE,  CAM_ORTHOGRAPHIC, CAM_PARALLEL,
+                                  CAM_OBLIQUE,   CAM_CENTRE, CAM_WINDOW};
+
+static rast_status check_window2d(scene_parser *p, const scene_camera_ctx *c)
+{
+    const rast_window2d *w = &c->cam->view2d;
+    const scene_token *at = &c->seen[CAM_WINDOW2D];
+    for (size_t i = 0; i < sizeof not_2d_rows / sizeof not_2d_rows[0]; i++) {
+        if (given(c, not_2d_rows[i])) {
+            const scene_token *t = &c->seen[not_2d_rows[i]];
+            return scene_fail_tok(p, t, RAST_EPARSE,
+                                  "'%.*s' belongs to a 3D camera; a camera with 'window2d' takes "
+                                  "only 'viewport2d' and 'subviewport'",
+                                  SCENE_TOK_ARGS(t));
+        }
+    }
+    if (w->rotated) {
+        rast_rotated_window rw =
+            rast_rotated_window_make(w->corner[0], w->corner[1], w->corner[2], w->corner[3], 0, 1);
+        if (rast_rotated_window_check(&rw) != RAST_OK) {
+            return scene_fail_tok(p, at, RAST_EDEGENERATE,
+                                  "the corners A B C D of 'window2d' must make a rectangle of "
+                                  "non-zero size, taken in order round it");
+        }
+    } else if (!rast_rect2_is_valid(w->window)) {
+        return scene_fail_tok(p, at, RAST_EINVAL,
+                              "the 2D window needs XMIN < XMAX and YMIN < YMAX, found %g %g %g %g",
+                              w->window.xmin, w->window.ymin, w->window.xmax, w->window.ymax);
+    }
+    if (!rast_rect2_is_valid(w->viewport)) {
+        return scene_fail_tok(p, &c->seen[CAM_VIEWPORT2D], RAST_EINVAL,
+                              "the 2D viewport needs XMIN < XMAX and YMIN < YMAX, found %g %g %g "
+                              "%g",
+                              w->viewport.xmin, w->viewport.ymin, w->viewport.xmax,
+                              w->viewport.ymax);
+    }
+    return RAST_OK;
+}
+
 rast_status scene_check_camera(scene_parser *p, scene_camera_ctx *c, const scene_token *camera)
 {
+    if (given(c, CAM_WINDOW2D)) {
+        return check_window2d(p, c);
+    }
+    if (given(c, CAM_VIEWPORT2D) || given(c, CAM_SUBVIEWPORT)) {
+        const scene_token *t =
+            given(c, CAM_VIEWPORT2D) ? &c->seen[CAM_VIEWPORT2D] : &c->seen[CAM_SUBVIEWPORT];
+        return scene_fail_tok(p, t, RAST_EPARSE, "'%.*s' needs a 'window2d' in the camera block",
+                              SCENE_TOK_ARGS(t));
+    }
     int row = -1;
     rast_status s = projection_row(p, c, &row);
     if (s == RAST_OK) {

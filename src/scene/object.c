@@ -81,27 +81,38 @@ static rast_status scene_obj_colors(scene_parser *p, const scene_call *call)
     return s;
 }
 
-/* vertex X Y Z [R G B [A] | #rrggbb[aa]] */
+/* vertex X Y Z [R G B [A] | #rrggbb[aa]], or for a 2D kind
+ * vertex X Y [R G B [A] | #rrggbb[aa]] at z = 0. */
 static rast_status scene_obj_vertex(scene_parser *p, const scene_call *call)
 {
     scene_object_ctx *c = call->ctx;
     const scene_stmt *st = call->st;
     size_t argc = call->argc;
+    size_t d = (c->kind != NULL && c->kind->dims == 2) ? 2 : 3;
     rast_status s = RAST_OK;
-    if (argc == 5 || argc > 7 || (argc == 4 && st->tok[4].kind != SCENE_TOK_COLOR)) {
-        return scene_fail_tok(p, &st->tok[argc > 7 ? 8 : 4], RAST_EPARSE,
-                              "'vertex' takes X Y Z, then optionally R G B [A] or a #rrggbb[aa] "
-                              "colour: 3, 6 or 7 numbers, and this one has %zu",
-                              argc);
+    if (argc < d || argc == d + 2 || argc > d + 4 ||
+        (argc == d + 1 && st->tok[d + 1].kind != SCENE_TOK_COLOR)) {
+        size_t bad = argc > d + 4 ? d + 5 : argc < d ? 0 : d + 1;
+        return scene_fail_tok(p, &st->tok[bad], RAST_EPARSE,
+                              "'vertex' takes %s, then optionally R G B [A] or a #rrggbb[aa] "
+                              "colour: %zu, %zu or %zu numbers, and this one has %zu",
+                              d == 2 ? "X Y" : "X Y Z", d, d + 3, d + 4, argc);
     }
     if (p->vertices + c->vert_count + 1 > RAST_SCENE_MAX_VERTICES) {
         return scene_fail_tok(p, &st->tok[0], RAST_ELIMIT, "the scene has more than %d vertices",
                               RAST_SCENE_MAX_VERTICES);
     }
-    scene_vertex v = {{0, 0, 0}, {1, 1, 1, 1}, argc > 3};
-    s = scene_arg_vec3(p, &st->tok[1], &v.p);
+    scene_vertex v = {{0, 0, 0}, {1, 1, 1, 1}, argc > d};
+    if (d == 2) {
+        s = scene_arg_number(p, &st->tok[1], &v.p.x);
+        if (s == RAST_OK) {
+            s = scene_arg_number(p, &st->tok[2], &v.p.y);
+        }
+    } else {
+        s = scene_arg_vec3(p, &st->tok[1], &v.p);
+    }
     if (s == RAST_OK && v.has_color) {
-        s = scene_arg_color(p, &st->tok[4], argc - 3, &v.c);
+        s = scene_arg_color(p, &st->tok[d + 1], argc - d, &v.c);
     }
     if (s != RAST_OK) {
         return s;
@@ -185,7 +196,8 @@ static rast_status scene_obj_divisions(scene_parser *p, const scene_call *call)
 
 static const char *const for_sphere[] = {"sphere", NULL};
 static const char *const for_grid[] = {"grid", NULL};
-static const char *const for_vertices[] = {"triangles", "lines", "points", NULL};
+static const char *const for_vertices[] = {"triangles",  "lines",    "points", "polygon2d",
+                                           "polyline2d", "points2d", NULL};
 
 static const scene_statement object_rows[] = {
     {"color",
@@ -239,10 +251,10 @@ static const scene_statement object_rows[] = {
      0,
      NULL},
     {"vertex",
-     3,
+     2,
      SIZE_MAX, /* scene_obj_vertex says what a vertex takes */
      SCENE_LINE,
-     "vertex X Y Z | vertex X Y Z R G B [A] | vertex X Y Z #rrggbb[aa]",
+     "vertex X Y Z | vertex X Y Z R G B [A] | vertex X Y Z #rrggbb[aa] (X Y in a 2D object)",
      scene_obj_vertex,
      false,
      for_vertices,
@@ -343,6 +355,9 @@ rast_status scene_parse_object(scene_parser *p, const scene_call *call)
     rast_status s = scene_object_head(p, call, &c);
     if (s == RAST_OK) {
         snprintf(c.obj.kind, sizeof c.obj.kind, "%s", c.kind->word);
+        /* 2D shapes are drawn in the order written, as on paper (§1.1),
+         * unless the object says 'depth on'. */
+        c.obj.depth_test = c.kind->dims != 2;
         if (call->opens) {
             s = scene_parse_block(p, call->lx, &c.at, &scene_object_block, &c);
         }

@@ -24,6 +24,7 @@ typedef struct scene_kind {
     bool takes_path; /* `object obj "PATH"` */
     rast_primitive primitive;
     size_t per;
+    int dims; /* 2: a 2D kind of chapter 1, `vertex X Y` at z = 0 */
 } scene_kind;
 extern const scene_kind scene_kinds[];
 extern const size_t scene_kind_count;

@@ -13,6 +13,7 @@
 #include "scene/object.h"
 #include "scene/shapes.h"
 #include "scene/shown.h"
+#include "scene/triangulate.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -59,6 +60,76 @@ static rast_status scene_explicit_mesh(scene_parser *p, scene_object_ctx *c)
         m->indices[i] = (uint32_t)i;
     }
     return RAST_OK;
+}
+
+/* polygon2d: one polygon, its vertex lines in order round it, cut into
+ * triangles as an OBJ face is (scene/triangulate.h). */
+static rast_status scene_polygon_mesh(scene_parser *p, scene_object_ctx *c)
+{
+    size_t n = c->vert_count;
+    if (n < 3) {
+        return scene_fail_tok(p, &c->at, RAST_EPARSE,
+                              "a polygon2d object needs at least 3 vertices, this one has %zu", n);
+    }
+    rast_status s = scene_budget(p, &c->at, n, 3 * (n - 2));
+    rast_vec3 *pos = malloc(n * sizeof *pos);
+    uint32_t *corner = malloc(n * sizeof *corner);
+    uint32_t *tri = malloc(3 * (n - 2) * sizeof *tri);
+    scene_tri_work work = {0};
+    size_t count = 0;
+    if (s == RAST_OK && (pos == NULL || corner == NULL || tri == NULL)) {
+        s = scene_nomem(p, &c->at);
+    }
+    for (size_t i = 0; s == RAST_OK && i < n; i++) {
+        pos[i] = c->verts[i].p;
+        corner[i] = (uint32_t)i;
+    }
+    scene_tri_result r =
+        s == RAST_OK ? scene_triangulate(&work, p->mem, pos, corner, n, tri, &count) : SCENE_TRI_OK;
+    if (s == RAST_OK && r != SCENE_TRI_OK) {
+        s = r == SCENE_TRI_NOMEM
+                ? scene_nomem(p, &c->at)
+                : scene_fail_tok(
+                      p, &c->at, RAST_EPARSE, "this polygon cannot be cut into triangles: %s",
+                      r == SCENE_TRI_FLAT ? "it has no area" : "its edges cross each other");
+    }
+    rast_mesh *m = &c->obj.mesh;
+    if (s == RAST_OK && scene_mesh_alloc(p->mem, RAST_TRIANGLES, n, 3 * count, m) != RAST_OK) {
+        s = scene_nomem(p, &c->at);
+    }
+    for (size_t i = 0; s == RAST_OK && i < n; i++) {
+        m->positions[i] = pos[i];
+    }
+    for (size_t k = 0; s == RAST_OK && k < 3 * count; k++) {
+        m->indices[k] = tri[k];
+    }
+    scene_tri_work_free(&work);
+    free(pos);
+    free(corner);
+    free(tri);
+    return s;
+}
+
+/* polyline2d: each vertex joined to the next, n - 1 segments. */
+static rast_status scene_polyline_mesh(scene_parser *p, scene_object_ctx *c)
+{
+    size_t n = c->vert_count;
+    if (n < 2) {
+        return scene_fail_tok(p, &c->at, RAST_EPARSE,
+                              "a polyline2d object needs at least 2 vertices, this one has %zu", n);
+    }
+    rast_mesh *m = &c->obj.mesh;
+    if (scene_mesh_alloc(p->mem, RAST_LINES, n, 2 * (n - 1), m) != RAST_OK) {
+        return scene_nomem(p, &c->at);
+    }
+    for (size_t i = 0; i < n; i++) {
+        m->positions[i] = c->verts[i].p;
+    }
+    for (size_t i = 0; i + 1 < n; i++) {
+        m->indices[2 * i] = (uint32_t)i;
+        m->indices[2 * i + 1] = (uint32_t)(i + 1);
+    }
+    return scene_budget(p, &c->at, n, 2 * (n - 1));
 }
 
 /* The object's mesh from an OBJ file is the first kind it draws (faces,
@@ -155,15 +226,18 @@ static rast_status scene_grid_mesh(scene_parser *p, scene_object_ctx *c)
 }
 
 const scene_kind scene_kinds[] = {
-    {"cube", scene_cube_mesh, false, RAST_TRIANGLES, 3},
-    {"pyramid", scene_pyramid_mesh, false, RAST_TRIANGLES, 3},
-    {"quad", scene_quad_mesh, false, RAST_TRIANGLES, 3},
-    {"sphere", scene_sphere_mesh, false, RAST_TRIANGLES, 3},
-    {"grid", scene_grid_mesh, false, RAST_TRIANGLES, 3},
-    {"triangles", scene_explicit_mesh, false, RAST_TRIANGLES, 3},
-    {"lines", scene_explicit_mesh, false, RAST_LINES, 2},
-    {"points", scene_explicit_mesh, false, RAST_POINTS, 1},
-    {"obj", scene_obj_file_mesh, true, RAST_TRIANGLES, 3},
+    {"cube", scene_cube_mesh, false, RAST_TRIANGLES, 3, 3},
+    {"pyramid", scene_pyramid_mesh, false, RAST_TRIANGLES, 3, 3},
+    {"quad", scene_quad_mesh, false, RAST_TRIANGLES, 3, 3},
+    {"sphere", scene_sphere_mesh, false, RAST_TRIANGLES, 3, 3},
+    {"grid", scene_grid_mesh, false, RAST_TRIANGLES, 3, 3},
+    {"triangles", scene_explicit_mesh, false, RAST_TRIANGLES, 3, 3},
+    {"lines", scene_explicit_mesh, false, RAST_LINES, 2, 3},
+    {"points", scene_explicit_mesh, false, RAST_POINTS, 1, 3},
+    {"obj", scene_obj_file_mesh, true, RAST_TRIANGLES, 3, 3},
+    {"polygon2d", scene_polygon_mesh, false, RAST_TRIANGLES, 3, 2},
+    {"polyline2d", scene_polyline_mesh, false, RAST_LINES, 2, 2},
+    {"points2d", scene_explicit_mesh, false, RAST_POINTS, 1, 2},
 };
 const size_t scene_kind_count = sizeof scene_kinds / sizeof scene_kinds[0];
 

@@ -28,6 +28,7 @@ void rast_scene_init(rast_scene *scene)
     cam->plane = (rast_plane){0.0, 0.0, 1.0, 0.0};
     cam->window[0] = cam->window[1] = -1.0;
     cam->window[2] = cam->window[3] = 1.0;
+    cam->view2d.viewport = rast_rect2_unit();
     scene->viewport = rast_viewport_default(scene->width, scene->height);
 }
 
