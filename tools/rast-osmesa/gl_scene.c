@@ -455,10 +455,15 @@ static rast_status gl_modelview(FILE *log, const rast_scene *sc, const rast_obje
  * z-buffer (rast/image.h).
  */
 static void gl_notes_projection(FILE *log, const rast_camera *cam);
+static void gl_window2d_projection(FILE *log, const rast_camera *cam);
 
 static void gl_projection(FILE *log, const rast_scene *sc)
 {
     const rast_camera *cam = &sc->camera;
+    if (cam->projection == RAST_PROJECT_WINDOW2D) {
+        gl_window2d_projection(log, cam);
+        return;
+    }
     if (cam->projection != RAST_PROJECT_FRUSTUM) {
         gl_notes_projection(log, cam);
         return;
@@ -554,6 +559,63 @@ static void gl_notes_projection(FILE *log, const rast_camera *cam)
     gl_frame(log, c, n, right);
 }
 
+/*
+ * Chapter 1's 2D camera. The window becomes glOrtho's left, right, bottom
+ * and top, so GL's own clipping is the clipping against the window; near
+ * -1 and far 1 keep the plane z = 0 (at z_ndc = 0, as in rast). A turned
+ * window is first brought to the axes: glTranslated(-A), then glRotated by
+ * minus the angle of AB, issued in the reverse order (the last call acts
+ * first); the window is then [0, |AB|] x [0, |AD|], or [0, |AB|] x
+ * [-|AD|, 0] when D lands below AB, which glOrtho(0, |AB|, 0, -|AD|)
+ * mirrors as the notes' S does. The viewport is glViewport's (below).
+ */
+static void gl_window2d_projection(FILE *log, const rast_camera *cam)
+{
+    const rast_window2d *w = &cam->view2d;
+    say(log, "  glMatrixMode(GL_PROJECTION)\n    glLoadIdentity()\n");
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    if (!w->rotated) {
+        say(log, "    glOrtho(%.17g, %.17g, %.17g, %.17g, -1, 1)\n", w->window.xmin, w->window.xmax,
+            w->window.ymin, w->window.ymax);
+        glOrtho(w->window.xmin, w->window.xmax, w->window.ymin, w->window.ymax, -1.0, 1.0);
+        return;
+    }
+    rast_vec2 a = w->corner[0], b = w->corner[1], d = w->corner[3];
+    double abx = b.x - a.x, aby = b.y - a.y, adx = d.x - a.x, ady = d.y - a.y;
+    double ab = hypot(abx, aby), ad = hypot(adx, ady);
+    double top = (abx * ady - aby * adx) > 0.0 ? ad : -ad;
+    say(log, "    glOrtho(0, %.17g, 0, %.17g, -1, 1)\n", ab, top);
+    glOrtho(0.0, ab, 0.0, top, -1.0, 1.0);
+    gl_rotate(log, -atan2(aby, abx) * rad_to_deg, v3(0.0, 0.0, 1.0));
+    gl_translate(log, v3(-a.x, -a.y, 0.0));
+}
+
+/* The 2D camera's viewport in pixels: its NDC rectangle (or the
+ * subviewport with the window's aspect, §1.3) inside the scene's viewport. */
+static rast_viewport window2d_viewport(const rast_scene *sc)
+{
+    const rast_window2d *w = &sc->camera.view2d;
+    rast_rect2 v = w->viewport;
+    if (w->subviewport) {
+        double aw = (w->window.xmax - w->window.xmin) / (w->window.ymax - w->window.ymin);
+        if (w->rotated) {
+            rast_vec2 a = w->corner[0], b = w->corner[1], d = w->corner[3];
+            aw = hypot(b.x - a.x, b.y - a.y) / hypot(d.x - a.x, d.y - a.y);
+        }
+        double vw = v.xmax - v.xmin, vh = v.ymax - v.ymin;
+        double sw = vw < vh * aw ? vw : vh * aw, sh = vw < vh * aw ? vw / aw : vh;
+        double x = v.xmin + w->align_x * (vw - sw), y = v.ymin + w->align_y * (vh - sh);
+        v = rast_rect2_make(x, y, x + sw, y + sh);
+    }
+    const rast_viewport *vp = &sc->viewport;
+    double left = vp->x0 - vp->w / 2.0, bottom = vp->y0 - vp->h / 2.0;
+    double pw = vp->w * (v.xmax - v.xmin), ph = vp->h * (v.ymax - v.ymin);
+    rast_viewport out = {left + vp->w * v.xmin + pw / 2.0, bottom + vp->h * v.ymin + ph / 2.0, pw,
+                         ph, vp->zr};
+    return out;
+}
+
 /* ---- the viewport (the notes' T) ---- */
 
 typedef void (*viewport_indexed_fn)(GLuint, GLfloat, GLfloat, GLfloat, GLfloat);
@@ -581,7 +643,9 @@ static bool is_integer(double v)
  */
 static rast_status gl_viewport(FILE *log, const rast_scene *sc, rast_error *err)
 {
-    const rast_viewport *vp = &sc->viewport;
+    rast_viewport v2 = sc->camera.projection == RAST_PROJECT_WINDOW2D ? window2d_viewport(sc)
+                                                                         : sc->viewport;
+    const rast_viewport *vp = &v2;
     double x = vp->x0 - vp->w / 2.0, y = vp->y0 - vp->h / 2.0;
     GLint dims[2] = {0, 0};
     GLfloat bounds[2] = {0.0f, 0.0f};
