@@ -13,6 +13,7 @@
 #include "rast/image.h"
 #include "rast/pipeline.h"
 #include "rast/scene.h"
+#include "rast/window2d.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -119,7 +120,14 @@ static rast_status render_scene(const render_args *a, rast_scene *scene, rast_er
         outcomes = calloc(scene->object_count, sizeof *outcomes); /* no room: no warnings */
     }
     opt.outcomes = outcomes;
-    st = rast_render(scene, &fb, &opt, &stats, err);
+    /* A 2D scene is first clipped against its window as chapter 1 does
+     * it (rast/window2d.h); the trace says how, then follows what is left. */
+    rast_scene clipped;
+    st = rast_window2d_clip(scene, opt.trace, &clipped, err);
+    if (st == RAST_OK) {
+        st = rast_render(&clipped, &fb, &opt, &stats, err);
+        rast_window2d_clipped_free(&clipped);
+    }
     progress_end(&prog);
     if (st == RAST_OK && outcomes != NULL) {
         cli_warn_nothing_drawn(stderr, scene, outcomes, &stats);
