@@ -75,6 +75,26 @@ rast_cli_test(render_trace_says_so_first --code 0
 rast_cli_test(render_trace_all --code 0 --stdout "^vertex 481$" --stdout-lacks "^trace:"
               -- ${RAST} render -q --trace-all ${S}/sphere-grid.scene -o ${W}/trace-all.png)
 
+# --trace on chapter 1's example 2 (scenes/window2d-1-2-example-2.scene):
+# the labelled point P through T_w, S and T_v to the notes' (0.65, 0.6),
+# and the 2D clipping's decisions, Liang-Barsky's t for the line, the
+# heptagon Sutherland-Hodgman leaves of the triangle, a point dropped.
+set(EX2 ${S}/window2d-1-2-example-2.scene)
+rast_cli_test(render_trace_2d_point --code 0
+              --stdout "^  vertex 0  P \\(2\\.5, 3\\.5\\)  \\.T_w \\(1\\.5, 0\\.5\\)  \\.S \\(0\\.45, 0\\.1\\)  \\.T_v \\(0\\.65, 0\\.6\\)  inside the window$"
+              -- ${RAST} render -q --trace ${EX2} -o ${W}/trace-2d-point.png)
+rast_cli_test(render_trace_2d_segment --code 0
+              --stdout "^  segment 0: Liang-Barsky keeps t in \\[0\\.25, 0\\.75\\]: \\(1, 4\\.3\\) to \\(3, 3\\.7\\)$"
+              -- ${RAST} render -q --trace ${EX2} -o ${W}/trace-2d-segment.png)
+rast_cli_test(render_trace_2d_polygon --code 0
+              --stdout "^  triangle 0: Sutherland-Hodgman leaves 7 vertices: .* -> 5 triangles$"
+              -- ${RAST} render -q --trace ${EX2} -o ${W}/trace-2d-polygon.png)
+rast_cli_test(render_trace_2d_point_dropped --code 0 --stdout "^  point 1: outside, dropped$"
+              -- ${RAST} render -q --trace ${EX2} -o ${W}/trace-2d-dropped.png)
+rast_cli_test(render_trace_2d_matrix --code 0
+              --stdout "^T_w \\. S \\. T_v =$"
+              -- ${RAST} render -q --trace ${EX2} -o ${W}/trace-2d-matrix.png)
+
 # A failed depth write (here its name is a folder) leaves OUT.png as it
 # was: both files are staged before either replaces its target.
 file(MAKE_DIRECTORY ${RAST_CLI_WORK}/depth-is-a-folder.png)
