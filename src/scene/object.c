@@ -90,9 +90,12 @@ static rast_status scene_obj_vertex(scene_parser *p, const scene_call *call)
     size_t argc = call->argc;
     size_t d = (c->kind != NULL && c->kind->dims == 2) ? 2 : 3;
     rast_status s = RAST_OK;
-    if (argc < d || argc == d + 2 || argc > d + 4 ||
+    if (argc < d) {
+        return scene_arg_count(p, st, argc, d, SIZE_MAX, call->row->usage);
+    }
+    if (argc == d + 2 || argc > d + 4 ||
         (argc == d + 1 && st->tok[d + 1].kind != SCENE_TOK_COLOR)) {
-        size_t bad = argc > d + 4 ? d + 5 : argc < d ? 0 : d + 1;
+        size_t bad = argc > d + 4 ? d + 5 : d + 1;
         return scene_fail_tok(p, &st->tok[bad], RAST_EPARSE,
                               "'vertex' takes %s, then optionally R G B [A] or a #rrggbb[aa] "
                               "colour: %zu, %zu or %zu numbers, and this one has %zu",
@@ -254,7 +257,8 @@ static const scene_statement object_rows[] = {
      2,
      SIZE_MAX, /* scene_obj_vertex says what a vertex takes */
      SCENE_LINE,
-     "vertex X Y Z | vertex X Y Z R G B [A] | vertex X Y Z #rrggbb[aa] (X Y in a 2D object)",
+     "vertex X Y Z | vertex X Y Z R G B [A] | vertex X Y Z #rrggbb[aa] | vertex X Y | vertex X Y "
+     "R G B [A] | vertex X Y #rrggbb[aa]",
      scene_obj_vertex,
      false,
      for_vertices,

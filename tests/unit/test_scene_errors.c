@@ -224,7 +224,8 @@ static void did_you_mean(void **state)
           "t.scene:2:11: error: ", "found 'flt'; did you mean 'flat'?");
     fails("camera {\n  zoom 2\n}\n", RAST_EPARSE, "t.scene:2:3: error: ",
           "unknown statement 'zoom' (the camera block takes eye, at, up, near, far, fov, aspect, "
-          "view, placement, plane, orthographic, parallel, oblique, centre, window)");
+          "view, placement, plane, orthographic, parallel, oblique, centre, window, window2d, "
+          "viewport2d, subviewport)");
     fails("bogus\n", RAST_EPARSE, "t.scene:1:1: error: ",
           "(the top level takes size, background, viewport, camera, object, group, include)");
     fails("group {\n  bogus\n}\n", RAST_EPARSE, "t.scene:2:3: error: ",
@@ -251,8 +252,8 @@ static void misplaced_statements(void **state)
           "t.scene:2:3: error: ", "'size' is only for grid objects (this is a cube)");
     fails("object cube {\n  radius 2\n}\n", RAST_EPARSE,
           "t.scene:2:3: error: ", "only for sphere objects");
-    fails("object cube {\n  vertex 0 0 0\n}\n", RAST_EPARSE,
-          "t.scene:2:3: error: ", "only for triangles, lines and points objects");
+    fails("object cube {\n  vertex 0 0 0\n}\n", RAST_EPARSE, "t.scene:2:3: error: ",
+          "only for triangles, lines, points, polygon2d, polyline2d and points2d objects");
     fails("object cube {\n  object pyramid\n}\n", RAST_EPARSE,
           "t.scene:2:3: error: ", "'object' cannot appear in an object block");
     fails("group {\n  size 5 5\n}\n", RAST_EPARSE,

@@ -84,6 +84,19 @@ static void tutorial_7_rotated(void **state)
     rast_scene_free(&s);
 }
 
+/* Tutorial 8 on a device 0..10 that is the whole image: the answer's
+ * matrix divided by 10 in normalised coordinates, A at (0.5, 0.5). */
+static void tutorial_8_rotated(void **state)
+{
+    (void)state;
+    rast_scene s;
+    load_camera("window2d 1 3 4 0 6 2 3 5\nviewport2d 0.5 0.5 1 1\n", &s);
+    rast_window2d_matrix wm = matrix_of(&s);
+    rast_mat3 answer = rast_mat3_make(5.0 / 6, 5.0 / 4, 0, -5.0 / 6, 5.0 / 4, 0, 20.0 / 3, 0, 10);
+    assert_mat3_near(wm.product, rast_mat3_scale_by(answer, 0.1), 1e-14);
+    rast_scene_free(&s);
+}
+
 static void tutorial_4_subviewport(void **state)
 {
     (void)state;
@@ -212,6 +225,7 @@ int main(void)
         cmocka_unit_test(example_1b),
         cmocka_unit_test(example_3_rotated),
         cmocka_unit_test(tutorial_7_rotated),
+        cmocka_unit_test(tutorial_8_rotated),
         cmocka_unit_test(tutorial_4_subviewport),
         cmocka_unit_test(example_2_point_in_pixels),
         cmocka_unit_test(example_2_clipped),
