@@ -185,8 +185,9 @@ static void clipped_draws_as_the_cube_clips(void **state)
     }
     assert_true(drawn > 1000);
     rast_framebuffer_free(&b);
+    rast_framebuffer_free(&a);
     rast_window2d_clipped_free(&c);
-    scene_render_free(&s, &a);
+    rast_scene_free(&s);
 }
 
 static void expect_error(const char *text, const char *where, const char *words)
