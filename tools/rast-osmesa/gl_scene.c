@@ -643,8 +643,8 @@ static bool is_integer(double v)
  */
 static rast_status gl_viewport(FILE *log, const rast_scene *sc, rast_error *err)
 {
-    rast_viewport v2 = sc->camera.projection == RAST_PROJECT_WINDOW2D ? window2d_viewport(sc)
-                                                                         : sc->viewport;
+    rast_viewport v2 =
+        sc->camera.projection == RAST_PROJECT_WINDOW2D ? window2d_viewport(sc) : sc->viewport;
     const rast_viewport *vp = &v2;
     double x = vp->x0 - vp->w / 2.0, y = vp->y0 - vp->h / 2.0;
     GLint dims[2] = {0, 0};
