@@ -159,6 +159,12 @@ static rast_status scene_obj_size(scene_parser *p, const scene_call *call)
     return scene_arg_positive(p, &call->st->tok[1], "the grid size", &c->size);
 }
 
+static rast_status scene_obj_length(scene_parser *p, const scene_call *call)
+{
+    scene_object_ctx *c = call->ctx;
+    return scene_arg_positive(p, &call->st->tok[1], "the axis length", &c->length);
+}
+
 /* slices, stacks, divisions: a whole number from lo, named by its word. */
 static rast_status scene_obj_count(scene_parser *p, const scene_call *call, long lo, long *out)
 {
@@ -184,7 +190,8 @@ static rast_status scene_obj_divisions(scene_parser *p, const scene_call *call)
 /* ---- the table ---- */
 
 static const char *const for_sphere[] = {"sphere", NULL};
-static const char *const for_grid[] = {"grid", NULL};
+static const char *const for_grid[] = {"grid", "gridlines", NULL};
+static const char *const for_axes[] = {"axes", NULL};
 static const char *const for_vertices[] = {"triangles", "lines", "points", NULL};
 
 static const scene_statement object_rows[] = {
@@ -226,6 +233,7 @@ static const scene_statement object_rows[] = {
     {"radius", 1, 1, SCENE_LINE, "radius R", scene_obj_radius, true, for_sphere, {0}, 0, NULL},
     {"slices", 1, 1, SCENE_LINE, "slices N", scene_obj_slices, true, for_sphere, {0}, 0, NULL},
     {"stacks", 1, 1, SCENE_LINE, "stacks N", scene_obj_stacks, true, for_sphere, {0}, 0, NULL},
+    {"length", 1, 1, SCENE_LINE, "length L", scene_obj_length, true, for_axes, {0}, 0, NULL},
     {"size", 1, 1, SCENE_LINE, "size S", scene_obj_size, true, for_grid, {0}, 0, NULL},
     {"divisions",
      1,
@@ -335,6 +343,7 @@ rast_status scene_parse_object(scene_parser *p, const scene_call *call)
     c.slices = 24;
     c.stacks = 12;
     c.size = 2.0;
+    c.length = 1.0;
     c.divisions = 8;
     c.obj.shading = RAST_SHADE_SMOOTH;
     c.obj.cull = RAST_CULL_NONE;

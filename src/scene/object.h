@@ -56,7 +56,7 @@ struct scene_object_ctx {
     scene_token colors_at; /* line 0: no `colors` */
     scene_vertex *verts;   /* `vertex` lines */
     size_t vert_count, vert_cap;
-    double radius, size;
+    double radius, size, length;
     long slices, stacks, divisions;
     rast_object obj; /* what is being built */
 };

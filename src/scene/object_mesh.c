@@ -154,12 +154,31 @@ static rast_status scene_grid_mesh(scene_parser *p, scene_object_ctx *c)
     return scene_shape_made(p, c, scene_shape_grid(p->mem, c->size, c->divisions, &c->obj.mesh));
 }
 
+static rast_status scene_axes_mesh(scene_parser *p, scene_object_ctx *c)
+{
+    return scene_shape_made(p, c, scene_shape_axes(p->mem, c->length, &c->obj.mesh));
+}
+
+static rast_status scene_gridlines_mesh(scene_parser *p, scene_object_ctx *c)
+{
+    size_t nv = 0, ni = 0;
+    scene_gridlines_size(c->divisions, &nv, &ni);
+    rast_status s = scene_budget(p, &c->at, nv, ni);
+    if (s != RAST_OK) {
+        return s;
+    }
+    return scene_shape_made(p, c,
+                            scene_shape_gridlines(p->mem, c->size, c->divisions, &c->obj.mesh));
+}
+
 const scene_kind scene_kinds[] = {
     {"cube", scene_cube_mesh, false, RAST_TRIANGLES, 3},
     {"pyramid", scene_pyramid_mesh, false, RAST_TRIANGLES, 3},
     {"quad", scene_quad_mesh, false, RAST_TRIANGLES, 3},
     {"sphere", scene_sphere_mesh, false, RAST_TRIANGLES, 3},
     {"grid", scene_grid_mesh, false, RAST_TRIANGLES, 3},
+    {"axes", scene_axes_mesh, false, RAST_LINES, 2},
+    {"gridlines", scene_gridlines_mesh, false, RAST_LINES, 2},
     {"triangles", scene_explicit_mesh, false, RAST_TRIANGLES, 3},
     {"lines", scene_explicit_mesh, false, RAST_LINES, 2},
     {"points", scene_explicit_mesh, false, RAST_POINTS, 1},

@@ -218,7 +218,8 @@ static const scene_statement member_rows[] = {
      1,
      2,
      SCENE_LINE_OR_BLOCK,
-     "object cube|pyramid|quad|sphere|grid|triangles|lines|points [{] | object obj \"PATH\" [{]",
+     "object cube|pyramid|quad|sphere|grid|axes|gridlines|triangles|lines|points [{] | object obj "
+     "\"PATH\" [{]",
      scene_member_object,
      false,
      NULL,

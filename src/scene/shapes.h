@@ -14,6 +14,11 @@
  *   grid     a square floor of side `size` in the plane y = 0, centred on
  *            the origin and facing +y, divided into divisions x divisions
  *            squares of two triangles
+ *   axes     (shapes_guides.c) the x, y and z axes from the origin to
+ *            `length`, red, green and blue, each with an arrow head of four
+ *            strokes; lines
+ *   gridlines (shapes_guides.c) the lines of a grid: the same square as
+ *            `grid`, its divisions + 1 lines each way; lines
  *
  * Every triangle is counter-clockwise seen from outside (from its front).
  * Colours start white. Not part of the public API.
@@ -44,5 +49,14 @@ rast_status scene_shape_sphere(scene_mem *mem, double radius, long slices, long 
                                rast_mesh *out);
 /* RAST_EINVAL unless size > 0 and 1 <= divisions <= RAST_SCENE_MAX_SUBDIVISIONS. */
 rast_status scene_shape_grid(scene_mem *mem, double size, long divisions, rast_mesh *out);
+
+/* Each axis is a shaft and four arrow strokes: 5 lines, 10 vertices. */
+#define SCENE_AXES_VERTICES 30
+void scene_axes_size(size_t *vertices, size_t *indices);
+void scene_gridlines_size(long divisions, size_t *vertices, size_t *indices);
+/* RAST_EINVAL unless length > 0 and finite. */
+rast_status scene_shape_axes(scene_mem *mem, double length, rast_mesh *out);
+/* RAST_EINVAL as for scene_shape_grid. */
+rast_status scene_shape_gridlines(scene_mem *mem, double size, long divisions, rast_mesh *out);
 
 #endif

@@ -232,7 +232,7 @@ static void did_you_mean(void **state)
           "reflect, align, quaternion, matrix)");
     fails("object cube {\n  frobnicate\n}\n", RAST_EPARSE, "t.scene:2:3: error: ",
           "(an object block takes color, colors, shading, cull, depth, radius, slices, stacks, "
-          "size, divisions, vertex and the transforms translate, ");
+          "length, size, divisions, vertex and the transforms translate, ");
     /* Nothing is close to a one-letter word: no guess. */
     rast_scene s;
     rast_error err = {0};
@@ -248,7 +248,7 @@ static void misplaced_statements(void **state)
     fails("color 1 0 0\n", RAST_EPARSE, "t.scene:1:1: error: ", "belongs in an object block");
     fails("rotate x 30\n", RAST_EPARSE, "t.scene:1:1: error: ", "a transform belongs in an object");
     fails("object cube {\n  size 4 4\n}\n", RAST_EPARSE,
-          "t.scene:2:3: error: ", "'size' is only for grid objects (this is a cube)");
+          "t.scene:2:3: error: ", "'size' is only for grid and gridlines objects (this is a cube)");
     fails("object cube {\n  radius 2\n}\n", RAST_EPARSE,
           "t.scene:2:3: error: ", "only for sphere objects");
     fails("object cube {\n  vertex 0 0 0\n}\n", RAST_EPARSE,

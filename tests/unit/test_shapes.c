@@ -202,6 +202,56 @@ static void grid_counts_and_faces_up(void **state)
     scene_mesh_free(&m);
 }
 
+static void axes_are_red_green_blue_with_arrow_heads(void **state)
+{
+    (void)state;
+    rast_mesh m;
+    assert_ok(scene_shape_axes(NULL, 2.0, &m));
+    assert_int_equal(m.primitive, RAST_LINES);
+    assert_int_equal(m.vertex_count, SCENE_AXES_VERTICES);
+    assert_int_equal(m.index_count, SCENE_AXES_VERTICES);
+    for (int k = 0; k < 3; k++) {
+        const rast_vec3 *v = &m.positions[10 * k];
+        double tip[3] = {k == 0 ? 2.0 : 0.0, k == 1 ? 2.0 : 0.0, k == 2 ? 2.0 : 0.0};
+        /* The shaft from the origin to the tip, in the axis's colour. */
+        assert_vec3_near(v[0], rast_vec3_make(0, 0, 0), 0.0);
+        assert_vec3_near(v[1], rast_vec3_make(tip[0], tip[1], tip[2]), 0.0);
+        for (size_t i = 0; i < 10; i++) {
+            const rast_color *c = &m.colors[10 * k + i];
+            assert_true(c->r == (k == 0) && c->g == (k == 1) && c->b == (k == 2) && c->a == 1);
+        }
+        /* Four strokes from the tip back along the axis and out to the side. */
+        for (size_t s = 0; s < 4; s++) {
+            rast_vec3 a = v[2 + 2 * s], b = v[3 + 2 * s];
+            assert_vec3_near(a, v[1], 0.0);
+            rast_vec3 d = rast_vec3_sub(b, a);
+            double along = k == 0 ? d.x : k == 1 ? d.y : d.z;
+            assert_near(along, -0.16, 1e-12);
+            assert_near(rast_vec3_length(d), sqrt(0.16 * 0.16 + 0.08 * 0.08), 1e-12);
+        }
+    }
+    scene_mesh_free(&m);
+}
+
+static void gridlines_cross_the_grid_square(void **state)
+{
+    (void)state;
+    rast_mesh m;
+    assert_ok(scene_shape_gridlines(NULL, 4.0, 3, &m));
+    assert_int_equal(m.primitive, RAST_LINES);
+    assert_int_equal(m.vertex_count, 16);
+    assert_int_equal(m.index_count, 16);
+    for (size_t l = 0; l < 8; l++) {
+        rast_vec3 a = m.positions[2 * l], b = m.positions[2 * l + 1];
+        assert_near(a.y, 0.0, 0.0);
+        assert_near(rast_vec3_length(rast_vec3_sub(b, a)), 4.0, 1e-12);
+        double at = l < 4 ? a.x : a.z; /* x steps first, then z steps */
+        assert_near(at, -2.0 + 4.0 * (double)(l % 4) / 3.0, 1e-12);
+        assert_near(l < 4 ? b.x - a.x : b.z - a.z, 0.0, 0.0);
+    }
+    scene_mesh_free(&m);
+}
+
 static void generators_reject_bad_arguments(void **state)
 {
     (void)state;
@@ -215,6 +265,10 @@ static void generators_reject_bad_arguments(void **state)
     assert_int_equal(scene_shape_grid(NULL, -1.0, 4, &m), RAST_EINVAL);
     assert_int_equal(scene_shape_grid(NULL, 1.0, 0, &m), RAST_EINVAL);
     assert_int_equal(scene_shape_grid(NULL, 1.0, RAST_SCENE_MAX_SUBDIVISIONS + 1, &m), RAST_EINVAL);
+    assert_int_equal(scene_shape_axes(NULL, 0.0, &m), RAST_EINVAL);
+    assert_int_equal(scene_shape_axes(NULL, INFINITY, &m), RAST_EINVAL);
+    assert_int_equal(scene_shape_gridlines(NULL, 1.0, 0, &m), RAST_EINVAL);
+    assert_int_equal(scene_shape_gridlines(NULL, NAN, 2, &m), RAST_EINVAL);
 }
 
 static void generators_report_out_of_memory(void **state)
@@ -244,6 +298,8 @@ int main(void)
         cmocka_unit_test(sphere_counts_radius_and_winding),
         cmocka_unit_test(sphere_cap_triangles_have_area),
         cmocka_unit_test(grid_counts_and_faces_up),
+        cmocka_unit_test(axes_are_red_green_blue_with_arrow_heads),
+        cmocka_unit_test(gridlines_cross_the_grid_square),
         cmocka_unit_test(generators_reject_bad_arguments),
         cmocka_unit_test(generators_report_out_of_memory),
     };
