@@ -53,6 +53,8 @@
 #define RAST_SCENE_MAX_FILE_BYTES      (256L * 1024L * 1024L)
 #define RAST_SCENE_MAX_STATEMENT_WORDS 1000000 /* words and numbers in one statement */
 #define RAST_SCENE_MAX_WARNINGS        100     /* kept; later ones are dropped */
+#define RAST_SCENE_MAX_LABELS          1000    /* label statements */
+#define RAST_LABEL_MAX_TEXT            48      /* characters in one label */
 /* A viewport may reach at most this many pixels from the origin (|X0| + W/2,
  * |Y0| + H/2), so that window coordinates fit setup's integers; its depth
  * range ZR at most this (a 32-bit depth buffer). */
@@ -171,6 +173,16 @@ typedef struct rast_viewport {
     double x0, y0, w, h, zr;
 } rast_viewport;
 
+/* A name written next to a point (`label "TEXT" at X Y Z [colour]`): text
+ * in the built-in font (rast/labels.h), the point in world coordinates, the
+ * text's colour (white by default). */
+typedef struct rast_label {
+    char text[RAST_LABEL_MAX_TEXT + 1];
+    rast_vec3 at;
+    rast_color color;
+    rast_source_loc loc;
+} rast_label;
+
 /* A file the scene was read from, and which file it is (device and inode,
  * as stat(2) gives them), so that a program can refuse to write over one of
  * its own inputs whatever name the output is given. */
@@ -187,6 +199,9 @@ typedef struct rast_scene {
     bool viewport_given;    /* false: follow the image size (rast render --size) */
     rast_object *objects;
     size_t object_count;
+    /* Labels, drawn over the picture after the objects (rast/labels.h). */
+    rast_label *labels;
+    size_t label_count;
     /* Every file name the scene came from (the scene, its includes, its
      * OBJ files); rast_source_loc.file points into these. */
     char **files;

@@ -30,6 +30,7 @@ typedef struct render_args {
     bool trace_one; /* --trace-object N: trace object trace_object alone */
     int trace_object;
     const char *stages;                /* --stages DIR, or NULL */
+    const char *label_boxes;           /* --label-boxes FILE, or NULL */
     rast_pixel pixels[CLI_MAX_PIXELS]; /* --pixel X,Y, in the order given */
     size_t pixel_count;
 } render_args;

@@ -45,6 +45,9 @@ static const char render_usage_text[] =
     "                         cube.png (what clipping left, in the notes' cube),\n"
     "                         window.png (the picture with the viewport's outline)\n"
     "                         and depth.png (distance from the eye, near bright)\n"
+    "  --label-boxes FILE     also write each drawn label's box into FILE, a line\n"
+    "                         X,Y,W,H each in image coordinates (y down), as\n"
+    "                         rast-diff --mask takes them\n"
     "  -q, --quiet            print nothing but errors\n"
     "  -h, --help             show this help and exit\n"
     "\n"
@@ -103,6 +106,14 @@ static rast_option_result render_option(const rast_picture_program *prog, int ar
     const char *v = NULL;
     if (rast_args_option(argc, argv, i, "--pixel", &v)) {
         return pixel_option(prog, out, v);
+    }
+    if (rast_args_option(argc, argv, i, "--label-boxes", &v)) {
+        if (v == NULL || *v == '\0') {
+            rast_args_usage_error(prog, "option --label-boxes needs a file");
+            return RAST_OPTION_BAD;
+        }
+        out->label_boxes = v;
+        return RAST_OPTION_TAKEN;
     }
     if (rast_args_option(argc, argv, i, "--stages", &v)) {
         if (v == NULL || *v == '\0') {

@@ -11,6 +11,7 @@
 #include "cli.h"
 
 #include "rast/image.h"
+#include "rast/labels.h"
 #include "rast/pipeline.h"
 #include "rast/scene.h"
 
@@ -81,14 +82,39 @@ static bool check_outputs(const render_args *a)
     if (a->stages != NULL && !stages_writable(a->stages)) {
         return false;
     }
-    const char *paths[2] = {a->pic.output, a->pic.depth_out};
-    for (int i = 0; i < 2; i++) {
+    const char *paths[3] = {a->pic.output, a->pic.depth_out, a->label_boxes};
+    for (int i = 0; i < 3; i++) {
         if (paths[i] != NULL && !cli_is_stdout(paths[i]) && !folder_writable(paths[i])) {
             fprintf(stderr, "rast: error: cannot write '%s': %s\n", paths[i], strerror(errno));
             return false;
         }
     }
     return true;
+}
+
+/* --label-boxes FILE: the box of each label drawn, X,Y,W,H in image
+ * coordinates, a line each. */
+static rast_status write_label_boxes(const char *path, const rast_scene *scene, rast_error *err)
+{
+    rast_label_box *boxes = calloc(scene->label_count + 1, sizeof *boxes);
+    if (boxes == NULL) {
+        return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the label boxes");
+    }
+    rast_status st = rast_label_boxes(scene, boxes, err);
+    FILE *f = (st == RAST_OK) ? fopen(path, "w") : NULL;
+    if (st == RAST_OK && f == NULL) {
+        st = rast_error_set(err, RAST_EIO, "error: cannot write '%s': %s", path, strerror(errno));
+    }
+    for (size_t i = 0; f != NULL && i < scene->label_count; i++) {
+        if (boxes[i].shown) {
+            fprintf(f, "%d,%d,%d,%d\n", boxes[i].x, boxes[i].y, boxes[i].w, boxes[i].h);
+        }
+    }
+    if (f != NULL && fclose(f) != 0) {
+        st = rast_error_set(err, RAST_EIO, "error: cannot write '%s'", path);
+    }
+    free(boxes);
+    return st;
 }
 
 /* The picture and its depth are both staged before either replaces its
@@ -131,6 +157,9 @@ static rast_status render_scene(const render_args *a, rast_scene *scene, rast_er
     }
     if (st == RAST_OK && a->stages != NULL) {
         st = cli_write_stages(a, scene, &fb, err);
+    }
+    if (st == RAST_OK && a->label_boxes != NULL) {
+        st = write_label_boxes(a->label_boxes, scene, err);
     }
     if (st == RAST_OK && a->stats) {
         report_stats(stderr, &stats);

@@ -22,6 +22,8 @@
 #include "pipeline/tiler.h"
 #include "pipeline/trace_triangle.h"
 
+#include "rast/labels.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -814,6 +816,9 @@ rast_status rast_renderer_render(rast_renderer *r, const rast_scene *scene, rast
     }
     /* Also after an error: the workers finish what was queued. */
     rast_tiler_finish(r->tiler, &stats->pixels_tested, &stats->pixels_written);
+    if (st == RAST_OK) {
+        st = rast_labels_draw(scene, fb, err); /* over the finished picture */
+    }
     stats->ms_total = now_ms() - start;
     if (st == RAST_OK && probes.count > 0 && options->history_out != NULL) {
         rast_probes_print(&probes, scene, fb, options->history_out);

@@ -106,6 +106,8 @@ static rast_status scene_parse_viewport(scene_parser *p, const scene_call *c)
     return s;
 }
 
+static const scene_part label_parts[] = {{"at", "a point", "X Y Z"}, {NULL, NULL, NULL}};
+
 static const scene_statement settings_rows[] = {
     {"size", 2, 2, SCENE_LINE, "size WIDTH HEIGHT", scene_parse_size, true, NULL, {0}, 0, NULL},
     {"background",
@@ -131,6 +133,17 @@ static const scene_statement settings_rows[] = {
      0,
      NULL},
     {"camera", 0, 0, SCENE_BLOCK, "camera {", scene_parse_camera, true, NULL, {0}, 0, NULL},
+    {"label",
+     5,
+     8,
+     SCENE_LINE,
+     "label \"TEXT\" at X Y Z | label \"TEXT\" at X Y Z R G B | label \"TEXT\" at X Y Z #rrggbb",
+     scene_parse_label,
+     false,
+     NULL,
+     {0},
+     0,
+     label_parts},
 };
 const scene_table scene_settings_table = SCENE_TABLE(
     "The main scene file's settings", "at the top level of the scene file", settings_rows);
@@ -257,7 +270,7 @@ static rast_status scene_outside_misplaced(scene_parser *p, const scene_call *c)
     if (scene_table_find(&scene_settings_table, w) != NULL) {
         return scene_fail_tok(p, w, RAST_EPARSE,
                               "'%.*s' cannot appear in an included file: only the main scene "
-                              "file sets the image size, background, camera and viewport",
+                              "file sets the image size, background, camera, viewport and labels",
                               SCENE_TOK_ARGS(w));
     }
     return RAST_OK;

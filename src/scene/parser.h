@@ -27,7 +27,7 @@ typedef struct scene_parser {
     rast_error *err;
     scene_mem *mem;
     const scene_file *file; /* the file being read now */
-    size_t object_cap, file_cap, view_cap, input_cap, warning_cap;
+    size_t object_cap, file_cap, view_cap, input_cap, warning_cap, label_cap;
     size_t vertices, indices, xforms; /* totals so far, for the limits */
     int includes;                     /* include statements run */
     int include_depth;

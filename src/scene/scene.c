@@ -44,6 +44,7 @@ void rast_scene_free(rast_scene *scene)
         free(o->xforms);
     }
     free(scene->objects);
+    free(scene->labels);
     free(scene->camera.view);
     for (size_t i = 0; i < scene->file_count; i++) {
         free(scene->files[i]);

@@ -154,10 +154,14 @@ void scene_grid_size(long divisions, size_t *vertices, size_t *indices)
     *indices = 6 * n * n;
 }
 
+bool scene_grid_args_ok(double size, long divisions)
+{
+    return size > 0 && isfinite(size) && divisions >= 1 && divisions <= RAST_SCENE_MAX_SUBDIVISIONS;
+}
+
 rast_status scene_shape_grid(scene_mem *mem, double size, long divisions, rast_mesh *out)
 {
-    if (!(size > 0) || !isfinite(size) || divisions < 1 ||
-        divisions > RAST_SCENE_MAX_SUBDIVISIONS) {
+    if (!scene_grid_args_ok(size, divisions)) {
         return RAST_EINVAL;
     }
     size_t nv, ni;

@@ -47,7 +47,9 @@ void scene_grid_size(long divisions, size_t *vertices, size_t *indices);
  * RAST_SCENE_MAX_SUBDIVISIONS). */
 rast_status scene_shape_sphere(scene_mem *mem, double radius, long slices, long stacks,
                                rast_mesh *out);
-/* RAST_EINVAL unless size > 0 and 1 <= divisions <= RAST_SCENE_MAX_SUBDIVISIONS. */
+/* Whether size > 0 (finite) and 1 <= divisions <= RAST_SCENE_MAX_SUBDIVISIONS. */
+bool scene_grid_args_ok(double size, long divisions);
+/* RAST_EINVAL unless scene_grid_args_ok. */
 rast_status scene_shape_grid(scene_mem *mem, double size, long divisions, rast_mesh *out);
 
 /* Each axis is a shaft and four arrow strokes: 5 lines, 10 vertices. */

@@ -73,13 +73,11 @@ void scene_gridlines_size(long divisions, size_t *vertices, size_t *indices)
 
 rast_status scene_shape_gridlines(scene_mem *mem, double size, long divisions, rast_mesh *out)
 {
-    if (!(size > 0) || !isfinite(size) || divisions < 1 ||
-        divisions > RAST_SCENE_MAX_SUBDIVISIONS) {
-        return RAST_EINVAL;
+    size_t nv = 0, ni = 0;
+    if (scene_grid_args_ok(size, divisions)) {
+        scene_gridlines_size(divisions, &nv, &ni);
     }
-    size_t nv, ni;
-    scene_gridlines_size(divisions, &nv, &ni);
-    rast_status st = scene_mesh_alloc(mem, RAST_LINES, nv, ni, out);
+    rast_status st = (nv == 0) ? RAST_EINVAL : scene_mesh_alloc(mem, RAST_LINES, nv, ni, out);
     if (st != RAST_OK) {
         return st;
     }

@@ -86,7 +86,7 @@ typedef struct scene_table {
         title, belongs, rows, sizeof rows / sizeof rows[0]                                         \
     }
 
-extern const scene_table scene_settings_table;  /* size background viewport camera */
+extern const scene_table scene_settings_table;  /* size background viewport camera label */
 extern const scene_table scene_members_table;   /* object group include */
 extern const scene_table scene_camera_table;    /* eye at up near far fov aspect view placement */
 extern const scene_table scene_object_table;    /* color colors shading ... vertex */
@@ -145,6 +145,7 @@ rast_status scene_parse_block(scene_parser *p, scene_lexer *lx, const scene_toke
 rast_status scene_parse_camera(scene_parser *p, const scene_call *c);
 rast_status scene_parse_object(scene_parser *p, const scene_call *c);
 rast_status scene_parse_include(scene_parser *p, const scene_call *c);
+rast_status scene_parse_label(scene_parser *p, const scene_call *c); /* label.c */
 
 /* The transform statement of c (its row in scene_transform_table) read
  * into *out: what a block's transform handler calls first. */

@@ -9,6 +9,9 @@
 #   rast.png      rast render SCENE
 #   osmesa.png    rast-osmesa SCENE (the reference)
 #   diff.png      rast-diff's picture: OSMesa | differences | rast
+#   labels.txt    the boxes of the scene's labels (rast render --label-boxes):
+#                 OpenGL has no call for them, so each is a rast-diff --mask
+#                 and everything outside them is compared
 #   result.json   rast-diff --json (or, when a renderer failed, a short
 #                 report with "verdict": "ERROR" and the failed stage)
 #   rast.log, osmesa.log   the renderers' messages
@@ -47,7 +50,7 @@ policy=("$@")
 
 mkdir -p "$out" || exit 2
 out=$(cd "$out" && pwd)
-rm -f "$out/rast.png" "$out/osmesa.png" "$out/diff.png" "$out/result.json" \
+rm -f "$out/rast.png" "$out/osmesa.png" "$out/diff.png" "$out/result.json" "$out/labels.txt" \
     "$out/rast.log" "$out/osmesa.log" "$out/run-id"
 [ -f "$out/../run-id" ] && cp "$out/../run-id" "$out/run-id"
 
@@ -81,10 +84,16 @@ EOF
     exit 1
 }
 
-"$rast" render "$scene" -o "$out/rast.png" >"$out/rast.log" 2>&1 || render_failed rast $?
+"$rast" render "$scene" -o "$out/rast.png" --label-boxes "$out/labels.txt" >"$out/rast.log" 2>&1 ||
+    render_failed rast $?
 "$osmesa" "$scene" -o "$out/osmesa.png" >"$out/osmesa.log" 2>&1 || render_failed osmesa $?
 
-"$diff" "$out/osmesa.png" "$out/rast.png" --diff "$out/diff.png" --json "${policy[@]}" \
+masks=()
+while IFS= read -r box; do
+    masks+=(--mask "$box")
+done <"$out/labels.txt"
+
+"$diff" "$out/osmesa.png" "$out/rast.png" --diff "$out/diff.png" --json "${policy[@]}" "${masks[@]}" \
     >"$out/result.json"
 code=$?
 if [ ! -s "$out/result.json" ] || [ "$code" -eq 2 ]; then

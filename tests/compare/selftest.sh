@@ -55,6 +55,17 @@ check "a matching pair leaves its four files" files_of same
 check "a matching pair's result says PASS" has "$work/compare/same/result.json" '"verdict": "PASS"'
 check "the result carries the run id" has "$work/compare/same/run-id" selftest-run
 
+# 1b. A label: rast writes its box, the comparison masks it and passes;
+# without the mask the same pair fails.
+compare label --rast "$rast" --osmesa "$osmesa" --diff "$diff" "$data/selftest-label.scene" \
+    -- "${policy[@]}"
+check "a labelled pair passes" code_is label 0
+check "the label's box is written" has "$work/compare/label/labels.txt" "8,9,11,15"
+check "the label's box is masked" lacks "$work/compare/label/result.json" '"masked": 0,'
+check "without the mask the label fails" \
+    test "$("$diff" "$work/compare/label/osmesa.png" "$work/compare/label/rast.png" \
+        "${policy[@]}" >/dev/null 2>&1; echo $?)" = 1
+
 # 2. The reference differs: exit 1, the files kept, and the log says where.
 cat >"$work/moved-osmesa.sh" <<EOF
 #!/usr/bin/env bash

@@ -225,8 +225,9 @@ static void did_you_mean(void **state)
     fails("camera {\n  zoom 2\n}\n", RAST_EPARSE, "t.scene:2:3: error: ",
           "unknown statement 'zoom' (the camera block takes eye, at, up, near, far, fov, aspect, "
           "view, placement, plane, orthographic, parallel, oblique, centre, window)");
-    fails("bogus\n", RAST_EPARSE, "t.scene:1:1: error: ",
-          "(the top level takes size, background, viewport, camera, object, group, include)");
+    fails(
+        "bogus\n", RAST_EPARSE, "t.scene:1:1: error: ",
+        "(the top level takes size, background, viewport, camera, label, object, group, include)");
     fails("group {\n  bogus\n}\n", RAST_EPARSE, "t.scene:2:3: error: ",
           "(a group takes object, group, include and the transforms translate, scale, rotate, "
           "reflect, align, quaternion, matrix)");
@@ -522,9 +523,10 @@ static void errors_in_includes_name_the_chain(void **state)
     test_write_file(WORK "/sub/cam.scene", "camera {\n  near 2\n}\n");
     test_write_file(WORK "/cam.scene", "include sub/cam.scene\n");
     file_fails(WORK "/cam.scene", RAST_EPARSE,
-               WORK "/sub/cam.scene:1:1: error: 'camera' cannot appear in an included file: only "
-                    "the main scene file sets the image size, background, camera and viewport\n"
-                    "  included from " WORK "/cam.scene:1:1");
+               WORK
+               "/sub/cam.scene:1:1: error: 'camera' cannot appear in an included file: only "
+               "the main scene file sets the image size, background, camera, viewport and labels\n"
+               "  included from " WORK "/cam.scene:1:1");
     /* Braces must balance inside each file. */
     test_write_file(WORK "/sub/open.scene", "group {\n  object cube\n");
     test_write_file(WORK "/open.scene", "group {\n  include sub/open.scene\n}\n");
@@ -807,6 +809,25 @@ static void corrupted_scenes_never_crash(void **state)
     assert_true(failed > 1000);
 }
 
+static void bad_labels(void **state)
+{
+    (void)state;
+    fails("label O at 0 0 0\n", RAST_EPARSE,
+          "t.scene:1:7: error: ", "a label's text is written in double quotes");
+    fails("label \"\" at 0 0 0\n", RAST_EPARSE, "t.scene:1:7: error: ", "1 to 48 characters");
+    fails("label \"caf\xc3\xa9\" at 0 0 0\n", RAST_EPARSE, "t.scene:1:11: error: ",
+          "printable ASCII (the font has no other characters); byte 4 is 0xc3");
+    fails("label \"O\" on 0 0 0\n", RAST_EPARSE, "t.scene:1:11: error: ", "expected 'at'");
+    fails("label \"O\" at 0 0\n", RAST_EPARSE,
+          "t.scene:1:11: error: ", "'at' needs a point, three numbers X Y Z, and 2 follow it");
+    fails("label \"O\" at 0 0 0 1 1\n", RAST_EPARSE,
+          "t.scene:1:20: error: ", "a label's colour is R G B or #rrggbb");
+    fails("label \"O\" at 0 0 0 0 0 1\n", RAST_EPARSE, "t.scene:1:20: error: ",
+          "contrast 0.95 against the label's dark box; it needs at least 4.5");
+    fails("group {\n  label \"O\" at 0 0 0\n}\n", RAST_EPARSE, "t.scene:2:3: error: ",
+          "'label' cannot appear inside a group; it belongs at the top level of the scene file");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -829,6 +850,7 @@ int main(void)
         cmocka_unit_test(include_limits),
         cmocka_unit_test(every_allocation_failure_is_reported),
         cmocka_unit_test(corrupted_scenes_never_crash),
+        cmocka_unit_test(bad_labels),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
