@@ -32,10 +32,10 @@
 /* The box's lower-left corner is this far right of and above the point. */
 #define RAST_LABEL_OFFSET 4
 
-/* The box's fill and outline (8-bit RGB), and the least contrast ratio a
- * label's text colour must have against the fill (the WCAG ratio
- * (L1 + 0.05) / (L2 + 0.05) of relative luminances, L = 0.2126 r +
- * 0.7152 g + 0.0722 b of the linear colour). */
+/* The box's fill and outline (8-bit grey levels), and the least contrast
+ * ratio a label's text colour must have against the fill: the WCAG 2 ratio
+ * (L1 + 0.05) / (L2 + 0.05) of the relative luminances of the two colours
+ * as the PNG shows them (rast_label_luminance). */
 #define RAST_LABEL_FILL         0x14
 #define RAST_LABEL_OUTLINE      0xd8
 #define RAST_LABEL_MIN_CONTRAST 4.5
@@ -45,6 +45,10 @@ bool rast_label_glyph_known(char c);
 /* Row r (0 at the top, RAST_LABEL_GLYPH_H rows) of c's glyph: bit 4 is the
  * leftmost of its 5 columns. 0 for a character the font does not have. */
 unsigned rast_label_glyph_row(char c, int r);
+/* The relative luminance of a colour as a screen shows the picture: its
+ * values are what the PNG holds, sRGB-encoded, so each is decoded to linear
+ * light and L = 0.2126 R + 0.7152 G + 0.0722 B. */
+double rast_label_luminance(rast_color c);
 /* The contrast ratio of a text colour against the box's fill. */
 double rast_label_contrast(rast_color text);
 

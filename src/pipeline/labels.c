@@ -9,11 +9,23 @@
 #include <math.h>
 #include <string.h>
 
+/* A value of the picture as a screen shows it: the PNG's 8-bit values are
+ * sRGB, so decode them to linear light first. */
+static double screen_linear(double v)
+{
+    return v <= 0.04045 ? v / 12.92 : pow((v + 0.055) / 1.055, 2.4);
+}
+
+double rast_label_luminance(rast_color c)
+{
+    return 0.2126 * screen_linear(c.r) + 0.7152 * screen_linear(c.g) + 0.0722 * screen_linear(c.b);
+}
+
 double rast_label_contrast(rast_color text)
 {
-    double fill = RAST_LABEL_FILL / 255.0;
-    double l = 0.2126 * text.r + 0.7152 * text.g + 0.0722 * text.b;
-    return (l + 0.05) / (fill + 0.05);
+    double f = RAST_LABEL_FILL / 255.0;
+    double fill = rast_label_luminance((rast_color){f, f, f, 1});
+    return (rast_label_luminance(text) + 0.05) / (fill + 0.05);
 }
 
 /* The camera's matrices without a model: those of an object with no

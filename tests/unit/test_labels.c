@@ -7,6 +7,7 @@
 #include "rast/labels.h"
 #include "rast/pipeline.h"
 
+#include <math.h>
 #include <string.h>
 
 /* 64 x 48, no camera: the eye at the origin looking down -z with a 90° view,
@@ -164,7 +165,11 @@ static void the_font_and_the_contrast_rule(void **state)
         any |= glyph;
     }
     assert_int_equal(any, 0x1f);
-    assert_near(rast_label_contrast((rast_color){1, 1, 1, 1}), 1.05 / (20 / 255.0 + 0.05), 1e-12);
+    /* Grey 20 decodes to (20 / 255 + 0.055) / 1.055 to the power 2.4. */
+    double fill = pow((20 / 255.0 + 0.055) / 1.055, 2.4);
+    assert_near(rast_label_luminance((rast_color){1, 1, 1, 1}), 1.0, 1e-12);
+    assert_near(rast_label_luminance((rast_color){0.02, 0.02, 0.02, 1}), 0.02 / 12.92, 1e-15);
+    assert_near(rast_label_contrast((rast_color){1, 1, 1, 1}), 1.05 / (fill + 0.05), 1e-12);
     assert_true(rast_label_contrast((rast_color){0, 0, 1, 1}) < RAST_LABEL_MIN_CONTRAST);
     assert_true(rast_label_contrast((rast_color){1, 0.45, 0.45, 1}) >= RAST_LABEL_MIN_CONTRAST);
 }

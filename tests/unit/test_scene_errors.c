@@ -823,7 +823,7 @@ static void bad_labels(void **state)
     fails("label \"O\" at 0 0 0 1 1\n", RAST_EPARSE,
           "t.scene:1:20: error: ", "a label's colour is R G B or #rrggbb");
     fails("label \"O\" at 0 0 0 0 0 1\n", RAST_EPARSE, "t.scene:1:20: error: ",
-          "contrast 0.95 against the label's dark box; it needs at least 4.5");
+          "contrast 2.14 against the label's dark box; it needs at least 4.5");
     fails("group {\n  label \"O\" at 0 0 0\n}\n", RAST_EPARSE, "t.scene:2:3: error: ",
           "'label' cannot appear inside a group; it belongs at the top level of the scene file");
 }
