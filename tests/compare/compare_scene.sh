@@ -15,6 +15,7 @@
 #   result.json   rast-diff --json (or, when a renderer failed, a short
 #                 report with "verdict": "ERROR" and the failed stage)
 #   rast.log, osmesa.log   the renderers' messages
+#   scene-path    the scene file's absolute path, for the gallery's caption
 #   run-id        copied from DIR/../run-id when there is one, so that the
 #                 gallery can tell this run's results from older ones
 #
@@ -51,8 +52,11 @@ policy=("$@")
 mkdir -p "$out" || exit 2
 out=$(cd "$out" && pwd)
 rm -f "$out/rast.png" "$out/osmesa.png" "$out/diff.png" "$out/result.json" "$out/labels.txt" \
-    "$out/rast.log" "$out/osmesa.log" "$out/run-id"
+    "$out/rast.log" "$out/osmesa.log" "$out/run-id" "$out/scene-path"
 [ -f "$out/../run-id" ] && cp "$out/../run-id" "$out/run-id"
+if [ "$scene" != - ] && [ -d "$(dirname "$scene")" ]; then
+    echo "$(cd "$(dirname "$scene")" && pwd)/$(basename "$scene")" >"$out/scene-path"
+fi
 
 name=$(basename "$out")
 [ -n "$note" ] && echo "compare $name: policy override: $note"

@@ -106,14 +106,23 @@ cp -r "$work/compare/same" "$work/compare/earlier"
 echo "an-older-run" >"$work/compare/earlier/run-id"
 printf '%s\n' same moved broken "$odd" never-run earlier >"$work/scenes.list"
 page="$work/gallery/index.html"
+# A catalogue in the form of docs/scenes.md names two of them.
+mkdir -p "$work/docs"
+cat >"$work/docs/scenes.md" <<'EOF'
+| file | what it shows | notes | features |
+|---|---|---|---|
+| `same.scene` | one flat triangle & its colour | §1.2 example | triangles |
+| `earlier.scene`, `never-run.scene` | an older result | ch.6 ex.2 | none |
+EOF
 bash "$here/gallery.sh" --compare-dir "$work/compare" --out "$page" \
-    --policy "--tolerance 1 <&>" --scenes "$work/scenes.list" >"$work/gallery.out" 2>&1
+    --policy "--tolerance 1 <&>" --scenes "$work/scenes.list" \
+    --catalogue "$work/docs/scenes.md" >"$work/gallery.out" 2>&1
 echo $? >"$work/gallery.code"
 check "the gallery is written" code_is gallery 0
 check "the gallery's summary counts every verdict" \
     has "$page" "6 scenes: 3 passed, 2 failed (1 with a renderer error), 1 not run; 1 shown from an earlier run"
 check "the summary is printed too" has "$work/gallery.out" "gallery: 6 scenes: 3 passed"
-check "the failed scenes are listed at the top" has "$page" '<a href="#scene-moved">moved</a> <a href="#scene-broken">broken</a>'
+check "the failed scenes are listed at the top" has "$page" '<a href="#scene-broken">broken</a> <a href="#scene-moved">moved</a>'
 check "a failure shows its reasons" has "$page" '<span class="reasons">failing_pixels, shift_budget, shift_window</span>'
 check "a failure shows its clusters" has "$page" '&quot;failing_clusters&quot;'
 check "a failure shows the three pictures" has "$page" '<img src="../compare/moved/diff.png"'
@@ -129,6 +138,23 @@ check "no odd name is left raw" lacks "$page" "$odd"
 check "the policy text is escaped" has "$page" "--tolerance 1 &lt;&amp;&gt;"
 check "metrics of a comparison are shown" has "$page" "<th>failing</th><td>43</td>"
 check "identical files are shown as such" has "$page" "the two files hold the same bytes"
+count() { grep -o -F -- "$2" "$1" | wc -l; }
+check "the contents has the chapters, in order" \
+    test "$(grep -o 'href="#chapter-[^"]*"' "$page" | tr '\n' ' ')" = \
+    'href="#chapter-1" href="#chapter-6" href="#chapter-other" '
+check "the contents names a scene's section" \
+    has "$page" '<li><a href="#scene-same">same</a> <span class="sec">§1.2 example</span>'
+check "a catalogued scene has its caption, escaped" has "$page" "one flat triangle &amp; its colour"
+check "a scene not catalogued is captioned by its comment" \
+    has "$page" "Test of the comparison driver (tests/compare/selftest.sh), not a picture of"
+check "a scene not catalogued is under Other scenes" has "$page" '<h2 id="chapter-other">Other scenes'
+check "the caption gives the command" has "$page" "<code>rast render $data/selftest.scene -o same.png</code>"
+check "each scene's picture is shown once" test "$(count "$page" 'src="../compare/same/rast.png"')" = 1
+check "OSMesa's picture and the diff are behind a toggle" \
+    has "$page" "<details><summary>OpenGL's picture and the difference</summary>"
+check "a failure's toggle is open" has "$page" '<details open><summary>'
+check "the reference is in the toggle" has "$page" 'src="../compare/same/osmesa.png"'
+check "no scene is shown twice" test "$(count "$page" 'src="../compare/moved/diff.png"')" = 1
 
 if [ "$failures" -gt 0 ]; then
     echo "selftest: $failures check(s) failed; outputs in $work"

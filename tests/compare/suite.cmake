@@ -114,7 +114,8 @@ file(WRITE ${CMP_OUT}/scenes.list "${CMP_NAMES}")
 string(REPLACE ";" " " CMP_POLICY_TEXT "${RAST_COMPARE_POLICY}")
 add_test(NAME compare_gallery
   COMMAND bash ${CMP_DIR}/gallery.sh --compare-dir ${CMP_OUT} --out ${CMP_GALLERY}
-    --policy "${CMP_POLICY_TEXT}" --scenes ${CMP_OUT}/scenes.list)
+    --policy "${CMP_POLICY_TEXT}" --scenes ${CMP_OUT}/scenes.list
+    --catalogue ${PROJECT_SOURCE_DIR}/docs/scenes.md)
 set_tests_properties(compare_gallery PROPERTIES LABELS compare FIXTURES_CLEANUP compare_run)
 
 # The machinery's own tests: pass, fail and error paths, the gallery's page.
