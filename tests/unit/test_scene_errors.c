@@ -824,6 +824,16 @@ static void bad_labels(void **state)
           "t.scene:1:20: error: ", "a label's colour is R G B or #rrggbb");
     fails("label \"O\" at 0 0 0 0 0 1\n", RAST_EPARSE, "t.scene:1:20: error: ",
           "contrast 2.14 against the label's dark box; it needs at least 4.5");
+    /* One label more than RAST_SCENE_MAX_LABELS: an error at that one. */
+    size_t line = strlen("label \"O\" at 0 0 0\n");
+    char *many = malloc(line * (RAST_SCENE_MAX_LABELS + 1) + 1);
+    assert_non_null(many);
+    many[0] = '\0';
+    for (int i = 0; i <= RAST_SCENE_MAX_LABELS; i++) {
+        strcat(many, "label \"O\" at 0 0 0\n");
+    }
+    fails(many, RAST_ELIMIT, "t.scene:1001:1: error: ", "the scene has more than 1000 labels");
+    free(many);
     fails("group {\n  label \"O\" at 0 0 0\n}\n", RAST_EPARSE, "t.scene:2:3: error: ",
           "'label' cannot appear inside a group; it belongs at the top level of the scene file");
 }
