@@ -59,7 +59,7 @@ struct scene_object_ctx {
     scene_token colors_at; /* line 0: no `colors` */
     scene_vertex *verts;   /* `vertex` lines */
     size_t vert_count, vert_cap;
-    double radius, size;
+    double radius, size, length;
     long slices, stacks, divisions;
     bool material_given; /* a `material` block: it wins over an MTL file's */
     rast_object obj;     /* what is being built */

@@ -228,13 +228,13 @@ static void did_you_mean(void **state)
           "viewport2d, subviewport)");
     fails("bogus\n", RAST_EPARSE, "t.scene:1:1: error: ",
           "(the top level takes size, background, viewport, camera, light, ambient, two-sided, "
-          "object, group, include)");
+          "label, object, group, include)");
     fails("group {\n  bogus\n}\n", RAST_EPARSE, "t.scene:2:3: error: ",
           "(a group takes object, group, include and the transforms translate, scale, rotate, "
           "reflect, align, quaternion, matrix)");
     fails("object cube {\n  frobnicate\n}\n", RAST_EPARSE, "t.scene:2:3: error: ",
           "(an object block takes color, colors, shading, cull, depth, radius, slices, stacks, "
-          "size, divisions, material, vertex and the transforms translate, ");
+          "length, size, divisions, material, vertex and the transforms translate, ");
     /* Nothing is close to a one-letter word: no guess. */
     rast_scene s;
     rast_error err = {0};
@@ -250,7 +250,7 @@ static void misplaced_statements(void **state)
     fails("color 1 0 0\n", RAST_EPARSE, "t.scene:1:1: error: ", "belongs in an object block");
     fails("rotate x 30\n", RAST_EPARSE, "t.scene:1:1: error: ", "a transform belongs in an object");
     fails("object cube {\n  size 4 4\n}\n", RAST_EPARSE,
-          "t.scene:2:3: error: ", "'size' is only for grid objects (this is a cube)");
+          "t.scene:2:3: error: ", "'size' is only for grid and gridlines objects (this is a cube)");
     fails("object cube {\n  radius 2\n}\n", RAST_EPARSE,
           "t.scene:2:3: error: ", "only for sphere objects");
     fails("object cube {\n  vertex 0 0 0\n}\n", RAST_EPARSE, "t.scene:2:3: error: ",
@@ -524,10 +524,11 @@ static void errors_in_includes_name_the_chain(void **state)
     test_write_file(WORK "/sub/cam.scene", "camera {\n  near 2\n}\n");
     test_write_file(WORK "/cam.scene", "include sub/cam.scene\n");
     file_fails(WORK "/cam.scene", RAST_EPARSE,
-               WORK "/sub/cam.scene:1:1: error: 'camera' cannot appear in an included file: only "
-                    "the main scene file sets the image size, background, camera, viewport, lights "
-                    "and ambient light\n"
-                    "  included from " WORK "/cam.scene:1:1");
+               WORK
+               "/sub/cam.scene:1:1: error: 'camera' cannot appear in an included file: only "
+               "the main scene file sets the image size, background, camera, viewport, lighting "
+               "and labels\n"
+               "  included from " WORK "/cam.scene:1:1");
     /* Braces must balance inside each file. */
     test_write_file(WORK "/sub/open.scene", "group {\n  object cube\n");
     test_write_file(WORK "/open.scene", "group {\n  include sub/open.scene\n}\n");
@@ -810,6 +811,35 @@ static void corrupted_scenes_never_crash(void **state)
     assert_true(failed > 1000);
 }
 
+static void bad_labels(void **state)
+{
+    (void)state;
+    fails("label O at 0 0 0\n", RAST_EPARSE,
+          "t.scene:1:7: error: ", "a label's text is written in double quotes");
+    fails("label \"\" at 0 0 0\n", RAST_EPARSE, "t.scene:1:7: error: ", "1 to 48 characters");
+    fails("label \"caf\xc3\xa9\" at 0 0 0\n", RAST_EPARSE, "t.scene:1:11: error: ",
+          "printable ASCII (the font has no other characters); byte 4 is 0xc3");
+    fails("label \"O\" on 0 0 0\n", RAST_EPARSE, "t.scene:1:11: error: ", "expected 'at'");
+    fails("label \"O\" at 0 0\n", RAST_EPARSE,
+          "t.scene:1:11: error: ", "'at' needs a point, three numbers X Y Z, and 2 follow it");
+    fails("label \"O\" at 0 0 0 1 1\n", RAST_EPARSE,
+          "t.scene:1:20: error: ", "a label's colour is R G B or #rrggbb");
+    fails("label \"O\" at 0 0 0 0 0 1\n", RAST_EPARSE, "t.scene:1:20: error: ",
+          "contrast 2.14 against the label's dark box; it needs at least 4.5");
+    /* One label more than RAST_SCENE_MAX_LABELS: an error at that one. */
+    size_t line = strlen("label \"O\" at 0 0 0\n");
+    char *many = malloc(line * (RAST_SCENE_MAX_LABELS + 1) + 1);
+    assert_non_null(many);
+    many[0] = '\0';
+    for (int i = 0; i <= RAST_SCENE_MAX_LABELS; i++) {
+        strcat(many, "label \"O\" at 0 0 0\n");
+    }
+    fails(many, RAST_ELIMIT, "t.scene:1001:1: error: ", "the scene has more than 1000 labels");
+    free(many);
+    fails("group {\n  label \"O\" at 0 0 0\n}\n", RAST_EPARSE, "t.scene:2:3: error: ",
+          "'label' cannot appear inside a group; it belongs at the top level of the scene file");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -832,6 +862,7 @@ int main(void)
         cmocka_unit_test(include_limits),
         cmocka_unit_test(every_allocation_failure_is_reported),
         cmocka_unit_test(corrupted_scenes_never_crash),
+        cmocka_unit_test(bad_labels),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
