@@ -9,7 +9,7 @@ add_library(rast_test_support STATIC support/check.c support/scene_build.c
             support/temp_dir.c)
 target_include_directories(rast_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support
                            PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(rast_test_support PUBLIC rast::rast PkgConfig::CMOCKA)
+target_link_libraries(rast_test_support PUBLIC rast_internal PkgConfig::CMOCKA)
 rast_set_test_warnings(rast_test_support)
 
 file(GLOB RAST_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.c)

@@ -39,6 +39,9 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+/* Exported by a shared librast (README, "Using rast from another project"). */
+#pragma GCC visibility push(default)
+
 /* The segment from p0 to p1 (p0 = p1 is allowed: a single point). */
 typedef struct rast_segment2 {
     rast_vec2 p0, p1;
@@ -86,5 +89,7 @@ rast_status rast_shield2d_line(rast_rect2 window, rast_segment2 seg, rast_segmen
  * the algorithm produces; a filling rasteriser draws nothing for them. */
 rast_status rast_clip2d_polygon(rast_rect2 window, const rast_vec2 *in, size_t n, rast_vec2 *out,
                                 size_t capacity, size_t *out_n);
+
+#pragma GCC visibility pop
 
 #endif

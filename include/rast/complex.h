@@ -34,6 +34,9 @@
 
 #include <stdbool.h>
 
+/* Exported by a shared librast (README, "Using rast from another project"). */
+#pragma GCC visibility push(default)
+
 typedef struct rast_complex {
     double re, im;
 } rast_complex;
@@ -84,5 +87,7 @@ rast_status rast_complex_pow(rast_complex z, int n, rast_complex *out);
  * RAST_EDEGENERATE when a = 0 (not a quadratic) or a coefficient is not
  * finite. */
 rast_status rast_complex_quadratic(double a, double b, double c, rast_complex roots[2]);
+
+#pragma GCC visibility pop
 
 #endif

@@ -68,6 +68,9 @@
 #include <stdint.h>
 #include <stdio.h>
 
+/* Exported by a shared librast (README, "Using rast from another project"). */
+#pragma GCC visibility push(default)
+
 /* The classes, in the class map and in the counts. */
 typedef enum rast_diff_class {
     RAST_DIFF_IDENTICAL = 0,
@@ -245,5 +248,7 @@ void rast_diff_write_json(FILE *f, const rast_diff_result *result, const rast_di
  * decoding. */
 void rast_diff_write_json_identical_files(FILE *f, const char *expected_path,
                                           const char *actual_path);
+
+#pragma GCC visibility pop
 
 #endif

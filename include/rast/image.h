@@ -65,6 +65,9 @@
 #include <stdint.h>
 #include <stdio.h>
 
+/* Exported by a shared librast (README, "Using rast from another project"). */
+#pragma GCC visibility push(default)
+
 /* The largest width or height an image or framebuffer may have. */
 #define RAST_IMAGE_MAX_SIZE 16384
 
@@ -234,5 +237,7 @@ rast_status rast_png_read16(const char *path, rast_image16 *out, rast_error *err
 /* The same from a stream already open for reading, such as stdin; `name`
  * names it in messages ("<stdin>"). The stream is not closed. */
 rast_status rast_png_read16_stream(FILE *fp, const char *name, rast_image16 *out, rast_error *err);
+
+#pragma GCC visibility pop
 
 #endif

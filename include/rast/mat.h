@@ -27,6 +27,9 @@
 
 #include <stddef.h>
 
+/* Exported by a shared librast (README, "Using rast from another project"). */
+#pragma GCC visibility push(default)
+
 typedef struct rast_mat3 {
     double m[3][3];
 } rast_mat3;
@@ -86,5 +89,7 @@ rast_status rast_mat4_apply_point(rast_mat4 m, rast_vec3 p, rast_vec3 *out);
 /* The same for n points (in and out may be one array). When any point
  * fails, its status is returned and out is left as it was. */
 rast_status rast_mat4_apply_points(rast_mat4 m, const rast_vec3 *in, rast_vec3 *out, size_t n);
+
+#pragma GCC visibility pop
 
 #endif

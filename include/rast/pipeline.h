@@ -38,6 +38,9 @@
 #include <stdint.h>
 #include <stdio.h>
 
+/* Exported by a shared librast (README, "Using rast from another project"). */
+#pragma GCC visibility push(default)
+
 /* What a render did (docs/pipeline.md, "Statistics"). Every triangle of the
  * scene's meshes ends in exactly one of outside, culled, empty and drawn, so
  *     triangles_in = triangles_outside + triangles_culled + triangles_empty
@@ -185,5 +188,7 @@ void rast_renderer_destroy(rast_renderer *r);
 rast_status rast_render(const rast_scene *scene, rast_framebuffer *fb,
                         const rast_render_options *options, rast_render_stats *stats,
                         rast_error *err);
+
+#pragma GCC visibility pop
 
 #endif

@@ -38,6 +38,9 @@
 
 #include <stdbool.h>
 
+/* Exported by a shared librast (README, "Using rast from another project"). */
+#pragma GCC visibility push(default)
+
 /* §3.1: orthographic projection onto the coordinate planes x = 0, y = 0, z = 0
  * (the identity with the lost coordinate's column zeroed). */
 rast_mat4 rast_mat4_par_i(void);
@@ -134,5 +137,7 @@ bool rast_clip_cube_contains(rast_vec3 p);
  * (X0, Y0), with z' in [0, ZR] (z' = +1, the near plane, goes to ZR). The
  * arguments are not checked: the matrix is the product as written. */
 rast_mat4 rast_mat4_viewport(double w, double h, double zr, double x0, double y0);
+
+#pragma GCC visibility pop
 
 #endif

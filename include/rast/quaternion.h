@@ -49,6 +49,9 @@
 
 #include <stdbool.h>
 
+/* Exported by a shared librast (README, "Using rast from another project"). */
+#pragma GCC visibility push(default)
+
 typedef struct rast_quat {
     double w, x, y, z;
 } rast_quat;
@@ -214,5 +217,7 @@ rast_status rast_quat_from_mat4(rast_mat4 m, rast_quat *out);
  * RAST_EDEGENERATE for a zero or non-finite quaternion or non-finite t;
  * RAST_EINVAL when t is outside [0, 1]. */
 rast_status rast_quat_slerp(rast_quat a, rast_quat b, double t, rast_quat *out);
+
+#pragma GCC visibility pop
 
 #endif

@@ -35,6 +35,9 @@
 #include <stdint.h>
 #include <stdio.h>
 
+/* Exported by a shared librast (README, "Using rast from another project"). */
+#pragma GCC visibility push(default)
+
 /* The largest image rast renders, in either direction, is
  * RAST_IMAGE_MAX_SIZE (rast/image.h). */
 
@@ -303,5 +306,7 @@ rast_viewport rast_viewport_default(int width, int height);
 /* Give the scene a new image size (as `--size WxH` does): a viewport the
  * scene did not set follows the new size; one it set stays as written. */
 void rast_scene_resize(rast_scene *scene, int width, int height);
+
+#pragma GCC visibility pop
 
 #endif

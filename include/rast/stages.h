@@ -33,6 +33,9 @@
 #include <stdint.h>
 #include <stdio.h>
 
+/* Exported by a shared librast (README, "Using rast from another project"). */
+#pragma GCC visibility push(default)
+
 /* The world scene of `scene` (named `name` in its header comment) to out. */
 rast_status rast_stage_world_scene(const rast_scene *scene, const char *name, FILE *out,
                                    rast_error *err);
@@ -53,5 +56,7 @@ rast_status rast_stage_depth_image(const rast_scene *scene, const rast_framebuff
  * it, where it lies in the image) into the RGBA pixels of fb, in colour. */
 void rast_stage_viewport_outline(const rast_scene *scene, rast_framebuffer *fb,
                                  const uint8_t colour[4]);
+
+#pragma GCC visibility pop
 
 #endif

@@ -25,6 +25,9 @@
 #include <stddef.h>
 #include <stdio.h>
 
+/* Exported by a shared librast (README, "Using rast from another project"). */
+#pragma GCC visibility push(default)
+
 typedef enum rast_status {
     RAST_OK = 0,
     RAST_EDEGENERATE, /* the input has no answer: zero vector, singular matrix, w = 0 */
@@ -84,5 +87,7 @@ rast_status rast_error_at_loc(rast_error *err, rast_status status, rast_source_l
  * `PROGRAM: error: message` (a message that already starts with `error: `
  * gets only the program's name in front). */
 void rast_error_report(FILE *out, const char *program, rast_status status, const rast_error *err);
+
+#pragma GCC visibility pop
 
 #endif

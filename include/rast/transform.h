@@ -36,6 +36,9 @@
 #include "rast/status.h"
 #include "rast/vec.h"
 
+/* Exported by a shared librast (README, "Using rast from another project"). */
+#pragma GCC visibility push(default)
+
 /* §2.2: T_v, the vector v in the bottom row. */
 rast_mat4 rast_mat4_translate(rast_vec3 v);
 
@@ -143,5 +146,7 @@ rast_status rast_mat4_rigid_rotation_rad(rast_vec3 axis, double omega_rad_per_s,
  * (to within 1e-9 in sin of the angle) parallel to the view direction, or if
  * any input is not finite. */
 rast_status rast_mat4_look_at(rast_vec3 eye, rast_vec3 at, rast_vec3 up, rast_mat4 *out);
+
+#pragma GCC visibility pop
 
 #endif

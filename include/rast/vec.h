@@ -34,6 +34,9 @@
 
 #include <stdbool.h>
 
+/* Exported by a shared librast (README, "Using rast from another project"). */
+#pragma GCC visibility push(default)
+
 #define RAST_PI 3.14159265358979323846
 
 typedef struct rast_vec2 {
@@ -156,5 +159,7 @@ rast_status rast_plane_intersect_line(rast_plane plane, rast_vec3 p0, rast_vec3 
  * zero, RAST_EINVAL for non-finite input. */
 rast_status rast_plane_intersect_segment(rast_plane plane, rast_vec3 p0, rast_vec3 p1, bool *hit,
                                          double *t, rast_vec3 *point);
+
+#pragma GCC visibility pop
 
 #endif

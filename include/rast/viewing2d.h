@@ -43,6 +43,9 @@
 
 #include <stdbool.h>
 
+/* Exported by a shared librast (README, "Using rast from another project"). */
+#pragma GCC visibility push(default)
+
 /* An axis-aligned rectangle: a window, a viewport or a device surface.
  * Valid when every field is finite, xmin < xmax and ymin < ymax. */
 typedef struct rast_rect2 {
@@ -182,5 +185,7 @@ rast_status rast_mat3_workstation(rast_rect2 device, rast_mat3 *out);
 rast_status rast_mat3_viewing_complete(rast_rect2 window, rast_rect2 ndc_viewport,
                                        rast_rect2 ndc_window, rast_rect2 device_viewport,
                                        rast_mat3 *out);
+
+#pragma GCC visibility pop
 
 #endif

@@ -22,13 +22,13 @@ endif()
 
 add_executable(rast_failalloc ${RAST_CLI_SOURCES} ${CMAKE_CURRENT_LIST_DIR}/fail_alloc.c)
 target_include_directories(rast_failalloc PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
-target_link_libraries(rast_failalloc PRIVATE rast::rast rast_args ${CMAKE_DL_LIBS})
+target_link_libraries(rast_failalloc PRIVATE rast_internal rast_args ${CMAKE_DL_LIBS})
 rast_set_warnings(rast_failalloc)
 
 set(RAST_DIFF_DIR ${PROJECT_SOURCE_DIR}/tools/rast-diff)
 add_executable(rast_diff_failalloc ${RAST_DIFF_DIR}/main.c ${RAST_DIFF_DIR}/options.c
                                    ${CMAKE_CURRENT_LIST_DIR}/fail_alloc.c)
-target_link_libraries(rast_diff_failalloc PRIVATE rast::rast rast_args ${CMAKE_DL_LIBS})
+target_link_libraries(rast_diff_failalloc PRIVATE rast_internal rast_args ${CMAKE_DL_LIBS})
 rast_set_warnings(rast_diff_failalloc)
 
 add_test(NAME alloc_fail_every_site

@@ -8,7 +8,7 @@ endif()
 add_executable(make_diff_data ${CMAKE_CURRENT_LIST_DIR}/make_diff_data.c
                               ${PROJECT_SOURCE_DIR}/tests/support/png_raw.c)
 target_include_directories(make_diff_data PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-target_link_libraries(make_diff_data PRIVATE rast::rast)
+target_link_libraries(make_diff_data PRIVATE rast_internal)
 rast_set_test_warnings(make_diff_data)
 
 set(RAST_DIFF_DATA ${CMAKE_BINARY_DIR}/tests/diff-data)

@@ -24,7 +24,7 @@ rast_set_test_warnings(make_png_seeds)
 
 foreach(target IN LISTS RAST_FUZZ_TARGETS)
   add_executable(replay_${target} ${FUZZ_DIR}/fuzz_${target}.c ${FUZZ_DIR}/replay.c)
-  target_link_libraries(replay_${target} PRIVATE rast::rast)
+  target_link_libraries(replay_${target} PRIVATE rast_internal)
   target_include_directories(replay_${target} PRIVATE ${PROJECT_SOURCE_DIR}/src
                              ${PROJECT_SOURCE_DIR}/tests/support)
   rast_set_test_warnings(replay_${target})
@@ -45,10 +45,10 @@ if(RAST_FUZZ)
     message(FATAL_ERROR "RAST_FUZZ builds with AddressSanitizer, which RAST_SANITIZE_THREAD excludes")
   endif()
   # Coverage for the fuzzer in the library it explores.
-  target_compile_options(rast PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  target_compile_options(${rast_in_tree} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
   foreach(target IN LISTS RAST_FUZZ_TARGETS)
     add_executable(fuzz_${target} ${FUZZ_DIR}/fuzz_${target}.c)
-    target_link_libraries(fuzz_${target} PRIVATE rast::rast)
+    target_link_libraries(fuzz_${target} PRIVATE rast_internal)
     target_include_directories(fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR}/src
                                ${PROJECT_SOURCE_DIR}/tests/support)
     target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)

@@ -21,7 +21,7 @@ file(WRITE ${OSM_WORK}/keep.png "not really a png, and it must stay this way\n")
 set(OSM_ENV "LSAN_OPTIONS=suppressions=${OSM_DIR}/lsan.supp:print_suppressions=0")
 
 add_executable(osmesa_png_pixel ${OSM_DIR}/png_pixel.c)
-target_link_libraries(osmesa_png_pixel PRIVATE rast::rast)
+target_link_libraries(osmesa_png_pixel PRIVATE rast_internal)
 rast_set_test_warnings(osmesa_png_pixel)
 
 add_executable(test_gl_matrices ${OSM_DIR}/test_gl_matrices.c

@@ -26,11 +26,11 @@ set(RENDER_OUT ${CMAKE_BINARY_DIR}/tests/render-out)
 file(MAKE_DIRECTORY ${RENDER_OUT})
 
 add_executable(pixel_check ${RENDER_DIR}/pixel_check.c)
-target_link_libraries(pixel_check PRIVATE rast::rast)
+target_link_libraries(pixel_check PRIVATE rast_internal)
 rast_set_test_warnings(pixel_check)
 
 add_executable(scene_parse_check ${RENDER_DIR}/scene_parse_check.c)
-target_link_libraries(scene_parse_check PRIVATE rast::rast)
+target_link_libraries(scene_parse_check PRIVATE rast_internal)
 rast_set_test_warnings(scene_parse_check)
 
 set(RAST_RENDER $<TARGET_FILE:rast_cli>)

@@ -18,7 +18,7 @@
 add_library(rast_gl_scene STATIC gl_scene.c)
 target_include_directories(rast_gl_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   PRIVATE ${PROJECT_SOURCE_DIR}/src) # math/transform_internal.h
-target_link_libraries(rast_gl_scene PUBLIC rast::rast PkgConfig::OSMESA)
+target_link_libraries(rast_gl_scene PUBLIC rast_internal PkgConfig::OSMESA)
 rast_set_warnings(rast_gl_scene)
 
 add_executable(rast-osmesa main.c)

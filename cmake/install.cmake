@@ -1,0 +1,59 @@
+# What `cmake --install` puts where (GNUInstallDirs paths under the prefix):
+#
+#   bin/                 rast, rast-diff; rast-osmesa and rast-bench when built
+#   include/rast/        the public headers
+#   lib/                 librast (static, or shared with BUILD_SHARED_LIBS=ON)
+#   lib/cmake/rast/      rastConfig.cmake, rastConfigVersion.cmake, the
+#                        exported targets rast::rast, rast::cli, rast::rast-diff
+#                        (and rast::rast-osmesa), RastImageTest.cmake
+#   lib/pkgconfig/       rast.pc
+#
+# README, "Using rast from another project", shows both ways in.
+include(CMakePackageConfigHelpers)
+
+set(RAST_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/rast)
+
+set_target_properties(rast_cli PROPERTIES EXPORT_NAME cli)
+add_executable(rast::cli ALIAS rast_cli)
+set(rast_programs rast_cli)
+foreach(tool IN ITEMS rast-diff rast-osmesa rast-bench)
+  if(TARGET ${tool})
+    list(APPEND rast_programs ${tool})
+    add_executable(rast::${tool} ALIAS ${tool})
+  endif()
+endforeach()
+
+install(TARGETS rast ${rast_programs} EXPORT rastTargets
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/rast
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(EXPORT rastTargets NAMESPACE rast:: DESTINATION ${RAST_CMAKE_DIR})
+
+configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/rastConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/rastConfig.cmake INSTALL_DESTINATION ${RAST_CMAKE_DIR})
+# 0.x: every minor version may change the API, so only the same minor matches.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/rastConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/rastConfig.cmake
+              ${PROJECT_BINARY_DIR}/rastConfigVersion.cmake
+              ${CMAKE_CURRENT_LIST_DIR}/RastImageTest.cmake
+              ${CMAKE_CURRENT_LIST_DIR}/RastImageTestRun.cmake
+        DESTINATION ${RAST_CMAKE_DIR})
+
+# rast.pc finds its prefix from its own folder, so the installed tree can be
+# moved (or installed with --prefix elsewhere than configured). A static
+# librast needs libpng, libm and the threads library at every link, so they
+# are plain requirements then; a shared one carries them itself (.private).
+file(RELATIVE_PATH RAST_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig
+     ${CMAKE_INSTALL_PREFIX})
+if(BUILD_SHARED_LIBS)
+  set(RAST_PC_REQUIRES "Requires.private: libpng")
+  set(RAST_PC_LIBS "Libs: -L\${libdir} -lrast\nLibs.private: -lm -pthread")
+else()
+  set(RAST_PC_REQUIRES "Requires: libpng")
+  set(RAST_PC_LIBS "Libs: -L\${libdir} -lrast -lm -pthread")
+endif()
+configure_file(${CMAKE_CURRENT_LIST_DIR}/rast.pc.in ${PROJECT_BINARY_DIR}/rast.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/rast.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
