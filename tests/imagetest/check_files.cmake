@@ -1,0 +1,18 @@
+# check_files.cmake - cmake -DPRESENT=a|b -DABSENT=c|d -P check_files.cmake:
+# fails unless every PRESENT file exists and no ABSENT one does.
+string(REPLACE "|" ";" PRESENT "${PRESENT}")
+string(REPLACE "|" ";" ABSENT "${ABSENT}")
+set(wrong "")
+foreach(f IN LISTS PRESENT)
+  if(NOT EXISTS ${f})
+    string(APPEND wrong "\n  missing: ${f}")
+  endif()
+endforeach()
+foreach(f IN LISTS ABSENT)
+  if(EXISTS ${f})
+    string(APPEND wrong "\n  left behind: ${f}")
+  endif()
+endforeach()
+if(wrong)
+  message(FATAL_ERROR "files:${wrong}")
+endif()
