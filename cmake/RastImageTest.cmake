@@ -15,7 +15,8 @@
 #
 # REFERENCE_COMMAND renders the reference at test time instead: it writes
 # REFERENCE when that is given too, else OUTPUT's name with -reference.png;
-# the argument @REFERENCE@ in it stands for that path.
+# the argument @REFERENCE@ in it stands for that path. As in add_test, a
+# command that starts with an executable target's name runs that target.
 #
 # With RAST_UPDATE_REFERENCES=1 in the environment, a test with a REFERENCE
 # file runs COMMAND and copies OUTPUT over REFERENCE (and says so) instead of
@@ -28,8 +29,6 @@
 # includes this file by itself (its folder is pkg-config's
 # `--variable=cmakedir rast`) gets the rast-diff installed beside it, or the
 # one RAST_DIFF_EXECUTABLE names.
-set(RAST_IMAGE_TEST_RUN ${CMAKE_CURRENT_LIST_DIR}/RastImageTestRun.cmake)
-set(RAST_IMAGE_TEST_DIR ${CMAKE_CURRENT_LIST_DIR})
 
 # The rast-diff to judge with, as add_test takes it.
 function(rast_image_test_diff out)
@@ -37,15 +36,33 @@ function(rast_image_test_diff out)
     set(${out} $<TARGET_FILE:rast::rast-diff> PARENT_SCOPE)
     return()
   endif()
-  # lib/cmake/rast or lib/<multiarch>/cmake/rast under the prefix.
+  # This file is in lib/cmake/rast or lib/<multiarch>/cmake/rast of the prefix.
+  set(here ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
   find_program(RAST_DIFF_EXECUTABLE rast-diff NO_DEFAULT_PATH
-               HINTS ${RAST_IMAGE_TEST_DIR}/../../../bin ${RAST_IMAGE_TEST_DIR}/../../../../bin)
+               HINTS ${here}/../../../bin ${here}/../../../../bin)
   if(NOT RAST_DIFF_EXECUTABLE)
     message(FATAL_ERROR "rast_add_image_test: no rast-diff (no target rast::rast-diff from "
                         "find_package(rast) or add_subdirectory, none installed beside "
-                        "${RAST_IMAGE_TEST_DIR}; set RAST_DIFF_EXECUTABLE)")
+                        "${here}; set RAST_DIFF_EXECUTABLE)")
   endif()
   set(${out} ${RAST_DIFF_EXECUTABLE} PARENT_SCOPE)
+endfunction()
+
+# Replace the first word of the command in variable var by the program's
+# path when it names an executable target (add_test does the same).
+function(rast_image_test_program var)
+  if(NOT ${var})
+    return()
+  endif()
+  list(GET ${var} 0 first)
+  if(TARGET ${first})
+    get_target_property(type ${first} TYPE)
+    if(type STREQUAL "EXECUTABLE")
+      list(REMOVE_AT ${var} 0)
+      list(PREPEND ${var} $<TARGET_FILE:${first}>)
+      set(${var} ${${var}} PARENT_SCOPE)
+    endif()
+  endif()
 endfunction()
 
 function(rast_add_image_test)
@@ -87,6 +104,9 @@ function(rast_add_image_test)
   foreach(mask IN LISTS T_MASK)
     list(APPEND diff_args --mask ${mask})
   endforeach()
+  foreach(var IN ITEMS T_COMMAND T_REFERENCE_COMMAND)
+    rast_image_test_program(${var})
+  endforeach()
   # Lists travel to the script joined by '|' (a ';' would split the argument).
   foreach(var IN ITEMS T_COMMAND T_REFERENCE_COMMAND diff_args)
     list(JOIN ${var} "|" ${var})
@@ -98,5 +118,5 @@ function(rast_add_image_test)
       "-DCOMMAND=${T_COMMAND}" "-DREFERENCE_COMMAND=${T_REFERENCE_COMMAND}"
       "-DOUTPUT=${T_OUTPUT}" "-DREFERENCE=${T_REFERENCE}" "-DDIFF_OUT=${T_DIFF_OUT}"
       "-DJSON_OUT=${stem}-diff.json" "-DDIFF_ARGS=${diff_args}"
-      -P ${RAST_IMAGE_TEST_RUN})
+      -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/RastImageTestRun.cmake)
 endfunction()
