@@ -57,3 +57,12 @@ else()
 endif()
 configure_file(${CMAKE_CURRENT_LIST_DIR}/rast.pc.in ${PROJECT_BINARY_DIR}/rast.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/rast.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# The manual pages (docs/man/), rast-osmesa's only with the program.
+set(rast_man_pages ${PROJECT_SOURCE_DIR}/docs/man/rast.1)
+foreach(tool IN ITEMS rast-diff rast-osmesa)
+  if(TARGET ${tool})
+    list(APPEND rast_man_pages ${PROJECT_SOURCE_DIR}/docs/man/${tool}.1)
+  endif()
+endforeach()
+install(FILES ${rast_man_pages} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)

@@ -26,9 +26,10 @@ jobs=$(nproc 2>/dev/null || echo 2)
 # targets; the rest for everything else.
 packages=(gcc make cmake pkg-config python3 libpng-dev libosmesa6-dev libcmocka-dev
     clang libclang-rt-dev)
-# Only the tests need these: real-world OBJ files (tests/obj, test_obj_render).
+# Only the tests need these: real-world OBJ files (tests/obj, test_obj_render);
+# groff for the manual pages (tests/man).
 if [ "$mode" = test ]; then
-    packages+=(assimp-testmodels glmark2-data)
+    packages+=(assimp-testmodels glmark2-data groff-base)
 fi
 
 missing_packages() {
