@@ -29,9 +29,10 @@ packages=(gcc make cmake pkg-config python3 libpng-dev libosmesa6-dev libcmocka-
 if [ "$mode" = test ] || [ "$mode" = fuzz ]; then
     packages+=(clang libclang-rt-dev)
 fi
-# Only the tests need these: real-world OBJ files (tests/obj, test_obj_render).
+# Only the tests need these: real-world OBJ files (tests/obj, test_obj_render);
+# groff for the manual pages (tests/man).
 if [ "$mode" = test ]; then
-    packages+=(assimp-testmodels glmark2-data)
+    packages+=(assimp-testmodels glmark2-data groff-base)
 fi
 
 missing_packages() {
