@@ -57,6 +57,7 @@ typedef struct simd_block {
     VF ow;
     VI constant; /* the constant channels, in place in the RGBA word */
     VI keep;     /* all ones in the bytes of the channels that vary */
+    unsigned cm; /* the constant mask itself: which channels need no work */
 } simd_block;
 
 /* The bytes of the channels a constant mask (rast_shade_setup) leaves
@@ -83,6 +84,7 @@ INLINE void block_init(const rast_block_job *j, simd_block *s)
     memcpy(&constant, p->constant, sizeof constant);
     s->constant = vi_set1(constant & ~keep);
     s->keep = vi_set1(keep);
+    s->cm = p->constant_mask;
     for (int e = 0; e < j->edge_count; e++) {
         s->eb[e] = vi_set1(j->eb[e]);
     }
@@ -152,10 +154,10 @@ typedef enum channels {
 } channels;
 
 /* The RGBA8 colours of group g of row r, as one int per pixel (r in the low
- * byte). A constant channel is computed like the others when its body
- * computes that channel, and then replaced by the primitive's own value
- * (the plain kernel's), so no branch depends on which channels vary.
- * flat: 1/w is constant, and colour_init's ow serves every lane. */
+ * byte). A constant channel is skipped (the branch goes the same way for
+ * every row of a primitive) and its byte merged in from the primitive's
+ * own value (the plain kernel's) with the keep mask. flat: 1/w is
+ * constant, and colour_init's ow serves every lane. */
 INLINE VI colours(const simd_block *s, float fr, int g, channels ch, bool flat)
 {
     if (ch == ALL_CONSTANT) {
@@ -165,6 +167,9 @@ INLINE VI colours(const simd_block *s, float fr, int g, channels ch, bool flat)
     VF ow = flat ? s->ow : vf_div(vf_set1(1.0f), vf_add(vf_set1(s->w + s->dwdy * fr), s->dw[g]));
     VI out = vi_set1(0);
     for (int i = 0; i < (ch == ALPHA_CONSTANT ? 3 : 4); i++) {
+        if ((s->cm >> i) & 1u) {
+            continue; /* constant: its byte comes from s->constant (the same branch every row) */
+        }
         VF row = vf_set1(s->c[i] + s->dcdy[i] * fr);
         VI c = unorm8(vf_mul(vf_add(row, s->dc[i][g]), ow));
         out = vi_or(out, i == 0 ? c : vi_slli(c, 8 * i));
