@@ -107,6 +107,14 @@ foreach(src IN LISTS CMP_STAGE_SOURCES)
     set_tests_properties(compare_${name} PROPERTIES LABELS compare
       ENVIRONMENT "${CMP_ENV}" FIXTURES_REQUIRED "compare_run;stages_${src}" TIMEOUT 300)
   endforeach()
+  # depth.png is drawn from the z-buffer: rast's and OSMesa's buffers, as
+  # 16-bit --depth-out pictures, under the same policy.
+  add_test(NAME compare_stage-depth-${src}
+    COMMAND bash ${CMP_DIR}/compare_depth.sh $<TARGET_FILE:rast_cli> $<TARGET_FILE:rast-osmesa>
+      $<TARGET_FILE:rast-diff> ${PROJECT_SOURCE_DIR}/scenes/${src}.scene
+      ${CMP_OUT}/stage-depth-${src} ${RAST_COMPARE_POLICY})
+  set_tests_properties(compare_stage-depth-${src} PROPERTIES LABELS compare
+    ENVIRONMENT "${CMP_ENV}" TIMEOUT 300)
 endforeach()
 
 # The gallery reads the scene list written here, so the folders of scenes
