@@ -76,6 +76,14 @@ INLINE void block_init(const rast_block_job *j, simd_block *s)
     static const int32_t bits[RAST_BLOCK_SIZE] = {1, 2, 4, 8, 16, 32, 64, 128};
     const rast_shade_setup *p = &j->prim->s.shade;
     s->ready = false;
+    /* Set by colour_init before any use; zero here only so that GCC's
+     * maybe-uninitialized analysis (RelWithDebInfo) can see it. */
+    s->w = 0.0f;
+    s->dwdy = 0.0f;
+    s->ow = vf_set1(0.0f);
+    for (int g = 0; g < GROUPS; g++) {
+        s->dw[g] = s->ow;
+    }
     s->z = j->z;
     s->dzdy = j->dzdy;
     /* The constant bytes in place in the RGBA word (little-endian, as every
