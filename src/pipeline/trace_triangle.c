@@ -10,6 +10,8 @@
  */
 #include "pipeline/trace_triangle.h"
 
+#include "notation/notation.h"
+
 #include <inttypes.h>
 
 /* A name for each vertex of the polygon being clipped: "v7" for mesh
@@ -18,14 +20,10 @@ typedef struct vertex_names {
     char name[RAST_CLIP_MAX_VERTICES][16];
 } vertex_names;
 
-static void print_numbers(FILE *out, const double *v, int n)
+/* n numbers in brackets, four decimals, as the rest of the trace. */
+static void print_numbers(FILE *out, const double *v, size_t n)
 {
-    char b[48];
-    fputc('(', out);
-    for (int i = 0; i < n; i++) {
-        fprintf(out, "%s%s", i ? ", " : "", rast_trace_number(v[i], b, sizeof b));
-    }
-    fputc(')', out);
+    notation_tuple(out, v, n, 4);
 }
 
 static void print_planes(FILE *out, unsigned planes)

@@ -60,6 +60,8 @@ for name in ("clip-all-six", "behind-eye"):
             check(open(again, "rb").read() == open(os.path.join(out, kind + ".png"), "rb").read(),
                   "%s: %s.png is rast's picture of %s.scene" % (name, kind, kind))
     # 2. After clipping, every vertex is inside the cube |x|, |y|, |z| <= 1.
+    if not os.path.isfile(os.path.join(out, "cube.scene")):
+        continue  # already a failure above
     coords = [float(v) for line in open(os.path.join(out, "cube.scene"))
               if line.strip().startswith("vertex") for v in line.split()[1:4]]
     check(len(coords) > 24 * 3, "%s: the cube scene holds the clipped geometry" % name)
