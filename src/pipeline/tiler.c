@@ -394,9 +394,29 @@ static rast_status bin_push(chunk *c, uint32_t tile, uint32_t id, rast_error *er
     return RAST_OK;
 }
 
+/* Primitives a chunk holds before it may go to the workers early. */
+#define EARLY_HANDOVER 2048
+
+/* Whether to hand the chunk being filled to the workers now: when it is
+ * full, or early, at each multiple of EARLY_HANDOVER, when they have
+ * finished the other and sit idle. Without the early hand-over the workers
+ * would wait for the whole first chunk of a frame, and a mesh of a few
+ * chunks would be set up and drawn nearly one after the other. Where
+ * chunks end never changes a pixel: a tile's primitives are drawn in the
+ * order they were pushed, chunk after chunk. busy is only a hint here
+ * (submit waits for it under the lock). */
+static bool hand_over_now(rast_tiler *t, const chunk *c)
+{
+    if (c->count == RAST_TILER_CHUNK) {
+        return true;
+    }
+    return c->count != 0 && c->count % EARLY_HANDOVER == 0 &&
+           atomic_load_explicit(&t->busy, memory_order_relaxed) == 0;
+}
+
 rast_prim *rast_tiler_next(rast_tiler *t)
 {
-    if (t->chunks[t->filling].count == RAST_TILER_CHUNK) {
+    if (hand_over_now(t, &t->chunks[t->filling])) {
         flush(t);
     }
     chunk *c = &t->chunks[t->filling];
