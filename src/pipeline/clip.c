@@ -191,6 +191,16 @@ size_t rast_clip_polygon(const rast_clip_vertex in[3], unsigned planes,
     return n;
 }
 
+size_t rast_clip_triangle(const rast_clip_vertex in[3], unsigned planes, bool flat,
+                          rast_clip_vertex out[RAST_CLIP_MAX_VERTICES])
+{
+    size_t n = rast_clip_polygon(in, planes, out);
+    if (n >= 3 && flat) {
+        out[0].color = in[2].color;
+    }
+    return n;
+}
+
 bool rast_clip_segment(const rast_clip_vertex *a, const rast_clip_vertex *b, unsigned code_a,
                        unsigned code_b, rast_clip_vertex out[2])
 {

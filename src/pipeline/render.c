@@ -258,11 +258,8 @@ static void clip_back_colours(work *w, const uint32_t *idx, unsigned planes, boo
         in[k] = w->clip[idx[k]];
         in[k].color = w->back[idx[k]];
     }
-    if (rast_clip_polygon(in, planes, poly) != n) {
+    if (rast_clip_triangle(in, planes, flat, poly) != n) {
         return; /* cannot happen: the same positions clip the same way */
-    }
-    if (flat) {
-        poly[0].color = in[2].color;
     }
     for (size_t k = 0; k < n; k++) {
         w->back[first + k] = poly[k].color;
@@ -278,17 +275,13 @@ static rast_status clip_triangle(render_ctx *c, const rast_object *obj, size_t s
     const uint32_t *idx = obj->mesh.indices + 3 * source;
     rast_clip_vertex in[3] = {w->clip[idx[0]], w->clip[idx[1]], w->clip[idx[2]]};
     rast_clip_vertex poly[RAST_CLIP_MAX_VERTICES];
-    size_t n = rast_clip_polygon(in, planes, poly);
+    size_t n = rast_clip_triangle(in, planes, obj->shading == RAST_SHADE_FLAT, poly);
     if (c->tracing_triangles) {
         rast_trace_triangle_clipped(&c->tri, in, planes, n);
     }
     if (n < 3) {
         c->stats->triangles_outside++;
         return RAST_OK;
-    }
-    if (obj->shading == RAST_SHADE_FLAT) {
-        /* The fan's provoking vertex is poly[0]: give it the triangle's. */
-        poly[0].color = in[2].color;
     }
     uint32_t first = 0;
     bool ok = false;

@@ -297,11 +297,8 @@ static void cube_triangle(stage_writer *w, const rast_clip_vertex *cv, const uin
         return;
     }
     rast_clip_vertex poly[RAST_CLIP_MAX_VERTICES];
-    size_t n = rast_clip_polygon(in, any & RAST_CLIP_PLANES_MASK, poly);
-    if (n >= 3 && flat) {
-        poly[0].color = in[2].color; /* the fan's provoking vertex, as render.c */
-    }
-    for (size_t k = 2; n >= 3 && k < n; k++) {
+    size_t n = rast_clip_triangle(in, any & RAST_CLIP_PLANES_MASK, flat, poly);
+    for (size_t k = 2; k < n; k++) {
         put_cube_point(w, &poly[k - 1]);
         put_cube_point(w, &poly[k]);
         put_cube_point(w, &poly[0]);

@@ -190,6 +190,13 @@ const char *rast_clip_plane_name(rast_clip_plane plane);
 size_t rast_clip_polygon(const rast_clip_vertex in[3], unsigned planes,
                          rast_clip_vertex out[RAST_CLIP_MAX_VERTICES]);
 
+/* rast_clip_polygon for a triangle shaded `flat`: then the fan's shared
+ * vertex out[0], the provoking vertex of every piece, takes the colour of
+ * the triangle's own provoking vertex in[2], so that each piece is drawn
+ * in the one colour GL gives the whole triangle. */
+size_t rast_clip_triangle(const rast_clip_vertex in[3], unsigned planes, bool flat,
+                          rast_clip_vertex out[RAST_CLIP_MAX_VERTICES]);
+
 /* Where a vertex of a clipped polygon came from, for the trace: the
  * polygon before the plane had the edge from vertex `from` to the next one,
  * and the new vertex lies at from + t (next - from); t < 0 for a vertex kept
