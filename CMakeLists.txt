@@ -76,6 +76,9 @@ if(BUILD_SHARED_LIBS)
 else()
   set(rast_in_tree rast)
 endif()
+include(cmake/lto.cmake)
+rast_lto_library(${rast_in_tree})
+
 # What this tree's programs and tests link: the whole library, its
 # dependencies, and the definitions the sources of src/ expect.
 add_library(rast_internal INTERFACE)
@@ -97,6 +100,7 @@ add_executable(rast_cli src/cli/main.c)
 file(GLOB RAST_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.c)
 target_sources(rast_cli PRIVATE ${RAST_CLI_SOURCES})
 set_target_properties(rast_cli PROPERTIES OUTPUT_NAME rast)
+rast_lto_program(rast_cli)
 target_link_libraries(rast_cli PRIVATE rast_internal rast_args)
 rast_set_warnings(rast_cli)
 

@@ -10,6 +10,7 @@ endif()
 add_executable(rast-bench main.c bench.c options.c timing.c scenes.c rast_run.c gl_run.c
                           child.c picture.c machine.c report.c)
 target_link_libraries(rast-bench PRIVATE rast_internal rast_gl_scene rast_args)
+rast_lto_program(rast-bench)
 # With no scene given, rast-bench runs RAST_SOURCE_DIR/scenes/bench/*.scene
 # (the environment variable RAST_BENCH_SCENES names another folder).
 target_compile_definitions(rast-bench PRIVATE RAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
