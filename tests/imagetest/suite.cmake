@@ -29,7 +29,8 @@ set(IT_OUT ${CMAKE_BINARY_DIR}/tests/imagetest)
 set(IT_CHECK ${CMAKE_CURRENT_LIST_DIR}/check_files.cmake)
 set(IT_REF ${PROJECT_SOURCE_DIR}/tests/downstream/default.png) # the downstream project's reference
 set(RAST $<TARGET_FILE:rast_cli>)
-set(OTHER_SCENE ${PROJECT_SOURCE_DIR}/scenes/cube-perspective.scene)
+# The shipped scene without its labels (the comparison here masks nothing).
+set(OTHER_SCENE ${CMAKE_CURRENT_LIST_DIR}/cube-perspective.scene)
 file(MAKE_DIRECTORY ${IT_OUT})
 
 # it_test(NAME ...): rast_add_image_test with the label; FIXTURE names the
