@@ -3,8 +3,8 @@
 
 usage: triangle_trace.py RAST SCENES WORK
 
-SCENES is the scenes/ folder. It checks the trace of scenes/clip-all-six.scene
-(the one triangle crosses all six planes: the polygon after each plane in the
+SCENES is the scenes/ folder. It checks the trace of clip-all-six.scene beside
+this file (scenes/clip-all-six.scene without its labels; the one triangle crosses all six planes: the polygon after each plane in the
 clipper's order, the fan, each piece's setup, and the pixels it drew, which
 are the PNG's own), a scene written here with one triangle of each fate
 (inside, rejected by the far plane, culled, zero area after snapping, hidden
@@ -57,7 +57,7 @@ def stats_written(scene, png):
 
 
 # 1. All six planes.
-six = os.path.join(SCENES, "clip-all-six.scene")
+six = os.path.join(os.path.dirname(os.path.abspath(__file__)), "clip-all-six.scene")
 png = os.path.join(WORK, "six.png")
 rc, out, _ = render(six, png, "--trace")
 check(rc == 0, "clip-all-six renders")

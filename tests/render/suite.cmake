@@ -174,25 +174,30 @@ rast_pixel_test(cube-perspective-solid background 10 10 26 26 31 255 --tol 1)
 # clip-all-six: the plane of A, B, C, cut by the near plane in the upper
 # right corner (PNG (511, 0) sees it at z = -0.92) and by the far plane in
 # the lower left (z = -31 at PNG (0, 511)): background there. Elsewhere the
-# colour is the 3D barycentric blend of red, green, blue at the point seen
-# (perspective-correct): PNG (0, 0) at z = -1.79: 2.1 1.0 251.9; the centre
-# at z = -1.79: 1.6 1.6 251.9; PNG (40, 470) at z = -8.65: 9.7 9.7 235.6.
+# colour is the 3D barycentric blend of A's red, B's green and C's #4d80ff
+# (77 128 255) at the point seen (perspective-correct): PNG (0, 0) at
+# z = -1.79: 78.2 127.5 251.9; the centre at z = -1.79: 77.6 128.0 251.9;
+# PNG (40, 470) at z = -8.65: 80.8 128.0 235.6. The scene's labels stand
+# clear of these pixels (their boxes start 4 pixels in from the edges).
 rast_pixel_test(clip-all-six near_cut 511 0 26 26 31 --tol 1)
 rast_pixel_test(clip-all-six far_cut 0 511 26 26 31 --tol 1)
-rast_pixel_test(clip-all-six top_left 0 0 2 1 252 --tol 1)
-rast_pixel_test(clip-all-six centre 256 256 2 2 252 --tol 1)
-rast_pixel_test(clip-all-six near_far_corner 40 470 10 10 236 --tol 1)
+rast_pixel_test(clip-all-six top_left 0 0 78 128 252 --tol 1)
+rast_pixel_test(clip-all-six centre 256 256 78 128 252 --tol 1)
+rast_pixel_test(clip-all-six near_far_corner 40 470 81 128 236 --tol 1)
 
 # zbuffer-intersect: the ray through each pixel centre meets two triangles
-# well apart in depth; the nearer one's interpolated colour must show.
-#   (312, 208): red, green 1.30 further along the ray: 190.7 55.8 37.3
+# well apart in depth; the nearer one's interpolated colour must show (the
+# 3D barycentric blend of its corners' colours at the point the ray meets,
+# red's top corner 0.85 0.1 0.1 and blue's lower left 0.2 0.4 0.9).
+#   (312, 208): red, green 1.30 further along the ray: 230.9 71.9 53.4
 #   (200, 288): green, red 1.28 behind: 50.9 181.2 50.9
-#   (256, 200): blue, red 0.29 behind: 102.2 153.0 254.8
-#   (352, 272): red, blue 1.40 behind: 211.8 87.5 58.5
-rast_pixel_test(zbuffer-intersect red_over_green 312 208 191 56 37 --tol 1)
+#   (256, 200): blue, red 0.29 behind: 102.3 153.3 254.9
+#   (352, 272): red, blue 1.40 behind: 238.8 98.3 69.2
+# The scene's labels stand clear of these pixels.
+rast_pixel_test(zbuffer-intersect red_over_green 312 208 231 72 53 --tol 1)
 rast_pixel_test(zbuffer-intersect green_over_red 200 288 51 181 51 --tol 1)
 rast_pixel_test(zbuffer-intersect blue_over_red 256 200 102 153 255 --tol 1)
-rast_pixel_test(zbuffer-intersect red_over_blue 352 272 212 87 58 --tol 1)
+rast_pixel_test(zbuffer-intersect red_over_blue 352 272 239 98 69 --tol 1)
 
 # culling: the squares' centres, (gx -+ 0.6, -1.2, 0) for the columns
 # gx = -2.4, 0, 2.4, project to PNG x 125/190, 255/320, 385/450, y 219.
