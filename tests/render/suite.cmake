@@ -117,12 +117,14 @@ rast_pixel_test(projection-per-3-2-3 image_p2 148 195 255 255 255)
 rast_pixel_test(lines-points corner_white 0 255 255 255 255)
 rast_pixel_test(lines-points corner_red 255 255 255 0 0)
 rast_pixel_test(lines-points corner_green 0 0 0 255 0)
-rast_pixel_test(lines-points corner_blue 255 0 0 0 255)
+rast_pixel_test(lines-points corner_blue 255 0 77 128 255)
 # The rainbow row at window y = 24 (PNG 231): k = 0 red at x 16, k = 5
-# green at x 56, k = 10 blue at x 96; its neighbours stay black.
+# green at x 56, k = 10 light blue (#4d80ff) at x 96; its neighbours stay
+# black. (The corner blue is #4d80ff too; the scene's labels keep clear of
+# every pixel checked here.)
 rast_pixel_test(lines-points point_red 16 231 255 0 0)
 rast_pixel_test(lines-points point_green 56 231 0 255 0)
-rast_pixel_test(lines-points point_blue 96 231 0 0 255)
+rast_pixel_test(lines-points point_blue 96 231 77 128 255)
 rast_pixel_test(lines-points point_right_of 17 231 0 0 0)
 rast_pixel_test(lines-points point_above 16 230 0 0 0)
 # A quarter pixel off centre, (16.25, 12.75): still pixel (16, 12), PNG
