@@ -3,15 +3,41 @@
 #   rast_add_image_test(NAME name COMMAND cmd... OUTPUT out.png
 #                       REFERENCE ref.png | REFERENCE_COMMAND cmd...
 #                       [TOLERANCE t] [RADIUS r] [MASK x,y,w,h ...]
-#                       [DIFF_OUT path])
+#                       [MASK_FILE boxes.txt] [DIFF_OPTIONS opt...]
+#                       [DIFF_OUT path] [JSON_OUT path] [KEEP_REPORT]
+#                       [COMMAND_LOG path] [REFERENCE_LOG path]
+#                       [NOTE text])
 #
 # adds the ctest NAME: it runs COMMAND, which must write OUTPUT, then
 # `rast-diff REFERENCE OUTPUT`. TOLERANCE and RADIUS are rast-diff's
 # --tolerance and --radius; each MASK is a --mask rectangle (IMAGE
-# coordinates: x,y its top-left pixel). When the images differ, the test fails
-# and leaves the difference picture (DIFF_OUT, by default OUTPUT's name with
-# -diff.png) and rast-diff's JSON report (OUTPUT's name with -diff.json) next
-# to the output; when they match, neither is left.
+# coordinates: x,y its top-left pixel). DIFF_OPTIONS are passed to rast-diff
+# as written, after those (any option of docs/rast-diff.md: --edge-threshold,
+# --shift-budget, --shift-window, --shift-window-max, --fail-empty,
+# --antialiasing, --mask-window ...; of an option given twice the later
+# wins). MASK_FILE names a file COMMAND writes (as `rast render
+# --label-boxes` does): each of its non-empty lines, x,y,w,h in image
+# coordinates, becomes one more --mask, so the masks may be found at test
+# time. The test always prints one line with the verdict, rast-diff's
+# reasons, the count of each class of pixel and the metrics.
+#
+# When the images differ, the test fails and leaves the difference picture
+# (DIFF_OUT, by default OUTPUT's name with -diff.png) and rast-diff's JSON
+# report (JSON_OUT, by default OUTPUT's name with -diff.json) next to the
+# output; when they match, neither is left, unless KEEP_REPORT asks for both
+# after a pass too (for a page that shows every result). When a command
+# fails, or rast-diff cannot compare, the test fails and JSON_OUT holds a
+# short report instead: "verdict": "ERROR", "exit_code", "reasons"
+# (["command_failed"], ["reference_command_failed"] or ["diff_failed"]),
+# "failed_stage" (command, reference_command or diff), "program" (the
+# failed program's file name) and "log" (its log file, or null). Every file
+# the test writes is removed before it starts, so none is left from an
+# earlier run.
+#
+# COMMAND_LOG and REFERENCE_LOG take what each command prints (standard
+# output and error); the test prints a log when its command fails. NOTE is
+# printed first in the test's output: say there why the test's options
+# differ from its neighbours'.
 #
 # REFERENCE_COMMAND renders the reference at test time instead: it writes
 # REFERENCE when that is given too, else OUTPUT's name with -reference.png;
@@ -20,9 +46,15 @@
 #
 # With RAST_UPDATE_REFERENCES=1 in the environment, a test with a REFERENCE
 # file runs COMMAND and copies OUTPUT over REFERENCE (and says so) instead of
-# comparing. Relative OUTPUT and DIFF_OUT paths are in the current binary
-# folder, a relative REFERENCE in the current source folder. No argument of
-# the commands may contain '|'.
+# comparing. A test with a REFERENCE_COMMAND has no reference file to update:
+# the variable changes nothing in it; it says so, renders its reference and
+# compares as always. Relative OUTPUT, DIFF_OUT, JSON_OUT, MASK_FILE and log
+# paths are in the current binary folder, a relative REFERENCE in the current
+# source folder. No argument of the commands or options may contain '|'.
+#
+# The test is an ordinary ctest: set_tests_properties(NAME PROPERTIES ...)
+# gives it labels, fixtures, a timeout or an ENVIRONMENT, which reaches both
+# commands and rast-diff (they run as its children).
 #
 # rast-diff is the target rast::rast-diff: built in the same tree
 # (add_subdirectory of rast) or imported by find_package(rast). A project that
@@ -65,9 +97,19 @@ function(rast_image_test_program var)
   endif()
 endfunction()
 
+# Make each named variable, when set, an absolute path under base.
+macro(rast_image_test_absolute base)
+  foreach(var ${ARGN})
+    if(${var})
+      cmake_path(ABSOLUTE_PATH ${var} BASE_DIRECTORY ${base})
+    endif()
+  endforeach()
+endmacro()
+
 function(rast_add_image_test)
-  cmake_parse_arguments(PARSE_ARGV 0 T "" "NAME;OUTPUT;REFERENCE;TOLERANCE;RADIUS;DIFF_OUT"
-                        "COMMAND;REFERENCE_COMMAND;MASK")
+  cmake_parse_arguments(PARSE_ARGV 0 T "KEEP_REPORT"
+    "NAME;OUTPUT;REFERENCE;TOLERANCE;RADIUS;DIFF_OUT;JSON_OUT;MASK_FILE;COMMAND_LOG;REFERENCE_LOG;NOTE"
+    "COMMAND;REFERENCE_COMMAND;MASK;DIFF_OPTIONS")
   foreach(required IN ITEMS NAME COMMAND OUTPUT)
     if(NOT T_${required})
       message(FATAL_ERROR "rast_add_image_test: ${required} is missing")
@@ -81,17 +123,18 @@ function(rast_add_image_test)
   endif()
   rast_image_test_diff(rast_diff)
 
-  cmake_path(ABSOLUTE_PATH T_OUTPUT BASE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  rast_image_test_absolute(${CMAKE_CURRENT_BINARY_DIR} T_OUTPUT T_DIFF_OUT T_JSON_OUT T_MASK_FILE
+                           T_COMMAND_LOG T_REFERENCE_LOG)
+  rast_image_test_absolute(${CMAKE_CURRENT_SOURCE_DIR} T_REFERENCE)
   cmake_path(REMOVE_EXTENSION T_OUTPUT LAST_ONLY OUTPUT_VARIABLE stem)
-  if(T_REFERENCE)
-    cmake_path(ABSOLUTE_PATH T_REFERENCE BASE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-  else()
+  if(NOT T_REFERENCE)
     set(T_REFERENCE ${stem}-reference.png)
   endif()
-  if(T_DIFF_OUT)
-    cmake_path(ABSOLUTE_PATH T_DIFF_OUT BASE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  else()
+  if(NOT T_DIFF_OUT)
     set(T_DIFF_OUT ${stem}-diff.png)
+  endif()
+  if(NOT T_JSON_OUT)
+    set(T_JSON_OUT ${stem}-diff.json)
   endif()
 
   set(diff_args)
@@ -104,6 +147,7 @@ function(rast_add_image_test)
   foreach(mask IN LISTS T_MASK)
     list(APPEND diff_args --mask ${mask})
   endforeach()
+  list(APPEND diff_args ${T_DIFF_OPTIONS})
   foreach(var IN ITEMS T_COMMAND T_REFERENCE_COMMAND)
     rast_image_test_program(${var})
   endforeach()
@@ -114,9 +158,11 @@ function(rast_add_image_test)
 
   add_test(NAME ${T_NAME}
     COMMAND ${CMAKE_COMMAND}
-      "-DRAST_DIFF=${rast_diff}"
+      "-DNAME=${T_NAME}" "-DNOTE=${T_NOTE}" "-DRAST_DIFF=${rast_diff}"
       "-DCOMMAND=${T_COMMAND}" "-DREFERENCE_COMMAND=${T_REFERENCE_COMMAND}"
+      "-DCOMMAND_LOG=${T_COMMAND_LOG}" "-DREFERENCE_LOG=${T_REFERENCE_LOG}"
       "-DOUTPUT=${T_OUTPUT}" "-DREFERENCE=${T_REFERENCE}" "-DDIFF_OUT=${T_DIFF_OUT}"
-      "-DJSON_OUT=${stem}-diff.json" "-DDIFF_ARGS=${diff_args}"
+      "-DJSON_OUT=${T_JSON_OUT}" "-DMASK_FILE=${T_MASK_FILE}" "-DKEEP_REPORT=${T_KEEP_REPORT}"
+      "-DDIFF_ARGS=${diff_args}"
       -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/RastImageTestRun.cmake)
 endfunction()

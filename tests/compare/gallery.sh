@@ -10,7 +10,7 @@
 #   gallery.sh --compare-dir DIR --out INDEX.html --policy TEXT --scenes LIST
 #              [--catalogue SCENES.md]
 #
-# DIR holds one folder per scene as compare_scene.sh leaves it; LIST is a
+# DIR holds one folder per scene as the comparison (compare.cmake) leaves it; LIST is a
 # file naming the scenes, one per line (the suite writes it at configure
 # time), so folders of scenes that no longer exist are left out. The
 # catalogue (docs/scenes.md) gives each scene's caption and section: its
@@ -19,8 +19,9 @@
 # appendix). A scene it does not list goes under "Other scenes", captioned
 # by its file's first comment line. Commands name the scene's file
 # relative to the catalogue's project (the folder above docs/). A scene
-# without a result.json is shown as not run; one whose run-id differs from
-# DIR/run-id as a result of an earlier run. The page links the images where
+# without a result.json is shown as not run; one whose result.json is not
+# newer than DIR/run-id (written when a run starts) as a result of an
+# earlier run. The page links the images where
 # they are (../compare/NAME/...), so INDEX.html belongs in a sibling of DIR.
 #
 # Exit 0 when the page was written (whatever the verdicts: the compare tests
@@ -100,8 +101,8 @@ png_size() {
     fi
 }
 
-run_id=""
-[ -f "$dir/run-id" ] && run_id=$(<"$dir/run-id")
+run_id="$dir/run-id"
+[ -f "$run_id" ] || run_id=""
 
 n=0 passed=0 failed=0 errors=0 not_run=0 earlier=0
 failed_names=() body=""
@@ -114,17 +115,20 @@ row() {
 
 # metrics_of DIR: fills $rows, $details and $reasons from the loaded report.
 metrics_of() {
-    local d=$1 verdict=$2 line key stage
+    local d=$1 verdict=$2 line key stage program
     rows="" details="" reasons=""
     report_reasons
     reasons=$REPLY
     if [ "$verdict" = ERROR ]; then
         report_field failed_stage
-        stage=$REPLY
+        stage=${REPLY//_/ }
+        report_string program
+        program=$REPLY
         report_field exit_code
-        row "error" "$stage failed (exit $REPLY); its messages below"
-        if [ -f "$d/$stage.log" ]; then
-            html "$(head -c 4000 "$d/$stage.log")"
+        row "error" "$program failed (exit $REPLY, the $stage); its messages below"
+        report_string log
+        if [ -n "$REPLY" ] && [ -f "$REPLY" ]; then
+            html "$(head -c 4000 "$REPLY")"
             details="<pre>$REPLY</pre>"
         fi
         return 0
@@ -256,7 +260,7 @@ scene_section() {
     else
         report_field verdict
         verdict=${REPLY:-FAIL}
-        if [ -z "$run_id" ] || [ ! -f "$d/run-id" ] || [ "$(<"$d/run-id")" != "$run_id" ]; then
+        if [ -z "$run_id" ] || [ ! "$d/result.json" -nt "$run_id" ]; then
             note=" <span class=\"earlier\">(from an earlier run)</span>"
             earlier=$((earlier + 1))
         fi

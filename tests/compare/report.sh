@@ -1,6 +1,7 @@
 # shellcheck shell=bash
-# report.sh - read the fields of a rast-diff --json report (sourced by
-# compare_scene.sh and gallery.sh; plain bash, no JSON tool, no processes).
+# report.sh - read the fields of a rast-diff --json report, or of the ERROR
+# report rast_add_image_test leaves (sourced by gallery.sh; plain bash, no
+# JSON tool, no processes).
 #
 # rast-diff prints its report with one top-level key per line, always in the
 # same order (docs/rast-diff.md), and every value these scripts need is a
@@ -64,19 +65,19 @@ report_reasons() {
     REPLY=${l//\"/}
 }
 
-# report_counts: REPLY = "identical N, within_tolerance N, shift_accepted N,
-# failing N, masked N"; empty when counts is null or absent.
-report_counts() {
-    local line out="" key
-    report_line counts || return 0
-    line=$REPLY
-    REPLY=""
-    [[ $line == *null* ]] && return 0
-    for key in identical within_tolerance shift_accepted failing masked; do
-        line_field "$line" "$key"
-        out+="${out:+, }$key ${REPLY:-?}"
-    done
-    REPLY=$out
+# report_string KEY: REPLY = the string value of the first `"KEY": "..."`,
+# its \" and \\ unescaped; empty when KEY is absent or not a string (null).
+report_string() {
+    local re="\"$1\": \"(([^\"\\\\]|\\\\.)*)\"" s
+    report_line "$1" || return 0
+    if [[ ! $REPLY =~ $re ]]; then
+        REPLY=""
+        return 0
+    fi
+    s=${BASH_REMATCH[1]}
+    s=${s//\\\\/$'\001'}
+    s=${s//\\\"/\"}
+    REPLY=${s//$'\001'/\\}
 }
 
 # report_policy: REPLY = the policy the pair was judged under, in short:

@@ -1,13 +1,15 @@
 # The comparison tests (docs/validation.md): every scene of scenes/ drawn by
 # rast and by rast-osmesa (OpenGL through OSMesa's llvmpipe), the two
-# pictures judged by rast-diff under the project's policy below.
+# pictures judged by rast-diff under the project's policy below. Each
+# comparison is a rast_add_image_test (cmake/RastImageTest.cmake) with
+# rast-osmesa as its REFERENCE_COMMAND, made by rast_compare (compare.cmake).
 #
 #   compare_prepare   starts a run: a new run id in compare/run-id (fixture setup)
 #   compare_<name>    scenes/<name>.scene: writes compare/<name>/rast.png,
 #                     osmesa.png, diff.png and result.json
 #   compare_gallery   gallery/index.html from every compare/<name>/ (fixture
 #                     cleanup: it runs after all compare tests, passed or failed)
-#   compare_selftest  the driver's and the gallery's own tests (selftest.sh)
+#   compare_selftest  the comparison's and the gallery's own tests (selftest.sh)
 #
 # All are labelled `compare`: ctest -L compare. Running a single
 # compare_<name> (ctest -R) brings the other two in with it.
@@ -43,7 +45,10 @@ endfunction()
 set(CMP_DIR ${CMAKE_CURRENT_LIST_DIR})
 set(CMP_OUT ${CMAKE_BINARY_DIR}/compare)
 set(CMP_GALLERY ${CMAKE_BINARY_DIR}/gallery/index.html)
+set(CMP_PROGRAMS RAST $<TARGET_FILE:rast_cli> OSMESA $<TARGET_FILE:rast-osmesa>)
 file(MAKE_DIRECTORY ${CMP_OUT})
+
+include(${CMAKE_CURRENT_LIST_DIR}/compare.cmake)
 
 # rast-osmesa keeps some of Mesa's and LLVM's memory until exit: the same
 # LeakSanitizer suppressions as tests/osmesa (Mesa's libraries only).
@@ -73,13 +78,10 @@ foreach(scene IN LISTS CMP_SCENES)
   set(note "")
   if(DEFINED RAST_COMPARE_OVERRIDE_${name})
     list(APPEND policy ${RAST_COMPARE_OVERRIDE_${name}})
-    set(note --note "${RAST_COMPARE_OVERRIDE_REASON_${name}}")
+    set(note NOTE "policy override: ${RAST_COMPARE_OVERRIDE_REASON_${name}}")
   endif()
-  add_test(NAME compare_${name}
-    COMMAND bash ${CMP_DIR}/compare_scene.sh
-      --rast $<TARGET_FILE:rast_cli> --osmesa $<TARGET_FILE:rast-osmesa>
-      --diff $<TARGET_FILE:rast-diff> --out ${CMP_OUT}/${name} ${note}
-      ${scene} -- ${policy})
+  rast_compare(NAME compare_${name} SCENE ${scene} OUT ${CMP_OUT}/${name} ${CMP_PROGRAMS}
+    ${note} POLICY ${policy})
   set_tests_properties(compare_${name} PROPERTIES LABELS compare
     ENVIRONMENT "${CMP_ENV}" FIXTURES_REQUIRED compare_run TIMEOUT 300)
 endforeach()
@@ -99,20 +101,15 @@ foreach(src IN LISTS CMP_STAGE_SOURCES)
   foreach(kind world cube)
     set(name stage-${kind}-${src})
     string(APPEND CMP_NAMES "${name}\n")
-    add_test(NAME compare_${name}
-      COMMAND bash ${CMP_DIR}/compare_scene.sh
-        --rast $<TARGET_FILE:rast_cli> --osmesa $<TARGET_FILE:rast-osmesa>
-        --diff $<TARGET_FILE:rast-diff> --out ${CMP_OUT}/${name}
-        ${dir}/${kind}.scene -- ${RAST_COMPARE_POLICY})
+    rast_compare(NAME compare_${name} SCENE ${dir}/${kind}.scene OUT ${CMP_OUT}/${name}
+      ${CMP_PROGRAMS} POLICY ${RAST_COMPARE_POLICY})
     set_tests_properties(compare_${name} PROPERTIES LABELS compare
       ENVIRONMENT "${CMP_ENV}" FIXTURES_REQUIRED "compare_run;stages_${src}" TIMEOUT 300)
   endforeach()
   # depth.png is drawn from the z-buffer: rast's and OSMesa's buffers, as
   # 16-bit --depth-out pictures, under the same policy.
-  add_test(NAME compare_stage-depth-${src}
-    COMMAND bash ${CMP_DIR}/compare_depth.sh $<TARGET_FILE:rast_cli> $<TARGET_FILE:rast-osmesa>
-      $<TARGET_FILE:rast-diff> ${PROJECT_SOURCE_DIR}/scenes/${src}.scene
-      ${CMP_OUT}/stage-depth-${src} ${RAST_COMPARE_POLICY})
+  rast_compare(NAME compare_stage-depth-${src} DEPTH SCENE ${PROJECT_SOURCE_DIR}/scenes/${src}.scene
+    OUT ${CMP_OUT}/stage-depth-${src} ${CMP_PROGRAMS} POLICY ${RAST_COMPARE_POLICY})
   set_tests_properties(compare_stage-depth-${src} PROPERTIES LABELS compare
     ENVIRONMENT "${CMP_ENV}" TIMEOUT 300)
 endforeach()
@@ -129,6 +126,7 @@ set_tests_properties(compare_gallery PROPERTIES LABELS compare FIXTURES_CLEANUP 
 
 # The machinery's own tests: pass, fail and error paths, the gallery's page.
 add_test(NAME compare_selftest
-  COMMAND bash ${CMP_DIR}/selftest.sh $<TARGET_FILE:rast_cli> $<TARGET_FILE:rast-osmesa>
-    $<TARGET_FILE:rast-diff> ${CMAKE_BINARY_DIR}/tests/compare-selftest)
+  COMMAND bash ${CMP_DIR}/selftest.sh ${CMAKE_COMMAND} ${CMAKE_CTEST_COMMAND} ${PROJECT_SOURCE_DIR}
+    $<TARGET_FILE:rast_cli> $<TARGET_FILE:rast-osmesa> $<TARGET_FILE:rast-diff>
+    ${CMAKE_BINARY_DIR}/tests/compare-selftest)
 set_tests_properties(compare_selftest PROPERTIES LABELS compare ENVIRONMENT "${CMP_ENV}")
