@@ -5,8 +5,13 @@ cmake_minimum_required(VERSION 3.25)
 
 # Stop the test: the reason on one unwrapped line (FATAL_ERROR's own text is
 # wrapped, which a PASS_REGULAR_EXPRESSION could not match).
+# Each argument is taken whole: one that holds a ';' stays as written.
 function(fail)
-  string(JOIN "" reason ${ARGN})
+  set(reason "")
+  math(EXPR last "${ARGC} - 1")
+  foreach(i RANGE ${last})
+    string(APPEND reason "${ARGV${i}}")
+  endforeach()
   message("rast_add_image_test: error: ${reason}")
   message(FATAL_ERROR "image test failed")
 endfunction()
@@ -101,14 +106,16 @@ function(summary var report)
       string(JSON count GET "${report}" counts ${class})
       string(APPEND line "${class} ${count}, ")
     endforeach()
-    string(JSON max GET "${report}" max_delta)
-    string(JSON mae GET "${report}" mae)
-    string(JSON psnr_type TYPE "${report}" psnr_db)
-    set(psnr inf) # null: no pixel differs
-    if(NOT psnr_type STREQUAL "NULL")
-      string(JSON psnr GET "${report}" psnr_db)
+    # The metrics as rast-diff wrote them (string(JSON) would reformat the
+    # numbers); the first line of each key is the top-level one.
+    foreach(key IN ITEMS max_delta mae psnr_db)
+      string(REGEX MATCH "\"${key}\": ([^,\n]*)" match "${report}")
+      set(${key} "${CMAKE_MATCH_1}")
+    endforeach()
+    if(psnr_db STREQUAL "null")
+      set(psnr_db inf) # no pixel differs
     endif()
-    string(APPEND line "max delta ${max}, MAE ${mae}, PSNR ${psnr} dB")
+    string(APPEND line "max delta ${max_delta}, MAE ${mae}, PSNR ${psnr_db} dB")
   endif()
   set(${var} "${verdict}${reasons}: ${line}" PARENT_SCOPE)
 endfunction()

@@ -21,6 +21,20 @@
 #   imagetest_update            RAST_UPDATE_REFERENCES=1 writes the reference
 #                               (and says so) ...
 #   imagetest_updated_passes    ... which then passes without it
+#   imagetest_update_rendered   RAST_UPDATE_REFERENCES=1 with a
+#                               REFERENCE_COMMAND: nothing to update, it says
+#                               so and still compares (and fails here)
+#   imagetest_diff_options      DIFF_OPTIONS reach rast-diff, after TOLERANCE
+#                               (the later --tolerance wins)
+#   imagetest_mask_file         MASK_FILE: masks the command writes (blank
+#                               lines skipped) cover the whole image ...
+#   imagetest_mask_file_missing ... and a mask file not written is an error
+#   imagetest_keep_report       KEEP_REPORT and JSON_OUT: a pass leaves the
+#                               report and the picture; NOTE is printed ...
+#   imagetest_keep_report_left  ... and both files are there
+#   imagetest_command_fails     a failing command: its log (COMMAND_LOG) is
+#                               printed and an ERROR report left ...
+#   imagetest_command_fails_left ... beside the log
 if(NOT TARGET rast-diff)
   return()
 endif()
@@ -103,3 +117,49 @@ set_tests_properties(imagetest_update PROPERTIES ENVIRONMENT RAST_UPDATE_REFEREN
   PASS_REGULAR_EXPRESSION "RAST_UPDATE_REFERENCES=1: wrote the new reference .*updated/ref.png")
 set_tests_properties(imagetest_updated_passes PROPERTIES FIXTURES_REQUIRED it_updated
   PASS_REGULAR_EXPRESSION "PASS: .*updated_passes.png matches .*updated/ref.png")
+
+# A reference rendered at test time has no file to update.
+it_test(update_rendered
+  COMMAND ${RAST} render -o ${IT_OUT}/rendered.png -q
+  OUTPUT ${IT_OUT}/rendered.png
+  REFERENCE_COMMAND ${RAST} render ${OTHER_SCENE} -o @REFERENCE@ -q)
+set_tests_properties(imagetest_update_rendered PROPERTIES ENVIRONMENT RAST_UPDATE_REFERENCES=1
+  PASS_REGULAR_EXPRESSION "RAST_UPDATE_REFERENCES=1: nothing to update, .*differs from .*rendered-reference.png")
+
+it_test(diff_options
+  COMMAND ${RAST} render ${OTHER_SCENE} -o ${IT_OUT}/options.png -q
+  OUTPUT ${IT_OUT}/options.png REFERENCE ${IT_REF} TOLERANCE 0
+  DIFF_OPTIONS --tolerance 3 --edge-threshold 7 --shift-window 4 --fail-empty)
+set_tests_properties(imagetest_diff_options PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"tolerance\": 3,.*\"edge_threshold\": 7,.*\"shift_window\": 4,.*\"fail_empty\": true")
+
+# The command writes two boxes that cover the image, with a blank line between.
+set(boxes ${IT_OUT}/boxes.txt)
+it_test(mask_file
+  COMMAND bash -c "\"$0\" render \"$1\" -o \"$2\" -q && printf '0,0,512,256\\n\\n0,256,512,256\\n' >\"$3\""
+    ${RAST} ${OTHER_SCENE} ${IT_OUT}/mask-file.png ${boxes}
+  OUTPUT ${IT_OUT}/mask-file.png REFERENCE ${IT_REF} MASK_FILE ${boxes})
+set_tests_properties(imagetest_mask_file PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"reasons\": \\[\"nothing_compared\"\\].*\"masked\": 262144")
+it_test(mask_file_missing
+  COMMAND ${RAST} render -o ${IT_OUT}/no-masks.png -q
+  OUTPUT ${IT_OUT}/no-masks.png REFERENCE ${IT_REF} MASK_FILE ${IT_OUT}/no-such-boxes.txt)
+set_tests_properties(imagetest_mask_file_missing PROPERTIES
+  PASS_REGULAR_EXPRESSION "the command did not write the mask file .*no-such-boxes.txt")
+
+it_test(keep_report FIXTURE it_keep
+  COMMAND ${RAST} render -o ${IT_OUT}/kept.png -q
+  OUTPUT ${IT_OUT}/kept.png REFERENCE ${IT_REF} KEEP_REPORT
+  JSON_OUT ${IT_OUT}/kept/report.json NOTE "kept for a gallery")
+set_tests_properties(imagetest_keep_report PROPERTIES PASS_REGULAR_EXPRESSION
+  "imagetest_keep_report: note: kept for a gallery.*imagetest_keep_report: PASS: identical.*PASS: ")
+it_check(keep_report_left it_keep PRESENT ${IT_OUT}/kept/report.json ${IT_OUT}/kept-diff.png)
+
+it_test(command_fails FIXTURE it_command_fails
+  COMMAND ${RAST} render ${IT_OUT}/no-such.scene -o ${IT_OUT}/never.png
+  COMMAND_LOG ${IT_OUT}/never.log
+  OUTPUT ${IT_OUT}/never.png REFERENCE ${IT_REF})
+set_tests_properties(imagetest_command_fails PROPERTIES PASS_REGULAR_EXPRESSION
+  "what .*rast printed .*never.log.*no-such.scene.*the command failed \\(1\\).*report .*never-diff.json")
+it_check(command_fails_left it_command_fails PRESENT ${IT_OUT}/never-diff.json ${IT_OUT}/never.log
+         ABSENT ${IT_OUT}/never.png)
