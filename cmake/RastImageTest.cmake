@@ -26,7 +26,8 @@
 # report (JSON_OUT, by default OUTPUT's name with -diff.json) next to the
 # output; when they match, neither is left, unless KEEP_REPORT asks for both
 # after a pass too (for a page that shows every result). When a command
-# fails, or rast-diff cannot compare, the test fails and JSON_OUT holds a
+# fails or leaves a file it should write unwritten (its picture, the mask
+# file), or rast-diff cannot compare, the test fails and JSON_OUT holds a
 # short report instead: "verdict": "ERROR", "exit_code", "reasons"
 # (["command_failed"], ["reference_command_failed"] or ["diff_failed"]),
 # "failed_stage" (command, reference_command or diff), "program" (the

@@ -29,6 +29,9 @@
 #   imagetest_mask_file         MASK_FILE: masks the command writes (blank
 #                               lines skipped) cover the whole image ...
 #   imagetest_mask_file_missing ... and a mask file not written is an error
+#   imagetest_mask_file_missing_left  that leaves its ERROR report
+#   imagetest_no_output         a command that writes no picture is an error
+#   imagetest_no_output_left    ... with its ERROR report
 #   imagetest_keep_report       KEEP_REPORT and JSON_OUT: a pass leaves the
 #                               report and the picture; NOTE is printed ...
 #   imagetest_keep_report_left  ... and both files are there
@@ -141,11 +144,18 @@ it_test(mask_file
   OUTPUT ${IT_OUT}/mask-file.png REFERENCE ${IT_REF} MASK_FILE ${boxes})
 set_tests_properties(imagetest_mask_file PROPERTIES
   PASS_REGULAR_EXPRESSION "\"reasons\": \\[\"nothing_compared\"\\].*\"masked\": 262144")
-it_test(mask_file_missing
+it_test(mask_file_missing FIXTURE it_no_masks
   COMMAND ${RAST} render -o ${IT_OUT}/no-masks.png -q
   OUTPUT ${IT_OUT}/no-masks.png REFERENCE ${IT_REF} MASK_FILE ${IT_OUT}/no-such-boxes.txt)
 set_tests_properties(imagetest_mask_file_missing PROPERTIES
-  PASS_REGULAR_EXPRESSION "the command did not write the mask file .*no-such-boxes.txt")
+  PASS_REGULAR_EXPRESSION "the command did not write the mask file .*no-such-boxes.txt; report ")
+it_check(mask_file_missing_left it_no_masks PRESENT ${IT_OUT}/no-masks-diff.json)
+it_test(no_output FIXTURE it_no_output
+  COMMAND ${CMAKE_COMMAND} -E true
+  OUTPUT ${IT_OUT}/nothing.png REFERENCE ${IT_REF})
+set_tests_properties(imagetest_no_output PROPERTIES
+  PASS_REGULAR_EXPRESSION "the command did not write .*nothing.png; report .*nothing-diff.json")
+it_check(no_output_left it_no_output PRESENT ${IT_OUT}/nothing-diff.json)
 
 it_test(keep_report FIXTURE it_keep
   COMMAND ${RAST} render -o ${IT_OUT}/kept.png -q
