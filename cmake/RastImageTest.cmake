@@ -51,7 +51,8 @@
 # the variable changes nothing in it; it says so, renders its reference and
 # compares as always. Relative OUTPUT, DIFF_OUT, JSON_OUT, MASK_FILE and log
 # paths are in the current binary folder, a relative REFERENCE in the current
-# source folder. No argument of the commands or options may contain '|'.
+# source folder. No argument of the commands or options, nor the note, may
+# contain '|'.
 #
 # The test is an ordinary ctest: set_tests_properties(NAME PROPERTIES ...)
 # gives it labels, fixtures, a timeout or an ENVIRONMENT, which reaches both
@@ -152,10 +153,12 @@ function(rast_add_image_test)
   foreach(var IN ITEMS T_COMMAND T_REFERENCE_COMMAND)
     rast_image_test_program(${var})
   endforeach()
-  # Lists travel to the script joined by '|' (a ';' would split the argument).
+  # Lists travel to the script joined by '|' (a ';' would split the
+  # argument); so does a ';' of the note.
   foreach(var IN ITEMS T_COMMAND T_REFERENCE_COMMAND diff_args)
     list(JOIN ${var} "|" ${var})
   endforeach()
+  string(REPLACE ";" "|" T_NOTE "${T_NOTE}")
 
   add_test(NAME ${T_NAME}
     COMMAND ${CMAKE_COMMAND}

@@ -15,7 +15,7 @@ function(fail)
   message("rast_add_image_test: error: ${reason}")
   message(FATAL_ERROR "image test failed")
 endfunction()
-foreach(var IN ITEMS COMMAND REFERENCE_COMMAND DIFF_ARGS)
+foreach(var IN ITEMS COMMAND REFERENCE_COMMAND DIFF_ARGS NOTE)
   string(REPLACE "|" ";" ${var} "${${var}}")
 endforeach()
 

@@ -23,20 +23,20 @@
 # diff.png and result.json are left only when the buffers differ.
 function(rast_compare)
   cmake_parse_arguments(PARSE_ARGV 0 C "DEPTH" "NAME;SCENE;OUT;RAST;OSMESA;NOTE" "POLICY")
+  if(C_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "rast_compare(${C_NAME}): unknown arguments ${C_UNPARSED_ARGUMENTS}")
+  endif()
   cmake_path(ABSOLUTE_PATH C_SCENE)
   file(MAKE_DIRECTORY ${C_OUT})
   set(judge DIFF_OUT ${C_OUT}/diff.png JSON_OUT ${C_OUT}/result.json
     COMMAND_LOG ${C_OUT}/rast.log REFERENCE_LOG ${C_OUT}/osmesa.log DIFF_OPTIONS ${C_POLICY})
-  if(C_NOTE)
-    list(APPEND judge NOTE "${C_NOTE}")
-  endif()
   if(C_DEPTH)
     rast_add_image_test(NAME ${C_NAME}
       COMMAND ${C_RAST} render ${C_SCENE} -o ${C_OUT}/rast.png
         --depth-out ${C_OUT}/rast-depth.png -q
       OUTPUT ${C_OUT}/rast-depth.png
       REFERENCE_COMMAND ${C_OSMESA} ${C_SCENE} -o ${C_OUT}/osmesa.png --depth-out @REFERENCE@
-      REFERENCE ${C_OUT}/osmesa-depth.png ${judge})
+      REFERENCE ${C_OUT}/osmesa-depth.png NOTE "${C_NOTE}" ${judge})
     return()
   endif()
   file(WRITE ${C_OUT}/scene-path "${C_SCENE}\n")
@@ -44,5 +44,5 @@ function(rast_compare)
     COMMAND ${C_RAST} render ${C_SCENE} -o ${C_OUT}/rast.png --label-boxes ${C_OUT}/labels.txt
     OUTPUT ${C_OUT}/rast.png MASK_FILE ${C_OUT}/labels.txt
     REFERENCE_COMMAND ${C_OSMESA} ${C_SCENE} -o @REFERENCE@
-    REFERENCE ${C_OUT}/osmesa.png KEEP_REPORT ${judge})
+    REFERENCE ${C_OUT}/osmesa.png KEEP_REPORT NOTE "${C_NOTE}" ${judge})
 endfunction()

@@ -34,7 +34,7 @@ set(RAST_COMPARE_POLICY
 # renderer or the scene), not excused. Any override must also be listed in
 # docs/validation.md.
 function(rast_compare_override name)
-  cmake_parse_arguments(O "" "REASON" "OPTIONS" ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 O "" "REASON" "OPTIONS")
   if(NOT O_REASON OR NOT O_OPTIONS)
     message(FATAL_ERROR "rast_compare_override(${name}): needs REASON and OPTIONS")
   endif()
@@ -78,10 +78,10 @@ foreach(scene IN LISTS CMP_SCENES)
   set(note "")
   if(DEFINED RAST_COMPARE_OVERRIDE_${name})
     list(APPEND policy ${RAST_COMPARE_OVERRIDE_${name}})
-    set(note NOTE "policy override: ${RAST_COMPARE_OVERRIDE_REASON_${name}}")
+    set(note "policy override: ${RAST_COMPARE_OVERRIDE_REASON_${name}}")
   endif()
   rast_compare(NAME compare_${name} SCENE ${scene} OUT ${CMP_OUT}/${name} ${CMP_PROGRAMS}
-    ${note} POLICY ${policy})
+    NOTE "${note}" POLICY ${policy})
   set_tests_properties(compare_${name} PROPERTIES LABELS compare
     ENVIRONMENT "${CMP_ENV}" FIXTURES_REQUIRED compare_run TIMEOUT 300)
 endforeach()

@@ -160,9 +160,9 @@ it_check(no_output_left it_no_output PRESENT ${IT_OUT}/nothing-diff.json)
 it_test(keep_report FIXTURE it_keep
   COMMAND ${RAST} render -o ${IT_OUT}/kept.png -q
   OUTPUT ${IT_OUT}/kept.png REFERENCE ${IT_REF} KEEP_REPORT
-  JSON_OUT ${IT_OUT}/kept/report.json NOTE "kept for a gallery")
+  JSON_OUT ${IT_OUT}/kept/report.json NOTE "kept; for a gallery")
 set_tests_properties(imagetest_keep_report PROPERTIES PASS_REGULAR_EXPRESSION
-  "imagetest_keep_report: note: kept for a gallery.*imagetest_keep_report: PASS: identical.*PASS: ")
+  "imagetest_keep_report: note: kept; for a gallery.*imagetest_keep_report: PASS: identical.*PASS: ")
 it_check(keep_report_left it_keep PRESENT ${IT_OUT}/kept/report.json ${IT_OUT}/kept-diff.png)
 
 it_test(command_fails FIXTURE it_command_fails
