@@ -52,7 +52,7 @@ file(MAKE_DIRECTORY ${IT_OUT})
 # it_test(NAME ...): rast_add_image_test with the label; FIXTURE names the
 # fixture it sets up for the checks that follow it.
 function(it_test name)
-  cmake_parse_arguments(I "" "FIXTURE" "" ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 I "" "FIXTURE" "")
   rast_add_image_test(NAME imagetest_${name} ${I_UNPARSED_ARGUMENTS})
   set_tests_properties(imagetest_${name} PROPERTIES LABELS imagetest)
   if(I_FIXTURE)
