@@ -166,6 +166,13 @@ typedef struct rast_window2d {
     rast_rect2 viewport; /* in NDC, default the unit square */
     bool subviewport;
     double align_x, align_y;
+    /* Tutorial 6's circular window onto a circular viewport: `window` and
+     * `viewport` then hold the circles' bounding squares (the loader sets
+     * them), which the viewing transformation and the clipping use as for
+     * any axis-aligned window; the picture keeps only the pixels whose
+     * centres lie inside the viewport circle (rast/window2d.h). */
+    bool circular;
+    rast_circle2 circle_window, circle_viewport;
 } rast_window2d;
 
 /* A parallel camera keeps the slab -10 <= distance <= 10 about its view

@@ -18,7 +18,8 @@
  *   ch. 1 example 3, tutorials 7 and 8: a window that is a rotated rectangle
  *         (translate a corner to the origin, rotate an edge onto the x axis,
  *         scale, translate into the viewport);
- *   tutorial 6: circular windows and viewports;
+ *   tutorial 6: circular windows and viewports (the bounding squares'
+ *         map, and the inside test of a circle as the device shows it);
  *   tutorials 3 and 5: the workstation transformation (NDC onto a device)
  *         and the two-stage complete viewing transformation.
  * Clipping and shielding (§1.4) are in rast/clip2d.h.
@@ -171,9 +172,25 @@ rast_status rast_mat3_rotated_window_to_viewport(const rast_rotated_window *wind
 
 /* ---- circular windows (tutorial 6) ---- */
 
+/* The square the circle is inscribed in, (cx - r, cy - r) to
+ * (cx + r, cy + r); all zero (invalid) when r is not positive. */
+rast_rect2 rast_circle2_bounding_square(rast_circle2 c);
 /* Centre onto centre, radius onto radius: the bounding squares' map. */
 rast_status rast_mat3_circle_window_to_viewport(rast_circle2 window, rast_circle2 viewport,
                                                 rast_mat3 *out);
+
+/* An ellipse with its axes along x and y: centre (cx, cy), semi-axes
+ * rx, ry > 0. A circle of NDC becomes one on a device whose two axes are
+ * scaled differently (a viewport that is not square). */
+typedef struct rast_ellipse2 {
+    double cx, cy, rx, ry;
+} rast_ellipse2;
+
+/* Inclusive: a point on the curve is inside. With dx = x - cx and
+ * dy = y - cy the test is dx^2 + dy^2 <= r^2 when rx = ry = r (the
+ * circle's own form, exact for exact inputs), else
+ * dx^2 ry^2 + dy^2 rx^2 <= rx^2 ry^2. NaN anywhere is outside. */
+bool rast_ellipse2_contains(rast_ellipse2 e, rast_vec2 p);
 
 /* ---- device coordinates (tutorials 3 and 5) ---- */
 

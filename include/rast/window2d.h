@@ -10,7 +10,9 @@
  * window's own frame (the world for an axis-aligned window, after T_w . R
  * for a turned one), as rast/clip2d.h does them. What is left is what the
  * pipeline draws; its cube then stands on the window's edges and has
- * nothing more to cut.
+ * nothing more to cut. A circular window (tutorial 6) is clipped against
+ * its bounding square, then per pixel against the viewport circle
+ * (rast_window2d_mask below).
  *
  * New vertices take the colour the primitive has there (affine in the
  * plane, as a triangle's colours are); with flat shading every piece keeps
@@ -25,6 +27,7 @@
 #ifndef RAST_WINDOW2D_H
 #define RAST_WINDOW2D_H
 
+#include "rast/image.h"
 #include "rast/scene.h"
 #include "rast/status.h"
 
@@ -39,6 +42,18 @@
  * with rast_window2d_clipped_free, never rast_scene_free. */
 rast_status rast_window2d_clip(const rast_scene *in, FILE *trace, rast_scene *out, rast_error *err);
 void rast_window2d_clipped_free(rast_scene *clipped);
+
+/* Tutorial 6's circular window: the geometry is clipped against the
+ * window circle's bounding square as above, and the picture keeps only the
+ * pixels whose centres lie inside or on the viewport circle. This is that
+ * circle in window coordinates (pixel (x, y), y up from the bottom row, has
+ * its centre at (x + 1/2, y + 1/2)): an ellipse when the scene's viewport
+ * is not square. False, *out untouched, when the window is not a circle. */
+bool rast_window2d_circle_pixels(const rast_scene *scene, rast_ellipse2 *out);
+/* Every pixel whose centre rast_ellipse2_contains does not keep gets the
+ * scene's background and the cleared depth; nothing for another window.
+ * rast_render calls it once the objects are drawn, before the labels. */
+void rast_window2d_mask(const rast_scene *scene, rast_framebuffer *fb);
 
 /* Whether the object is one of chapter 1's 2D kinds. */
 bool rast_object_is_2d(const rast_object *obj);

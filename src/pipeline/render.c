@@ -23,6 +23,7 @@
 #include "pipeline/trace_triangle.h"
 
 #include "rast/labels.h"
+#include "rast/window2d.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -881,6 +882,7 @@ rast_status rast_renderer_render(rast_renderer *r, const rast_scene *scene, rast
     /* Also after an error: the workers finish what was queued. */
     rast_tiler_finish(r->tiler, &stats->pixels_tested, &stats->pixels_written);
     if (st == RAST_OK) {
+        rast_window2d_mask(scene, fb);         /* a circular 2D window; nothing for others */
         st = rast_labels_draw(scene, fb, err); /* over the finished picture */
     }
     stats->ms_total = now_ms() - start;

@@ -1,12 +1,15 @@
 /*
  * Chapter 1's 2D clipping of a scene (rast/window2d.h, notes §1.4): each
  * 2D object's primitives clipped against the window in the window's own
- * frame by rast/clip2d.h, what is left written out in world coordinates
- * for the pipeline, and (for --trace) each step said as it is taken.
+ * frame by rast/clip2d.h (a circular window's bounding square: the circle
+ * itself is a mask of window2d_circle.c), what is left written out in world
+ * coordinates for the pipeline, and (for --trace) each step said as it is
+ * taken.
  */
 #include "rast/window2d.h"
 
 #include "pipeline/stages.h"
+#include "pipeline/window2d_circle.h"
 #include "rast/clip2d.h"
 
 #include <stdlib.h>
@@ -28,6 +31,7 @@ typedef struct vertex2d {
 
 typedef struct clip_job {
     const rast_window2d_matrix *wm;
+    const rast_window2d *view2d;
     rast_mat3 from_frame; /* the inverse of wm->to_frame */
     FILE *trace;
     piece_mesh out;
@@ -186,8 +190,10 @@ static rast_status point(clip_job *j, const vertex2d *v, size_t k)
 {
     bool inside = rast_rect2_contains(j->wm->frame_window, v->frame);
     if (j->trace != NULL) {
-        fprintf(j->trace, "  point %zu: %s\n", k,
-                inside ? "inside the window, kept" : "outside, dropped");
+        fprintf(j->trace, "  point %zu: %s%s\n", k,
+                inside ? "inside the window, kept" : "outside, dropped",
+                inside && j->view2d->circular ? rast_window2d_circle_fate(j->view2d, v->world)
+                                              : "");
     }
     return inside && !push(&j->out, v->world, v->color) ? RAST_ENOMEM : RAST_OK;
 }
@@ -221,9 +227,8 @@ static rast_status vertices_of(const clip_job *j, const rast_object *obj, const 
                     say_point(j->trace, name[s], p);
                 }
             }
-            fprintf(j->trace, "  %s\n",
-                    rast_rect2_contains(wm->frame_window, v[i].frame) ? "inside the window"
-                                                                      : "outside the window");
+            bool in_frame = rast_rect2_contains(wm->frame_window, v[i].frame);
+            fprintf(j->trace, "  %s\n", rast_window2d_point_says(j->view2d, v[i].world, in_frame));
         }
     }
     return RAST_OK;
@@ -254,13 +259,15 @@ static void trace_matrix3(FILE *f, const char *name, const rast_mat3 *m)
     }
 }
 
-static void trace_head(FILE *f, const rast_window2d_matrix *wm)
+static void trace_head(FILE *f, const rast_window2d_matrix *wm, bool circular)
 {
     char a[32], b[32], c[32], d[32];
     const rast_rect2 *w = &wm->frame_window, *v = &wm->viewport;
     fprintf(f, "2D viewing (notes §1.2-§1.4): the window [%s, %s] x [%s, %s]%s", num(w->xmin, a),
             num(w->xmax, b), num(w->ymin, c), num(w->ymax, d),
-            wm->rotated ? " (in its own frame, after T_w . R)" : "");
+            wm->rotated ? " (in its own frame, after T_w . R)"
+            : circular  ? " (the window circle's bounding square)"
+                        : "");
     fprintf(f, " onto the viewport [%s, %s] x [%s, %s] of NDC\n", num(v->xmin, a), num(v->xmax, b),
             num(v->ymin, c), num(v->ymax, d));
     trace_matrix3(f, "T_w", &wm->t_w);
@@ -324,7 +331,7 @@ rast_status rast_window2d_clip(const rast_scene *in, FILE *trace, rast_scene *ou
     }
     rast_window2d_matrix wm;
     rast_status st = rast_window2d_matrix_of(in, &wm, err);
-    clip_job j = {&wm, rast_mat3_identity(), trace, {0}, false};
+    clip_job j = {&wm, &in->camera.view2d, rast_mat3_identity(), trace, {0}, false};
     if (st == RAST_OK && rast_mat3_inverse(wm.to_frame, &j.from_frame) != RAST_OK) {
         st =
             rast_error_at_loc(err, RAST_EDEGENERATE, in->camera.loc, "camera: a degenerate window");
@@ -334,7 +341,8 @@ rast_status rast_window2d_clip(const rast_scene *in, FILE *trace, rast_scene *ou
         st = rast_error_set(err, RAST_ENOMEM, "error: out of memory");
     }
     if (st == RAST_OK && trace != NULL) {
-        trace_head(trace, &wm);
+        trace_head(trace, &wm, in->camera.view2d.circular);
+        rast_window2d_circle_trace(trace, in);
     }
     size_t done = 0;
     for (; st == RAST_OK && done < in->object_count; done++) {

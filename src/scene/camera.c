@@ -191,24 +191,60 @@ static rast_status scene_camera_window(scene_parser *p, const scene_call *c)
 
 /* ---- chapter 1's 2D viewing ---- */
 
-/* window2d XMIN YMIN XMAX YMAX, or window2d AX AY BX BY CX CY DX DY (a
- * rectangle at any angle, corners in order round it). */
+/* `... circle CX CY R` (tutorial 6): a centre and a positive radius whose
+ * bounding square is a true square of finite size. */
+static bool scene_is_circle(const scene_call *c)
+{
+    return c->argc == 4 && scene_tok_is(&c->st->tok[1], "circle");
+}
+
+static rast_status scene_circle_args(scene_parser *p, const scene_call *c, rast_circle2 *out)
+{
+    double v[2] = {0.0, 0.0}, r = 0.0;
+    rast_status s = scene_arg_number(p, &c->st->tok[2], &v[0]);
+    if (s == RAST_OK) {
+        s = scene_arg_number(p, &c->st->tok[3], &v[1]);
+    }
+    if (s == RAST_OK) {
+        s = scene_arg_positive(p, &c->st->tok[4], "the radius of a circle", &r);
+    }
+    *out = rast_circle2_make(v[0], v[1], r);
+    if (s == RAST_OK && !rast_rect2_is_valid(rast_circle2_bounding_square(*out))) {
+        s = scene_fail_tok(p, &c->st->tok[4], RAST_EINVAL,
+                           "the circle's bounding square from (CX - R, CY - R) to (CX + R, CY + R) "
+                           "is not finite with a non-zero size: a radius of %g is too large, or "
+                           "too small to tell apart from a centre at (%g, %g)",
+                           r, v[0], v[1]);
+    }
+    return s;
+}
+
+/* window2d XMIN YMIN XMAX YMAX, window2d AX AY BX BY CX CY DX DY (a
+ * rectangle at any angle, corners in order round it), or window2d circle
+ * CX CY R (tutorial 6: the bounding square is the window of T_w . S . T_v). */
 static rast_status scene_camera_window2d(scene_parser *p, const scene_call *c)
 {
     rast_camera *cam = ((scene_camera_ctx *)c->ctx)->cam;
     rast_window2d *w = &cam->view2d;
+    cam->projection = RAST_PROJECT_WINDOW2D;
+    if (scene_is_circle(c)) {
+        w->circular = true;
+        rast_status s = scene_circle_args(p, c, &w->circle_window);
+        w->window = rast_circle2_bounding_square(w->circle_window);
+        return s;
+    }
     double v[8] = {0};
     if (c->argc != 4 && c->argc != 8) {
         return scene_fail_tok(p, &c->st->tok[c->argc < 4 ? 0 : 5], RAST_EPARSE,
-                              "'window2d' takes XMIN YMIN XMAX YMAX or the four corners "
-                              "AX AY BX BY CX CY DX DY: 4 or 8 numbers, and this one has %zu",
+                              "'window2d' takes XMIN YMIN XMAX YMAX, the four corners "
+                              "AX AY BX BY CX CY DX DY, or circle CX CY R: 4 or 8 numbers, or "
+                              "'circle' and 3, and this one has %zu arguments",
                               c->argc);
     }
     rast_status s = RAST_OK;
     for (size_t i = 0; i < c->argc && s == RAST_OK; i++) {
         s = scene_arg_number(p, &c->st->tok[1 + i], &v[i]);
     }
-    cam->projection = RAST_PROJECT_WINDOW2D;
     w->rotated = c->argc == 8;
     if (w->rotated) {
         for (int k = 0; k < 4; k++) {
@@ -220,11 +256,22 @@ static rast_status scene_camera_window2d(scene_parser *p, const scene_call *c)
     return s;
 }
 
+/* viewport2d XMIN YMIN XMAX YMAX, or viewport2d circle CX CY R (the
+ * bounding square is the viewport; camera_check.c pairs it with a
+ * circular window). */
 static rast_status scene_camera_viewport2d(scene_parser *p, const scene_call *c)
 {
+    scene_camera_ctx *ctx = c->ctx;
+    rast_window2d *w = &ctx->cam->view2d;
+    if (scene_is_circle(c)) {
+        ctx->viewport2d_circle = true;
+        rast_status s = scene_circle_args(p, c, &w->circle_viewport);
+        w->viewport = rast_circle2_bounding_square(w->circle_viewport);
+        return s;
+    }
     double v[4] = {0.0, 0.0, 0.0, 0.0};
     rast_status s = scene_four_numbers(p, c, v);
-    ((scene_camera_ctx *)c->ctx)->cam->view2d.viewport = rast_rect2_make(v[0], v[1], v[2], v[3]);
+    w->viewport = rast_rect2_make(v[0], v[1], v[2], v[3]);
     return s;
 }
 
@@ -326,7 +373,8 @@ static const scene_statement camera_rows[] = {
                       4,
                       8,
                       SCENE_LINE,
-                      "window2d XMIN YMIN XMAX YMAX | window2d AX AY BX BY CX CY DX DY",
+                      "window2d XMIN YMIN XMAX YMAX | window2d AX AY BX BY CX CY DX DY | "
+                      "window2d circle CX CY R",
                       scene_camera_window2d,
                       true,
                       NULL,
@@ -337,7 +385,7 @@ static const scene_statement camera_rows[] = {
                         4,
                         4,
                         SCENE_LINE,
-                        "viewport2d XMIN YMIN XMAX YMAX",
+                        "viewport2d XMIN YMIN XMAX YMAX | viewport2d circle CX CY R",
                         scene_camera_viewport2d,
                         true,
                         NULL,

@@ -40,6 +40,7 @@ typedef struct scene_camera_ctx {
     scene_token near_arg, far_arg;      /* the numbers of near and far */
     double oblique_length, oblique_deg; /* `oblique`: receding length and angle */
     bool is_placement;                  /* inside `placement {` */
+    bool viewport2d_circle;             /* `viewport2d circle CX CY R` was given */
     rast_xform *list;                   /* the placement's transforms, as written */
     size_t count, cap;
 } scene_camera_ctx;

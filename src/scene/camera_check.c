@@ -223,6 +223,36 @@ static const int not_2d_rows[] = {CAM_EYE,       CAM_AT,     CAM_UP,           C
                                   CAM_PLACEMENT, CAM_PLANE,  CAM_ORTHOGRAPHIC, CAM_PARALLEL,
                                   CAM_OBLIQUE,   CAM_CENTRE, CAM_WINDOW};
 
+/* Tutorial 6: a circular window goes onto a circular viewport, by default
+ * the circle inscribed in the screen, and has no aspect to keep. */
+static rast_status check_circle(scene_parser *p, const scene_camera_ctx *c)
+{
+    rast_window2d *w = &c->cam->view2d;
+    const scene_token *vp = &c->seen[CAM_VIEWPORT2D];
+    if (!w->circular) {
+        return scene_fail_tok(
+            p, vp, RAST_EPARSE,
+            "'viewport2d circle' needs a circular window: a rectangle cannot "
+            "go onto a circle by T_w . S . T_v (write 'window2d circle CX CY R')");
+    }
+    if (given(c, CAM_VIEWPORT2D) && !c->viewport2d_circle) {
+        return scene_fail_tok(p, vp, RAST_EPARSE,
+                              "a circular window goes onto a circular viewport: write "
+                              "'viewport2d circle CX CY R', or leave it out for the circle 0.5 "
+                              "0.5 0.5 inscribed in the screen");
+    }
+    if (given(c, CAM_SUBVIEWPORT)) {
+        return scene_fail_tok(p, &c->seen[CAM_SUBVIEWPORT], RAST_EPARSE,
+                              "'subviewport' has nothing to keep for a circular window: a circle "
+                              "goes onto a circle with S_x = S_y already");
+    }
+    if (!given(c, CAM_VIEWPORT2D)) {
+        w->circle_viewport = rast_circle2_make(0.5, 0.5, 0.5);
+        w->viewport = rast_circle2_bounding_square(w->circle_viewport);
+    }
+    return RAST_OK;
+}
+
 static rast_status check_window2d(scene_parser *p, const scene_camera_ctx *c)
 {
     const rast_window2d *w = &c->cam->view2d;
@@ -235,6 +265,9 @@ static rast_status check_window2d(scene_parser *p, const scene_camera_ctx *c)
                                   "only 'viewport2d' and 'subviewport'",
                                   SCENE_TOK_ARGS(t));
         }
+    }
+    if (w->circular || c->viewport2d_circle) {
+        return check_circle(p, c);
     }
     if (w->rotated) {
         rast_rotated_window rw =
