@@ -20,7 +20,8 @@
  *                     the expected pixel against the actual neighbourhood
  *                     AND the actual pixel against the expected one;
  *   failing           anything else;
- *   masked            inside a mask rectangle: not compared at all.
+ *   masked            inside a mask rectangle, or outside the ellipse of
+ *                     mask_outside: not compared at all.
  * "r away" is the square neighbourhood |dx| <= r, |dy| <= r. A pixel is ON
  * AN EDGE in an image when one of its eight neighbours in that image differs
  * from it by more than edge_threshold in some channel (default: t), so a
@@ -63,6 +64,7 @@
 
 #include "rast/image.h"
 #include "rast/status.h"
+#include "rast/viewing2d.h"
 
 #include <stdbool.h>
 #include <stdint.h>
@@ -133,6 +135,12 @@ typedef struct rast_diff_policy {
     int mask_count;
     rast_diff_rect masks[RAST_DIFF_MAX_MASKS];
     rast_diff_coords mask_coords[RAST_DIFF_MAX_MASKS]; /* zero: image coordinates */
+    /* When mask_outside is set, also every pixel whose centre lies outside
+     * the ellipse `inside`, in WINDOW coordinates (pixel (x, y) has its
+     * centre at (x + 1/2, y + 1/2)), by rast_ellipse2_contains: the test
+     * rast's circular 2D window applies to its own picture (rast/window2d.h). */
+    bool mask_outside;
+    rast_ellipse2 inside;
 } rast_diff_policy;
 
 /* The project's strict policy: t = 1, r = 1, edge threshold t, budget 0.1 %,

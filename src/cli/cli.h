@@ -31,6 +31,7 @@ typedef struct render_args {
     int trace_object;
     const char *stages;                /* --stages DIR, or NULL */
     const char *label_boxes;           /* --label-boxes FILE, or NULL */
+    const char *circle_mask;           /* --circle-mask FILE, or NULL */
     rast_pixel pixels[CLI_MAX_PIXELS]; /* --pixel X,Y, in the order given */
     size_t pixel_count;
 } render_args;

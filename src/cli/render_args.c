@@ -48,6 +48,10 @@ static const char render_usage_text[] =
     "  --label-boxes FILE     also write each drawn label's box into FILE, a line\n"
     "                         X,Y,W,H each in image coordinates (y down), as\n"
     "                         rast-diff --mask takes them\n"
+    "  --circle-mask FILE     also write the viewport circle of a circular 2D window\n"
+    "                         into FILE, a line X,Y,RX,RY in window coordinates, as\n"
+    "                         rast-diff --mask-outside-ellipse takes it (an empty\n"
+    "                         file for any other scene)\n"
     "  -q, --quiet            print nothing but errors\n"
     "  -h, --help             show this help and exit\n"
     "\n"
@@ -113,6 +117,14 @@ static rast_option_result render_option(const rast_picture_program *prog, int ar
             return RAST_OPTION_BAD;
         }
         out->label_boxes = v;
+        return RAST_OPTION_TAKEN;
+    }
+    if (rast_args_option(argc, argv, i, "--circle-mask", &v)) {
+        if (v == NULL || *v == '\0') {
+            rast_args_usage_error(prog, "option --circle-mask needs a file");
+            return RAST_OPTION_BAD;
+        }
+        out->circle_mask = v;
         return RAST_OPTION_TAKEN;
     }
     if (rast_args_option(argc, argv, i, "--stages", &v)) {

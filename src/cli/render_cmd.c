@@ -83,8 +83,8 @@ static bool check_outputs(const render_args *a)
     if (a->stages != NULL && !stages_writable(a->stages)) {
         return false;
     }
-    const char *paths[3] = {a->pic.output, a->pic.depth_out, a->label_boxes};
-    for (int i = 0; i < 3; i++) {
+    const char *paths[4] = {a->pic.output, a->pic.depth_out, a->label_boxes, a->circle_mask};
+    for (int i = 0; i < 4; i++) {
         if (paths[i] != NULL && !cli_is_stdout(paths[i]) && !folder_writable(paths[i])) {
             fprintf(stderr, "rast: error: cannot write '%s': %s\n", paths[i], strerror(errno));
             return false;
@@ -116,6 +116,24 @@ static rast_status write_label_boxes(const char *path, const rast_scene *scene, 
     }
     free(boxes);
     return st;
+}
+
+/* --circle-mask FILE: the viewport circle of a circular 2D window in
+ * window coordinates, X,Y,RX,RY, or nothing for another scene. */
+static rast_status write_circle_mask(const char *path, const rast_scene *scene, rast_error *err)
+{
+    FILE *f = fopen(path, "w");
+    if (f == NULL) {
+        return rast_error_set(err, RAST_EIO, "error: cannot write '%s': %s", path, strerror(errno));
+    }
+    rast_ellipse2 e;
+    if (rast_window2d_circle_pixels(scene, &e)) {
+        fprintf(f, "%.17g,%.17g,%.17g,%.17g\n", e.cx, e.cy, e.rx, e.ry);
+    }
+    if (fclose(f) != 0) {
+        return rast_error_set(err, RAST_EIO, "error: cannot write '%s'", path);
+    }
+    return RAST_OK;
 }
 
 /* The picture and its depth are both staged before either replaces its
@@ -168,6 +186,9 @@ static rast_status render_scene(const render_args *a, rast_scene *scene, rast_er
     }
     if (st == RAST_OK && a->label_boxes != NULL) {
         st = write_label_boxes(a->label_boxes, scene, err);
+    }
+    if (st == RAST_OK && a->circle_mask != NULL) {
+        st = write_circle_mask(a->circle_mask, scene, err);
     }
     if (st == RAST_OK && a->stats) {
         report_stats(stderr, &stats);

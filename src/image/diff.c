@@ -48,8 +48,24 @@ static void mask_bounds(const diff_ctx *c, const rast_diff_rect *m, rast_diff_co
     b[3] = y1 > c->h ? c->h : y1;
 }
 
+/* Image row y is window row h - 1 - y. */
+static void mark_outside(diff_ctx *c, rast_ellipse2 inside)
+{
+    for (int y = 0; y < c->h; y++) {
+        for (int x = 0; x < c->w; x++) {
+            rast_vec2 centre = rast_vec2_make(x + 0.5, (c->h - 1 - y) + 0.5);
+            if (!rast_ellipse2_contains(inside, centre)) {
+                c->cls[diff_index(c, x, y)] = RAST_DIFF_MASKED;
+            }
+        }
+    }
+}
+
 static void mark_masks(diff_ctx *c, const rast_diff_policy *p)
 {
+    if (p->mask_outside) {
+        mark_outside(c, p->inside);
+    }
     for (int i = 0; i < p->mask_count; i++) {
         int64_t b[4];
         mask_bounds(c, &p->masks[i], p->mask_coords[i], b);

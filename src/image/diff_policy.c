@@ -4,6 +4,7 @@
  */
 #include "image/diff_internal.h"
 
+#include <math.h>
 #include <string.h>
 
 /* The largest sample of any depth compared: 16 bits. */
@@ -40,6 +41,13 @@ rast_status rast_diff_policy_add_mask(rast_diff_policy *policy, rast_diff_rect r
 
 static rast_status check_masks(const rast_diff_policy *p, rast_error *err)
 {
+    const rast_ellipse2 *e = &p->inside;
+    if (p->mask_outside && !(isfinite(e->cx) && isfinite(e->cy) && e->rx > 0.0 && e->ry > 0.0 &&
+                             isfinite(e->rx) && isfinite(e->ry))) {
+        return rast_error_set(err, RAST_EINVAL,
+                              "error: the ellipse to keep needs a finite centre and finite radii "
+                              "greater than 0");
+    }
     if (p->mask_count < 0 || p->mask_count > RAST_DIFF_MAX_MASKS) {
         return rast_error_set(err, RAST_EINVAL, "error: %d masks (at most %d)", p->mask_count,
                               RAST_DIFF_MAX_MASKS);

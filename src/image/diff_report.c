@@ -146,7 +146,14 @@ static void json_policy(FILE *f, const rast_diff_policy *p, const rast_diff_resu
                 i ? ", " : "", m->x, m->y, m->w, m->h,
                 p->mask_coords[i] == RAST_DIFF_WINDOW_COORDS ? "window" : "image");
     }
-    fputs("]},\n", f);
+    fputs("]", f);
+    if (p->mask_outside) {
+        fprintf(f,
+                ", \"mask_outside_ellipse\": {\"x\": %.17g, \"y\": %.17g, \"rx\": %.17g, "
+                "\"ry\": %.17g, \"coords\": \"window\"}",
+                p->inside.cx, p->inside.cy, p->inside.rx, p->inside.ry);
+    }
+    fputs("},\n", f);
 }
 
 static void json_files(FILE *f, const char *ep, const char *ap, const rast_diff_result *r)

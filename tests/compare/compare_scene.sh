@@ -12,6 +12,11 @@
 #   labels.txt    the boxes of the scene's labels (rast render --label-boxes):
 #                 OpenGL has no call for them, so each is a rast-diff --mask
 #                 and everything outside them is compared
+#   circle.txt    a circular 2D window's viewport circle (rast render
+#                 --circle-mask), empty for other scenes: OpenGL has no
+#                 circular clip, so the pixels outside it are masked
+#                 (rast-diff --mask-outside-ellipse); test_window2d_circle
+#                 checks rast's pixels there on their own
 #   result.json   rast-diff --json (or, when a renderer failed, a short
 #                 report with "verdict": "ERROR" and the failed stage)
 #   rast.log, osmesa.log   the renderers' messages
@@ -52,6 +57,7 @@ policy=("$@")
 mkdir -p "$out" || exit 2
 out=$(cd "$out" && pwd)
 rm -f "$out/rast.png" "$out/osmesa.png" "$out/diff.png" "$out/result.json" "$out/labels.txt" \
+    "$out/circle.txt" \
     "$out/rast.log" "$out/osmesa.log" "$out/run-id" "$out/scene-path"
 [ -f "$out/../run-id" ] && cp "$out/../run-id" "$out/run-id"
 if [ "$scene" != - ] && [ -d "$(dirname "$scene")" ]; then
@@ -88,14 +94,19 @@ EOF
     exit 1
 }
 
-"$rast" render "$scene" -o "$out/rast.png" --label-boxes "$out/labels.txt" >"$out/rast.log" 2>&1 ||
-    render_failed rast $?
+"$rast" render "$scene" -o "$out/rast.png" --label-boxes "$out/labels.txt" \
+    --circle-mask "$out/circle.txt" >"$out/rast.log" 2>&1 || render_failed rast $?
 "$osmesa" "$scene" -o "$out/osmesa.png" >"$out/osmesa.log" 2>&1 || render_failed osmesa $?
 
 masks=()
 while IFS= read -r box; do
     masks+=(--mask "$box")
 done <"$out/labels.txt"
+# A circular 2D window: GL has no circular clip, so OSMesa's picture is the
+# bounding square's; only the pixels inside the circle are compared.
+while IFS= read -r circle; do
+    masks+=(--mask-outside-ellipse "$circle")
+done <"$out/circle.txt"
 
 "$diff" "$out/osmesa.png" "$out/rast.png" --diff "$out/diff.png" --json "${policy[@]}" "${masks[@]}" \
     >"$out/result.json"

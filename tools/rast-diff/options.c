@@ -3,6 +3,7 @@
 
 #include <errno.h>
 #include <limits.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -32,6 +33,11 @@ const char diff_usage[] =
     "                         top-left pixel (repeatable)\n"
     "  --mask-window X,Y,W,H  ignore a rectangle in WINDOW coordinates: X,Y is its\n"
     "                         bottom-left pixel (repeatable)\n"
+    "  --mask-outside-ellipse X,Y,RX,RY\n"
+    "                         ignore every pixel whose centre lies outside the\n"
+    "                         ellipse of centre X,Y and radii RX, RY (a circle when\n"
+    "                         equal) in WINDOW coordinates, pixel centres at +1/2\n"
+    "                         (rast render --circle-mask writes it)\n"
     "  --diff OUT.png         write expected | differences | actual (as the PNGs show)\n"
     "  --json                 print a JSON report instead of the summary line; both\n"
     "                         give positions in IMAGE coordinates\n"
@@ -162,6 +168,28 @@ static int parse_mask(const char *s, rast_diff_coords coords, rast_diff_policy *
     return rast_diff_policy_add_mask(p, r, coords, NULL) == RAST_OK ? 0 : -1;
 }
 
+/* X,Y,RX,RY: four finite decimal numbers, the radii positive. */
+static int parse_ellipse(const char *s, rast_diff_policy *p)
+{
+    double v[4];
+    const char *at = s;
+    for (int i = 0; i < 4; i++) {
+        char *end = NULL;
+        errno = 0;
+        v[i] = strtod(at, &end);
+        if (end == at || errno != 0 || !isfinite(v[i]) || *end != (i == 3 ? '\0' : ',')) {
+            return -1;
+        }
+        at = end + 1;
+    }
+    if (!(v[2] > 0.0 && v[3] > 0.0)) {
+        return -1;
+    }
+    p->mask_outside = true;
+    p->inside = (rast_ellipse2){v[0], v[1], v[2], v[3]};
+    return 0;
+}
+
 /* An option taking an integer value in lo..hi. */
 static int set_int(const char *value, long lo, long hi, int *field)
 {
@@ -205,6 +233,9 @@ static int apply(const char *name, const char *value, rast_diff_policy *p)
     if (strcmp(name, "--mask-window") == 0) {
         return parse_mask(value, RAST_DIFF_WINDOW_COORDS, p);
     }
+    if (strcmp(name, "--mask-outside-ellipse") == 0) {
+        return value == NULL ? -1 : parse_ellipse(value, p);
+    }
     return -1;
 }
 
@@ -228,9 +259,17 @@ static int apply_flag(const char *name, diff_options *o)
 /* The options that take a value. */
 static bool takes_value(const char *name)
 {
-    static const char *const names[] = {
-        "--tolerance",    "--tolerance-float",  "--radius", "--edge-threshold", "--shift-budget",
-        "--shift-window", "--shift-window-max", "--mask",   "--mask-window",    "--diff"};
+    static const char *const names[] = {"--tolerance",
+                                        "--tolerance-float",
+                                        "--radius",
+                                        "--edge-threshold",
+                                        "--shift-budget",
+                                        "--shift-window",
+                                        "--shift-window-max",
+                                        "--mask",
+                                        "--mask-window",
+                                        "--diff",
+                                        "--mask-outside-ellipse"};
     for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
         if (strcmp(name, names[i]) == 0) {
             return true;

@@ -570,7 +570,10 @@ static void gl_notes_projection(FILE *log, const rast_camera *cam)
  * minus the angle of AB, issued in the reverse order (the last call acts
  * first); the window is then [0, |AB|] x [0, |AD|], or [0, |AB|] x
  * [-|AD|, 0] when D lands below AB, which glOrtho(0, |AB|, 0, -|AD|)
- * mirrors as the notes' S does. The viewport is glViewport's (below).
+ * mirrors as the notes' S does. The viewport is glViewport's (below). A
+ * circular window (tutorial 6) is its bounding square here, as the loader
+ * gives it: GL cannot clip to a circle, so the comparison masks the pixels
+ * outside the viewport circle instead (tests/compare/compare_scene.sh).
  */
 static void gl_window2d_projection(FILE *log, const rast_camera *cam)
 {
@@ -578,6 +581,10 @@ static void gl_window2d_projection(FILE *log, const rast_camera *cam)
     say(log, "  glMatrixMode(GL_PROJECTION)\n    glLoadIdentity()\n");
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
+    if (w->circular) {
+        say(log, "    (a circular window: GL has no circular clip, so this is the glOrtho of its "
+                 "bounding square and the picture is left unmasked)\n");
+    }
     if (!w->rotated) {
         say(log, "    glOrtho(%.17g, %.17g, %.17g, %.17g, -1, 1)\n", w->window.xmin, w->window.xmax,
             w->window.ymin, w->window.ymax);
