@@ -10,6 +10,7 @@
 
 #include "rast/transform.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -209,11 +210,18 @@ static rast_status scene_circle_args(scene_parser *p, const scene_call *c, rast_
         s = scene_arg_positive(p, &c->st->tok[4], "the radius of a circle", &r);
     }
     *out = rast_circle2_make(v[0], v[1], r);
-    if (s == RAST_OK && !rast_rect2_is_valid(rast_circle2_bounding_square(*out))) {
+    rast_rect2 b = rast_circle2_bounding_square(*out);
+    if (s == RAST_OK &&
+        !(isfinite(b.xmin) && isfinite(b.ymin) && isfinite(b.xmax) && isfinite(b.ymax))) {
         s = scene_fail_tok(p, &c->st->tok[4], RAST_EINVAL,
-                           "the circle's bounding square from (CX - R, CY - R) to (CX + R, CY + R) "
-                           "is not finite with a non-zero size: a radius of %g is too large, or "
-                           "too small to tell apart from a centre at (%g, %g)",
+                           "the circle's bounding square (CX - R, CY - R) to (CX + R, CY + R) "
+                           "overflows: a radius of %g is too large about (%g, %g)",
+                           r, v[0], v[1]);
+    } else if (s == RAST_OK && !rast_rect2_is_valid(b)) {
+        s = scene_fail_tok(p, &c->st->tok[4], RAST_EINVAL,
+                           "the circle's bounding square has no size: a radius of %g is too "
+                           "small to tell CX - R from CX + R (or CY - R from CY + R) about "
+                           "(%g, %g)",
                            r, v[0], v[1]);
     }
     return s;
