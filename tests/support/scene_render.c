@@ -16,3 +16,13 @@ void scene_render_free(rast_scene *s, rast_framebuffer *fb)
     rast_framebuffer_free(fb);
     scene_build_free(s);
 }
+
+void scene_from_text(const char *text, rast_scene *s)
+{
+    rast_error err = {0};
+    rast_status st = rast_scene_load_string(text, "t.scene", s, &err);
+    if (st != RAST_OK) {
+        print_error("%s\n", err.message);
+    }
+    assert_ok(st);
+}

@@ -3,7 +3,8 @@
  * example 3 and tutorial 7, the subviewport of tutorial 4 (§1.3); the
  * pipeline puts a point where the notes' matrix says; the 2D clipping
  * (§1.4) leaves what the notes' algorithms leave, and draws the same
- * picture the cube's clipping draws; bad 2D statements are located errors. */
+ * picture the cube's clipping draws; tutorial 6's circular window gives the
+ * notes' matrix; bad 2D statements are located errors. */
 #include "check.h"
 #include "scene_render.h"
 
@@ -23,23 +24,13 @@ static const char example_2[] = "size 256 256\n"
                                 "object polyline2d {\n vertex 0 4.6\n vertex 4 3.4\n}\n"
                                 "object points2d {\n vertex 2.5 3.5\n vertex 0.5 4.5\n}\n";
 
-static void load_text(const char *text, rast_scene *s)
-{
-    rast_error err = {0};
-    rast_status st = rast_scene_load_string(text, "t.scene", s, &err);
-    if (st != RAST_OK) {
-        print_error("%s\n", err.message);
-    }
-    assert_ok(st);
-}
-
 /* A scene of the camera body and one 2D point. */
 static void load_camera(const char *camera, rast_scene *s)
 {
     char text[1024];
     snprintf(text, sizeof text, "size 100 100\ncamera {\n%s}\nobject points2d {\n vertex 0 0\n}\n",
              camera);
-    load_text(text, s);
+    scene_from_text(text, s);
 }
 
 static rast_window2d_matrix matrix_of(const rast_scene *s)
@@ -111,13 +102,52 @@ static void tutorial_4_subviewport(void **state)
     rast_scene_free(&s);
 }
 
+/* Tutorial 6: the circle (1, 1) radius 5 onto the circle (0.5, 0.5)
+ * radius 0.5 is the bounding squares' T_w . S . T_v with S = 0.5 / 5 on
+ * both axes: the notes' answer, and rast_mat3_circle_window_to_viewport's
+ * (what `rast calc circle 1 1 5 to 0.5 0.5 0.5` prints). */
+static void ch1_tut6_circle(void **state)
+{
+    (void)state;
+    rast_scene s;
+    load_camera("window2d circle 1 1 5\nviewport2d circle 0.5 0.5 0.5\n", &s);
+    assert_true(s.camera.view2d.circular);
+    rast_window2d_matrix wm = matrix_of(&s);
+    rast_mat3 answer = rast_mat3_make(0.1, 0, 0, 0, 0.1, 0, 0.4, 0.4, 1);
+    assert_mat3_near(wm.t_w, rast_mat3_make(1, 0, 0, 0, 1, 0, 4, 4, 1), 0);
+    assert_mat3_near(wm.s, rast_mat3_make(0.1, 0, 0, 0, 0.1, 0, 0, 0, 1), 1e-15);
+    assert_mat3_near(wm.product, answer, 1e-15);
+    rast_mat3 calc;
+    assert_ok(rast_mat3_circle_window_to_viewport(rast_circle2_make(1, 1, 5),
+                                                  rast_circle2_make(0.5, 0.5, 0.5), &calc));
+    assert_mat3_near(wm.product, calc, 0);
+    /* The geometry is clipped against the window circle's bounding square. */
+    assert_near(wm.frame_window.xmin, -4, 0);
+    assert_near(wm.frame_window.ymax, 6, 0);
+    rast_scene_free(&s);
+}
+
+/* Without viewport2d a circular window goes onto the circle inscribed in
+ * the screen, which is tutorial 6's viewport. */
+static void circle_default_viewport(void **state)
+{
+    (void)state;
+    rast_scene s;
+    load_camera("window2d circle -2 3 0.25\n", &s);
+    const rast_circle2 *v = &s.camera.view2d.circle_viewport;
+    assert_true(v->cx == 0.5 && v->cy == 0.5 && v->r == 0.5);
+    rast_window2d_matrix wm = matrix_of(&s);
+    assert_mat3_near(wm.product, rast_mat3_make(2, 0, 0, 0, 2, 0, 4.5, -5.5, 1), 1e-15);
+    rast_scene_free(&s);
+}
+
 /* The labelled point P = (2.5, 3.5) of example 2 lands at (0.65, 0.6) of
  * the screen: pixel (166.4, 153.6) through the pipeline's own matrices. */
 static void example_2_point_in_pixels(void **state)
 {
     (void)state;
     rast_scene s;
-    load_text(example_2, &s);
+    scene_from_text(example_2, &s);
     rast_object_matrices m;
     rast_error err = {0};
     assert_ok(rast_object_matrices_of(&s, 2, &m, &err));
@@ -141,7 +171,7 @@ static void example_2_clipped(void **state)
     (void)state;
     rast_scene s, c;
     rast_error err = {0};
-    load_text(example_2, &s);
+    scene_from_text(example_2, &s);
     assert_ok(rast_window2d_clip(&s, NULL, &c, &err));
     const rast_mesh *tri = &c.objects[0].mesh, *seg = &c.objects[1].mesh, *pts = &c.objects[2].mesh;
     /* The triangle leaves a heptagon: a fan of five triangles, inside. */
@@ -167,7 +197,7 @@ static void clipped_draws_as_the_cube_clips(void **state)
     (void)state;
     rast_scene s, c;
     rast_error err = {0};
-    load_text(example_2, &s);
+    scene_from_text(example_2, &s);
     assert_ok(rast_window2d_clip(&s, NULL, &c, &err));
     rast_framebuffer a, b;
     scene_render(&s, &a, NULL);
@@ -220,6 +250,35 @@ static void bad_statements(void **state)
     expect_error("object polyline2d {\n vertex 0 0\n}\n", "t.scene:1:", "at least 2 vertices");
 }
 
+/* Tutorial 6's statements: a radius that is not positive and finite, a
+ * bounding square that overflows or has no size, and the pairing rule. */
+static void bad_circles(void **state)
+{
+    (void)state;
+    expect_error("camera {\n window2d circle 1 1 0\n}\n",
+                 "t.scene:2:22:", "the radius of a circle must be greater than 0");
+    expect_error("camera {\n window2d circle 1 1 -5\n}\n", "t.scene:2:22:", "greater than 0");
+    expect_error("camera {\n window2d circle 1 1 nan\n}\n", "t.scene:2:22:", "finite");
+    expect_error("camera {\n window2d circle 1 1 inf\n}\n", "t.scene:2:22:", "finite");
+    expect_error("camera {\n window2d circle 1e308 0 1e308\n}\n", "t.scene:2:26:", "too large");
+    expect_error("camera {\n window2d circle 1e20 0 1e-10\n}\n",
+                 "t.scene:2:25:", "too small to tell");
+    expect_error("camera {\n window2d circle 1 1\n}\n", "t.scene:2:2:", "too few arguments");
+    expect_error("camera {\n window2d 1 1 5 6 7\n}\n", "t.scene:2:", "or circle CX CY R");
+    expect_error("camera {\n window2d circle 1 1 5\n viewport2d circle 0.5 0.5 0\n}\n",
+                 "t.scene:3:28:", "greater than 0");
+    expect_error("camera {\n window2d circle 1 1 5\n viewport2d 0 0 1 1\n}\n",
+                 "t.scene:3:2:", "a circular window goes onto a circular viewport");
+    expect_error("camera {\n window2d 0 0 1 1\n viewport2d circle 0.5 0.5 0.5\n}\n",
+                 "t.scene:3:2:", "needs a circular window");
+    expect_error("camera {\n window2d 0 0 2 0 2 1 0 1\n viewport2d circle 0.5 0.5 0.5\n}\n",
+                 "t.scene:3:2:", "needs a circular window");
+    expect_error("camera {\n window2d circle 1 1 5\n subviewport\n}\n",
+                 "t.scene:3:2:", "nothing to keep for a circular window");
+    expect_error("camera {\n viewport2d circle 0.5 0.5 0.5\n}\n",
+                 "t.scene:2:2:", "needs a 'window2d'");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -232,6 +291,9 @@ int main(void)
         cmocka_unit_test(example_2_clipped),
         cmocka_unit_test(clipped_draws_as_the_cube_clips),
         cmocka_unit_test(bad_statements),
+        cmocka_unit_test(ch1_tut6_circle),
+        cmocka_unit_test(circle_default_viewport),
+        cmocka_unit_test(bad_circles),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
