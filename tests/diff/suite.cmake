@@ -133,6 +133,27 @@ rast_diff_cli(mask_window_from_top 1 ${D}/flat.png ${D}/flat_dot.png --mask-wind
 rast_diff_cli(mask_window_json 0 ${D}/flat.png ${D}/flat_dot.png --mask-window 40,53,1,1
   --mask 0,0,1,1 --json JSON
   MATCH "\"masks\": \\[{\"x\": 40, \"y\": 53, \"w\": 1, \"h\": 1, \"coords\": \"window\"}, {\"x\": 0, \"y\": 0, \"w\": 1, \"h\": 1, \"coords\": \"image\"}\\]")
+# --mask-outside-ellipse (a circular 2D window's viewport circle): the dot's
+# centre is window (40.5, 53.5); outside the circle it is masked, inside or
+# exactly on it it is compared. 317 centres lie within 10 of a pixel centre
+# (Gauss's circle count), the other 3779 are masked.
+rast_diff_cli(mask_outside_ellipse 0 ${D}/flat.png ${D}/flat_dot.png
+  --mask-outside-ellipse 20.5,20.5,10,10 MATCH "identical 317,.*masked 3779")
+rast_diff_cli(mask_outside_ellipse_inside 1 ${D}/flat.png ${D}/flat_dot.png
+  --mask-outside-ellipse 40.5,53.5,1,1)
+rast_diff_cli(mask_outside_ellipse_on_it 1 ${D}/flat.png ${D}/flat_dot.png
+  --mask-outside-ellipse=30.5,53.5,10,10)
+rast_diff_cli(mask_outside_ellipse_just_off 0 ${D}/flat.png ${D}/flat_dot.png
+  --mask-outside-ellipse=30.5,53.5,9.99,10)
+rast_diff_cli(mask_outside_ellipse_json 0 ${D}/flat.png ${D}/flat_dot.png
+  --mask-outside-ellipse 20.5,20.5,10,12.5 --json JSON
+  MATCH "\"mask_outside_ellipse\": {\"x\": 20.5, \"y\": 20.5, \"rx\": 10, \"ry\": 12.5, \"coords\": \"window\"}")
+rast_diff_cli(bad_mask_outside_ellipse 2 ${D}/edge.png ${D}/edge.png --mask-outside-ellipse 1,2,0,3
+  ERROR "bad value '1,2,0,3' for --mask-outside-ellipse")
+rast_diff_cli(bad_mask_outside_ellipse_nan 2 ${D}/edge.png ${D}/edge.png
+  --mask-outside-ellipse 1,nan,2,3 ERROR "bad value")
+rast_diff_cli(bad_mask_outside_ellipse_short 2 ${D}/edge.png ${D}/edge.png
+  --mask-outside-ellipse 1,2,3 ERROR "bad value")
 # '-' reads standard input (one of the two at most).
 rast_diff_cli(stdin_actual 0 ${D}/edge.png - STDIN ${D}/edge_shift3.png
   MATCH "^[^\n]*edge\\.png vs <stdin>: PASS .*shift_accepted 3")
