@@ -186,6 +186,8 @@ typedef struct rast_ellipse2 {
     double cx, cy, rx, ry;
 } rast_ellipse2;
 
+rast_ellipse2 rast_ellipse2_make(double cx, double cy, double rx, double ry);
+
 /* Inclusive: a point on the curve is inside. With dx = x - cx and
  * dy = y - cy the test is dx^2 + dy^2 <= r^2 when rx = ry = r (the
  * circle's own form, exact for exact inputs), else

@@ -20,6 +20,12 @@ rast_rect2 rast_circle2_bounding_square(rast_circle2 c)
     return rast_rect2_make(c.cx - c.r, c.cy - c.r, c.cx + c.r, c.cy + c.r);
 }
 
+rast_ellipse2 rast_ellipse2_make(double cx, double cy, double rx, double ry)
+{
+    rast_ellipse2 e = {cx, cy, rx, ry};
+    return e;
+}
+
 bool rast_ellipse2_contains(rast_ellipse2 e, rast_vec2 p)
 {
     double dx = p.x - e.cx, dy = p.y - e.cy;

@@ -106,7 +106,7 @@ void rast_window2d_circle_trace(FILE *f, const rast_scene *scene)
 static bool in_window_circle(const rast_window2d *w, rast_vec2 world)
 {
     const rast_circle2 *c = &w->circle_window;
-    return rast_ellipse2_contains((rast_ellipse2){c->cx, c->cy, c->r, c->r}, world);
+    return rast_ellipse2_contains(rast_ellipse2_make(c->cx, c->cy, c->r, c->r), world);
 }
 
 const char *rast_window2d_circle_fate(const rast_window2d *w, rast_vec2 world)

@@ -137,6 +137,16 @@ static void constructors_fill_every_field(void **state)
     rast_mat3 m;
     assert_ok(rast_mat3_circle_window_to_viewport(c, rast_circle2_make(0.5, 0.5, 0.5), &m));
     assert_mat3_near(m, MAT3(0.1, 0, 0, 0, 0.1, 0, 0.4, 0.4, 1), TOL);
+    rast_rect2 b = rast_circle2_bounding_square(c);
+    assert_true(b.xmin == -4 && b.ymin == -4 && b.xmax == 6 && b.ymax == 6);
+    assert_false(rast_rect2_is_valid(rast_circle2_bounding_square(rast_circle2_make(0, 0, 0))));
+    rast_ellipse2 e = rast_ellipse2_make(1, 2, 3, 4);
+    assert_true(e.cx == 1 && e.cy == 2 && e.rx == 3 && e.ry == 4);
+    /* On the curve is inside: (4, 2) and (1, 6) on e, (1, 6.01) not. */
+    assert_true(rast_ellipse2_contains(e, rast_vec2_make(4, 2)));
+    assert_true(rast_ellipse2_contains(e, rast_vec2_make(1, 6)));
+    assert_false(rast_ellipse2_contains(e, rast_vec2_make(1, 6.01)));
+    assert_false(rast_ellipse2_contains(e, rast_vec2_make(NAN, 2)));
 }
 
 int main(void)

@@ -186,7 +186,7 @@ static int parse_ellipse(const char *s, rast_diff_policy *p)
         return -1;
     }
     p->mask_outside = true;
-    p->inside = (rast_ellipse2){v[0], v[1], v[2], v[3]};
+    p->inside = rast_ellipse2_make(v[0], v[1], v[2], v[3]);
     return 0;
 }
 
