@@ -3,7 +3,8 @@
 #   rast_add_image_test(NAME name COMMAND cmd... OUTPUT out.png
 #                       REFERENCE ref.png | REFERENCE_COMMAND cmd...
 #                       [TOLERANCE t] [RADIUS r] [MASK x,y,w,h ...]
-#                       [MASK_FILE boxes.txt] [DIFF_OPTIONS opt...]
+#                       [MASK_FILE boxes.txt] [ELLIPSE_MASK_FILE file]
+#                       [DIFF_OPTIONS opt...]
 #                       [DIFF_OUT path] [JSON_OUT path] [KEEP_REPORT]
 #                       [COMMAND_LOG path] [REFERENCE_LOG path]
 #                       [NOTE text])
@@ -18,7 +19,10 @@
 # wins). MASK_FILE names a file COMMAND writes (as `rast render
 # --label-boxes` does): each of its non-empty lines, x,y,w,h in image
 # coordinates, becomes one more --mask, so the masks may be found at test
-# time. The test always prints one line with the verdict, rast-diff's
+# time. ELLIPSE_MASK_FILE names another such file, as `rast render
+# --circle-mask` writes it: empty, or one line X,Y,RX,RY in window
+# coordinates, which becomes --mask-outside-ellipse (only the pixels inside
+# the ellipse are compared). The test always prints one line with the verdict, rast-diff's
 # reasons, the count of each class of pixel and the metrics.
 #
 # When the images differ, the test fails and leaves the difference picture
@@ -49,7 +53,7 @@
 # file runs COMMAND and copies OUTPUT over REFERENCE (and says so) instead of
 # comparing. A test with a REFERENCE_COMMAND has no reference file to update:
 # the variable changes nothing in it; it says so, renders its reference and
-# compares as always. Relative OUTPUT, DIFF_OUT, JSON_OUT, MASK_FILE and log
+# compares as always. Relative OUTPUT, DIFF_OUT, JSON_OUT, the mask files and log
 # paths are in the current binary folder, a relative REFERENCE in the current
 # source folder. No argument of the commands or options, nor the note, may
 # contain '|'.
@@ -110,7 +114,7 @@ endmacro()
 
 function(rast_add_image_test)
   cmake_parse_arguments(PARSE_ARGV 0 T "KEEP_REPORT"
-    "NAME;OUTPUT;REFERENCE;TOLERANCE;RADIUS;DIFF_OUT;JSON_OUT;MASK_FILE;COMMAND_LOG;REFERENCE_LOG;NOTE"
+    "NAME;OUTPUT;REFERENCE;TOLERANCE;RADIUS;DIFF_OUT;JSON_OUT;MASK_FILE;ELLIPSE_MASK_FILE;COMMAND_LOG;REFERENCE_LOG;NOTE"
     "COMMAND;REFERENCE_COMMAND;MASK;DIFF_OPTIONS")
   foreach(required IN ITEMS NAME COMMAND OUTPUT)
     if(NOT T_${required})
@@ -126,7 +130,7 @@ function(rast_add_image_test)
   rast_image_test_diff(rast_diff)
 
   rast_image_test_absolute(${CMAKE_CURRENT_BINARY_DIR} T_OUTPUT T_DIFF_OUT T_JSON_OUT T_MASK_FILE
-                           T_COMMAND_LOG T_REFERENCE_LOG)
+                           T_ELLIPSE_MASK_FILE T_COMMAND_LOG T_REFERENCE_LOG)
   rast_image_test_absolute(${CMAKE_CURRENT_SOURCE_DIR} T_REFERENCE)
   cmake_path(REMOVE_EXTENSION T_OUTPUT LAST_ONLY OUTPUT_VARIABLE stem)
   if(NOT T_REFERENCE)
@@ -167,6 +171,7 @@ function(rast_add_image_test)
       "-DCOMMAND_LOG=${T_COMMAND_LOG}" "-DREFERENCE_LOG=${T_REFERENCE_LOG}"
       "-DOUTPUT=${T_OUTPUT}" "-DREFERENCE=${T_REFERENCE}" "-DDIFF_OUT=${T_DIFF_OUT}"
       "-DJSON_OUT=${T_JSON_OUT}" "-DMASK_FILE=${T_MASK_FILE}" "-DKEEP_REPORT=${T_KEEP_REPORT}"
+      "-DELLIPSE_MASK_FILE=${T_ELLIPSE_MASK_FILE}"
       "-DDIFF_ARGS=${diff_args}"
       -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/RastImageTestRun.cmake)
 endfunction()

@@ -13,6 +13,11 @@
 #   result.json   rast-diff --json, or the ERROR report of a failed renderer
 #   labels.txt    the boxes of the scene's labels (rast render --label-boxes):
 #                 OpenGL has no call for them, so each is a rast-diff --mask
+#   circle.txt    a circular 2D window's viewport circle (rast render
+#                 --circle-mask), empty for other scenes: OpenGL has no
+#                 circular clip, so the pixels outside it are masked
+#                 (rast-diff --mask-outside-ellipse); test_window2d_circle
+#                 checks rast's pixels there on their own
 #   rast.log, osmesa.log   the renderers' messages
 #   scene-path    the scene file's absolute path, for the gallery's caption
 #                 (written at configure time)
@@ -42,7 +47,8 @@ function(rast_compare)
   file(WRITE ${C_OUT}/scene-path "${C_SCENE}\n")
   rast_add_image_test(NAME ${C_NAME}
     COMMAND ${C_RAST} render ${C_SCENE} -o ${C_OUT}/rast.png --label-boxes ${C_OUT}/labels.txt
-    OUTPUT ${C_OUT}/rast.png MASK_FILE ${C_OUT}/labels.txt
+      --circle-mask ${C_OUT}/circle.txt
+    OUTPUT ${C_OUT}/rast.png MASK_FILE ${C_OUT}/labels.txt ELLIPSE_MASK_FILE ${C_OUT}/circle.txt
     REFERENCE_COMMAND ${C_OSMESA} ${C_SCENE} -o @REFERENCE@
     REFERENCE ${C_OUT}/osmesa.png KEEP_REPORT NOTE "${C_NOTE}" ${judge})
 endfunction()

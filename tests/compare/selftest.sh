@@ -92,6 +92,14 @@ check "the label's box is masked" lacks "$work/compare/label/result.json" '"mask
 check "without the mask the label fails" differs label
 check "the note is printed" has "$work/label.out" "compare_label: note: the label is masked"
 
+# 1c. A circular 2D window: rast writes its circle, the comparison masks
+# what lies outside it and passes; without the mask the pair fails.
+compare circle
+check "a circular window passes" code_is circle 0
+check "the circle is written" has "$work/compare/circle/circle.txt" "16,16,16,16"
+check "the circle's outside is masked" lacks "$work/compare/circle/result.json" '"masked": 0,'
+check "without the mask the circle fails" differs circle
+
 # 2. The reference differs: the test fails, keeps the files and says where.
 compare moved
 check "a differing pair fails" code_not moved 0

@@ -24,6 +24,7 @@ endfunction()
 
 case(same selftest.scene ${RAST} ${OSMESA})
 case(label selftest-label.scene ${RAST} ${OSMESA} NOTE "the label is masked")
+case(circle selftest-circle.scene ${RAST} ${OSMESA})
 case(moved selftest.scene ${RAST} ${WORK}/moved-osmesa.sh)
 case(broken selftest.scene ${WORK}/broken-rast.sh ${OSMESA})
 case(broken_reference selftest.scene ${RAST} ${WORK}/broken-osmesa.sh)
