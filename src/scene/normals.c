@@ -240,17 +240,81 @@ static rast_status split_vertices(scene_parser *p, rast_object *o, const rast_ve
     return RAST_OK;
 }
 
-rast_status scene_object_normals(scene_parser *p, size_t index, const rast_vec3 *corners)
+/* Objects first .. first + count - 1 as one mesh (a copy: their vertices
+ * one after another, their indices moved along to match) and their corner
+ * normals from the files in the same order, NULL when none gave any. */
+static rast_status join_meshes(scene_parser *p, size_t first, size_t count,
+                               rast_vec3 *const *corners, rast_mesh *out, rast_vec3 **given)
 {
-    rast_object *o = &p->scene->objects[index];
-    const rast_mesh *m = &o->mesh;
-    if (m->primitive != RAST_TRIANGLES || m->index_count == 0) {
+    const rast_object *o = &p->scene->objects[first];
+    size_t nv = 0, ni = 0;
+    bool any = false;
+    for (size_t j = 0; j < count; j++) {
+        nv += o[j].mesh.vertex_count;
+        ni += o[j].mesh.index_count;
+        any |= corners[j] != NULL;
+    }
+    *out = (rast_mesh){.primitive = RAST_TRIANGLES, .vertex_count = nv, .index_count = ni};
+    out->positions = scene_alloc_array(p->mem, nv, sizeof *out->positions);
+    out->indices = scene_alloc_array(p->mem, ni, sizeof *out->indices);
+    *given = any ? scene_alloc_array(p->mem, ni, sizeof **given) : NULL;
+    if (out->positions == NULL || out->indices == NULL || (any && *given == NULL)) {
+        return RAST_ENOMEM;
+    }
+    size_t v = 0, i = 0;
+    for (size_t j = 0; j < count; j++) {
+        const rast_mesh *m = &o[j].mesh;
+        memcpy(out->positions + v, m->positions, m->vertex_count * sizeof *m->positions);
+        for (size_t k = 0; k < m->index_count; k++) {
+            out->indices[i + k] = (uint32_t)(m->indices[k] + v);
+            if (any) {
+                (*given)[i + k] = corners[j] != NULL ? corners[j][k] : rast_vec3_make(NAN, 0, 0);
+            }
+        }
+        v += m->vertex_count;
+        i += m->index_count;
+    }
+    return RAST_OK;
+}
+
+/* The corner normals of objects first .. first + count - 1, computed as
+ * for one mesh, one after another in cn. */
+static rast_status joint_normals(scene_parser *p, size_t first, size_t count,
+                                 rast_vec3 *const *corners, rast_vec3 *cn)
+{
+    const rast_object *o = &p->scene->objects[first];
+    if (count == 1) {
+        return corner_normals(p, o, corners[0], cn);
+    }
+    rast_object whole = *o;
+    rast_vec3 *given = NULL;
+    rast_status s = join_meshes(p, first, count, corners, &whole.mesh, &given);
+    if (s == RAST_OK) {
+        s = corner_normals(p, &whole, given, cn);
+    }
+    free(whole.mesh.positions);
+    free(whole.mesh.indices);
+    free(given);
+    return s;
+}
+
+rast_status scene_object_normals(scene_parser *p, size_t first, size_t count,
+                                 rast_vec3 *const *corners)
+{
+    rast_object *o = &p->scene->objects[first];
+    if (o->mesh.primitive != RAST_TRIANGLES || o->mesh.index_count == 0) {
         return RAST_OK;
     }
-    rast_vec3 *cn = scene_alloc_array(p->mem, m->index_count, sizeof *cn);
-    rast_status s = (cn != NULL) ? corner_normals(p, o, corners, cn) : RAST_ENOMEM;
-    if (s == RAST_OK) {
-        s = split_vertices(p, o, cn);
+    size_t ni = 0;
+    for (size_t j = 0; j < count; j++) {
+        ni += o[j].mesh.index_count;
+    }
+    rast_vec3 *cn = scene_alloc_array(p->mem, ni, sizeof *cn);
+    rast_status s = (cn != NULL) ? joint_normals(p, first, count, corners, cn) : RAST_ENOMEM;
+    size_t at = 0;
+    for (size_t j = 0; s == RAST_OK && j < count; j++) {
+        s = split_vertices(p, &o[j], cn + at);
+        at += o[j].mesh.index_count;
     }
     free(cn);
     if (s == RAST_ENOMEM) {

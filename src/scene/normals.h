@@ -7,7 +7,8 @@
  *   sphere                 the exact one, the direction from the centre;
  *   cube, pyramid, quad,   the exact one, the face's own (their faces are
  *   grid                   flat);
- *   obj, corners with vn   the file's;
+ *   obj, corners with vn   the file's (an OBJ file's face parts, one per
+ *                          material, count as one mesh here);
  *   any other corner       computed: with `shading flat` the face's normal;
  *                          with `shading smooth` the sum of the normals
  *                          (each as long as twice its face's area) of the
@@ -29,10 +30,14 @@
 /* Faces meeting at more than this angle keep their own normals. */
 #define SCENE_CREASE_DEG 60.0
 
-/* Normals for object `index` of the scene (a triangle mesh): corners holds
- * one normal per index from the file (x NaN: none), or is NULL. Splitting
- * vertices counts against RAST_SCENE_MAX_VERTICES (RAST_ELIMIT, located at
- * the object). */
-rast_status scene_object_normals(scene_parser *p, size_t index, const rast_vec3 *corners);
+/* Normals for objects first .. first + count - 1 of the scene (triangle
+ * meshes: the face parts of one OBJ file, or one object), computed as for
+ * one mesh, so that faces of different parts meeting at a place smooth
+ * across the seam as faces of one part do: corners[j] holds one normal per
+ * index of object first + j from the file (x NaN: none), or is NULL.
+ * Splitting vertices counts against RAST_SCENE_MAX_VERTICES (RAST_ELIMIT,
+ * located at the object). */
+rast_status scene_object_normals(scene_parser *p, size_t first, size_t count,
+                                 rast_vec3 *const *corners);
 
 #endif

@@ -12,11 +12,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* The indices of one kind of primitive. */
-typedef struct obj_list {
-    uint32_t *idx;
-    size_t n, cap;
-} obj_list;
+/* A part being read: one kind of primitive drawn with one material. */
+typedef struct obj_part {
+    scene_obj_part p;
+    size_t mtl; /* its material, in mtls (SIZE_MAX: none) */
+    size_t cap, vn_cap;
+    size_t vn_given; /* corners that named a normal */
+} obj_part;
 
 typedef struct obj_reader {
     const scene_file *file;
@@ -27,15 +29,13 @@ typedef struct obj_reader {
     rast_vec3 *pos;
     rast_color *col;
     size_t nv, pos_cap, col_cap, colored;
-    obj_list kind[3]; /* by rast_primitive */
-    size_t ni;        /* indices of all kinds */
-    size_t nvt, nvn;  /* texture coordinates and normals seen */
-    rast_vec3 *vn;    /* the normals */
+    obj_part *parts; /* in the order first drawn */
+    size_t part_count, part_cap;
+    size_t open[3];  /* by rast_primitive: the part drawn now (SIZE_MAX: to find) */
+    size_t ni;       /* indices of all parts */
+    size_t nvt, nvn; /* texture coordinates and normals seen */
+    rast_vec3 *vn;   /* the normals */
     size_t vn_cap;
-    /* For each index of the faces' triangles, its corner's normal (x NaN:
-     * none given), and how many corners gave one. */
-    rast_vec3 *tri_vn;
-    size_t tri_vn_cap, tri_vn_given;
     uint32_t *corner; /* the face being read: its vertices */
     size_t corner_cap;
     size_t *corner_vn; /* and their normals (SIZE_MAX: none) */
@@ -43,11 +43,9 @@ typedef struct obj_reader {
     uint32_t *tri; /* and its triangles, as corner numbers */
     size_t tri_cap;
     scene_tri_work work;
-    uint32_t warned;          /* the skipped statements already warned of, a bit each */
-    scene_mtl_list mtls;      /* every material of the files `mtllib` named */
-    const scene_mtl *current; /* what `usemtl` picked (NULL: none) */
-    const scene_mtl *used;    /* the first a face was drawn with */
-    bool warned_materials;    /* that faces use more than one */
+    uint32_t warned;     /* the skipped statements already warned of, a bit each */
+    scene_mtl_list mtls; /* every material of the files `mtllib` named */
+    size_t current;      /* what `usemtl` picked, in mtls (SIZE_MAX: none) */
     /* The physical line being read, without a final backslash. */
     scene_lines lines;
     const char *text;
@@ -337,16 +335,39 @@ static rast_status obj_room(obj_reader *r, size_t more, const obj_token *at)
     return RAST_OK;
 }
 
+/* The part that primitives of this kind go to under the current material:
+ * the one they went to before, or a new one. NULL when out of memory. */
+static obj_part *obj_open(obj_reader *r, rast_primitive kind)
+{
+    if (r->open[kind] == SIZE_MAX) {
+        for (size_t i = 0; i < r->part_count && r->open[kind] == SIZE_MAX; i++) {
+            if (r->parts[i].p.primitive == kind && r->parts[i].mtl == r->current) {
+                r->open[kind] = i;
+            }
+        }
+    }
+    if (r->open[kind] == SIZE_MAX) {
+        if (!scene_reserve(r->mem, (void **)&r->parts, &r->part_cap, r->part_count + 1,
+                           sizeof *r->parts)) {
+            return NULL;
+        }
+        r->parts[r->part_count] = (obj_part){.p.primitive = kind, .mtl = r->current};
+        r->open[kind] = r->part_count++;
+    }
+    return &r->parts[r->open[kind]];
+}
+
 static rast_status obj_push(obj_reader *r, rast_primitive kind, uint32_t i, const obj_token *at)
 {
-    obj_list *l = &r->kind[kind];
     rast_status s = obj_room(r, 1, at);
+    obj_part *part = (s == RAST_OK) ? obj_open(r, kind) : NULL;
     if (s == RAST_OK &&
-        !scene_reserve(r->mem, (void **)&l->idx, &l->cap, l->n + 1, sizeof *l->idx)) {
+        (part == NULL || !scene_reserve(r->mem, (void **)&part->p.indices, &part->cap,
+                                        part->p.index_count + 1, sizeof *part->p.indices))) {
         s = obj_nomem(r, at);
     }
     if (s == RAST_OK) {
-        l->idx[l->n++] = i;
+        part->p.indices[part->p.index_count++] = i;
         r->ni++;
     }
     return s;
@@ -356,12 +377,14 @@ static rast_status obj_push(obj_reader *r, rast_primitive kind, uint32_t i, cons
  * none (SIZE_MAX). */
 static rast_status obj_push_normal(obj_reader *r, size_t vn, const obj_token *at)
 {
-    size_t n = r->kind[RAST_TRIANGLES].n;
-    if (!scene_reserve(r->mem, (void **)&r->tri_vn, &r->tri_vn_cap, n, sizeof *r->tri_vn)) {
+    obj_part *part = &r->parts[r->open[RAST_TRIANGLES]];
+    size_t n = part->p.index_count;
+    if (!scene_reserve(r->mem, (void **)&part->p.corner_normals, &part->vn_cap, n,
+                       sizeof *part->p.corner_normals)) {
         return obj_nomem(r, at);
     }
-    r->tri_vn[n - 1] = (vn == SIZE_MAX) ? rast_vec3_make(NAN, 0, 0) : r->vn[vn];
-    r->tri_vn_given += (vn != SIZE_MAX);
+    part->p.corner_normals[n - 1] = (vn == SIZE_MAX) ? rast_vec3_make(NAN, 0, 0) : r->vn[vn];
+    part->vn_given += (vn != SIZE_MAX);
     return RAST_OK;
 }
 
@@ -516,8 +539,9 @@ static rast_status obj_mtllib(obj_reader *r, const obj_token *at)
     return s;
 }
 
-/* usemtl NAME: the material of the faces that follow (a name left out is
- * the empty name, which `newmtl` may give too). */
+/* usemtl NAME: the material of the faces, lines and points that follow (a
+ * name left out is the empty name, which `newmtl` may give too); they go to
+ * the part of their kind with that material. */
 static rast_status obj_usemtl(obj_reader *r, const obj_token *at)
 {
     obj_token t = *at;
@@ -530,39 +554,20 @@ static rast_status obj_usemtl(obj_reader *r, const obj_token *at)
         t.s = "";
         t.n = 0;
     }
-    r->current = scene_mtl_find(&r->mtls, t.s, t.n);
+    const scene_mtl *m = scene_mtl_find(&r->mtls, t.s, t.n);
+    r->current = (m != NULL) ? (size_t)(m - r->mtls.items) : SIZE_MAX;
+    for (int k = 0; k < 3; k++) {
+        r->open[k] = SIZE_MAX;
+    }
     char shown[SCENE_SHOWN_SIZE];
-    if (r->current == NULL &&
+    if (m == NULL &&
         !scene_warn(r->warn, r->mem, r->file, t.line, t.col,
                     "material '%s' is in no MTL file read: the faces after it keep the "
-                    "object's colours",
+                    "object's colours and material",
                     scene_shown(t.s, t.n, shown))) {
         return obj_nomem(r, &t);
     }
     return RAST_OK;
-}
-
-/* A face drawn with the current material: the object takes the first; a
- * second is a warning, once. */
-static rast_status obj_face_material(obj_reader *r, const obj_token *f)
-{
-    if (r->current == NULL || r->current == r->used) {
-        return RAST_OK;
-    }
-    if (r->used == NULL) {
-        r->used = r->current;
-        return RAST_OK;
-    }
-    if (r->warned_materials) {
-        return RAST_OK;
-    }
-    r->warned_materials = true;
-    return scene_warn(r->warn, r->mem, r->file, f->line, f->col,
-                      "these faces use material '%s' but rast gives an OBJ object one material: "
-                      "all its faces use the first, '%s'",
-                      r->current->name, r->used->name)
-               ? RAST_OK
-               : obj_nomem(r, f);
 }
 
 /* ---- statements ---- */
@@ -615,8 +620,7 @@ static rast_status obj_statement(obj_reader *r, const obj_token *t)
         return obj_vertex(r, t);
     }
     if (obj_is(t, "f")) {
-        rast_status s = obj_face(r, t);
-        return s == RAST_OK ? obj_face_material(r, t) : s;
+        return obj_face(r, t);
     }
     if (obj_is(t, "mtllib")) {
         return obj_mtllib(r, t);
@@ -663,52 +667,34 @@ static void obj_shrink(void **p, size_t bytes)
     }
 }
 
-static void *obj_copy(scene_mem *mem, const void *from, size_t count, size_t size)
-{
-    void *to = scene_alloc_array(mem, count, size);
-    if (to != NULL) {
-        memcpy(to, from, count * size);
-    }
-    return to;
-}
-
-/* Each kind the file draws becomes a mesh: the first takes the reader's
- * vertex arrays, the others copies. */
+/* The parts in their order: by kind (faces, lines, points), each kind's in
+ * the order first drawn; each takes its material and gives up its normals
+ * when no corner named one. */
 static rast_status obj_parts(obj_reader *r, scene_obj *out)
 {
-    obj_token start = {r->text, 0, 1, 1};
-    int first = -1;
-    for (int k = 0; k < 3; k++) {
-        obj_list *l = &r->kind[k];
-        if (l->n == 0) {
-            continue;
-        }
-        rast_mesh *m = &out->part[k];
-        m->primitive = (rast_primitive)k;
-        m->vertex_count = r->nv;
-        if (first >= 0) {
-            m->positions = obj_copy(r->mem, r->pos, r->nv, sizeof *r->pos);
-            m->colors = obj_copy(r->mem, r->col, r->nv, sizeof *r->col);
-            if (m->positions == NULL || m->colors == NULL) {
-                return obj_nomem(r, &start);
-            }
-        } else {
-            first = k;
-        }
-        obj_shrink((void **)&l->idx, l->n * sizeof *l->idx);
-        m->indices = l->idx;
-        m->index_count = l->n;
-        *l = (obj_list){0};
+    out->parts = scene_alloc_array(r->mem, r->part_count, sizeof *out->parts);
+    if (out->parts == NULL) {
+        obj_token start = {r->text, 0, 1, 1};
+        return obj_nomem(r, &start);
     }
-    obj_shrink((void **)&r->pos, r->nv * sizeof *r->pos);
-    obj_shrink((void **)&r->col, r->nv * sizeof *r->col);
-    out->part[first].positions = r->pos;
-    out->part[first].colors = r->col;
-    r->pos = NULL;
-    r->col = NULL;
-    if (r->tri_vn_given > 0) {
-        out->corner_normals = r->tri_vn;
-        r->tri_vn = NULL;
+    for (int k = 0; k < 3; k++) {
+        for (size_t i = 0; i < r->part_count; i++) {
+            obj_part *part = &r->parts[i];
+            if (part->p.primitive != (rast_primitive)k) {
+                continue;
+            }
+            obj_shrink((void **)&part->p.indices, part->p.index_count * sizeof *part->p.indices);
+            if (part->vn_given == 0) {
+                free(part->p.corner_normals);
+                part->p.corner_normals = NULL;
+            }
+            if (part->mtl != SIZE_MAX) {
+                part->p.has_material = true;
+                part->p.material = r->mtls.items[part->mtl].m;
+            }
+            out->parts[out->part_count++] = part->p;
+            part->p = (scene_obj_part){0};
+        }
     }
     return RAST_OK;
 }
@@ -716,39 +702,39 @@ static rast_status obj_parts(obj_reader *r, scene_obj *out)
 /* Colours are the file's when every vertex has one, else all white. */
 static rast_status obj_finish(obj_reader *r, scene_obj *out)
 {
-    size_t kinds = (r->kind[0].n > 0) + (r->kind[1].n > 0) + (r->kind[2].n > 0);
-    if (kinds == 0) {
+    if (r->part_count == 0) {
         return scene_fail(r->err, r->file, 1, 1, RAST_EPARSE,
                           "the OBJ file draws nothing: it has no faces ('f'), lines ('l') or "
                           "points ('p')");
     }
-    if (r->nv > r->max_vertices / kinds) {
-        return scene_fail(r->err, r->file, 1, 1, RAST_ELIMIT,
-                          "with a copy of its %zu vertices for each kind it draws (faces, lines, "
-                          "points), the OBJ file would give the scene more than %d vertices",
-                          r->nv, RAST_SCENE_MAX_VERTICES);
-    }
     out->has_colors = (r->colored == r->nv);
-    if (r->used != NULL) {
-        out->has_material = true;
-        out->material = r->used->m;
-    }
-    out->mtls = r->mtls;
-    r->mtls = (scene_mtl_list){0};
     for (size_t i = 0; !out->has_colors && r->colored > 0 && i < r->nv; i++) {
         r->col[i] = (rast_color){1, 1, 1, 1};
     }
-    return obj_parts(r, out);
+    rast_status s = obj_parts(r, out);
+    if (s == RAST_OK) {
+        obj_shrink((void **)&r->pos, r->nv * sizeof *r->pos);
+        obj_shrink((void **)&r->col, r->nv * sizeof *r->col);
+        out->positions = r->pos;
+        out->colors = r->col;
+        out->vertex_count = r->nv;
+        r->pos = NULL;
+        r->col = NULL;
+        out->mtls = r->mtls;
+        r->mtls = (scene_mtl_list){0};
+    }
+    return s;
 }
 
 void scene_obj_free(scene_obj *obj)
 {
-    for (int k = 0; k < 3; k++) {
-        free(obj->part[k].positions);
-        free(obj->part[k].colors);
-        free(obj->part[k].indices);
+    free(obj->positions);
+    free(obj->colors);
+    for (size_t i = 0; i < obj->part_count; i++) {
+        free(obj->parts[i].indices);
+        free(obj->parts[i].corner_normals);
     }
-    free(obj->corner_normals);
+    free(obj->parts);
     scene_mtl_free(&obj->mtls);
     memset(obj, 0, sizeof *obj);
 }
@@ -788,6 +774,10 @@ rast_status scene_obj_parse(const char *text, size_t len, const scene_file *file
     r.warn = warn;
     r.max_vertices = max_vertices;
     r.max_indices = max_indices;
+    r.current = SIZE_MAX;
+    for (int k = 0; k < 3; k++) {
+        r.open[k] = SIZE_MAX;
+    }
     scene_lines_init(&r.lines, text, len, file, err);
     rast_status s = obj_read(&r);
     if (s == RAST_OK) {
@@ -798,14 +788,15 @@ rast_status scene_obj_parse(const char *text, size_t len, const scene_file *file
     }
     free(r.pos);
     free(r.col);
-    for (int k = 0; k < 3; k++) {
-        free(r.kind[k].idx);
+    for (size_t i = 0; i < r.part_count; i++) {
+        free(r.parts[i].p.indices);
+        free(r.parts[i].p.corner_normals);
     }
+    free(r.parts);
     scene_mtl_free(&r.mtls);
     free(r.corner);
     free(r.corner_vn);
     free(r.vn);
-    free(r.tri_vn);
     free(r.tri);
     scene_tri_work_free(&r.work);
     return s;

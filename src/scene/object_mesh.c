@@ -132,10 +132,10 @@ static rast_status scene_polyline_mesh(scene_parser *p, scene_object_ctx *c)
     return scene_budget(p, &c->at, n, 2 * (n - 1));
 }
 
-/* The object's mesh from an OBJ file is the first kind it draws (faces,
- * then lines, then points); the kinds after it wait in extra to become
- * objects of their own. Its vertex colours (white without) are the
- * weakest. */
+/* An OBJ file: while the object is coloured its mesh is all the file's
+ * vertices, without indices (their colours, white without, are the
+ * weakest); the parts wait in extra to become objects of their own
+ * (scene_push_obj_parts). */
 static rast_status scene_obj_file_mesh(scene_parser *p, scene_object_ctx *c)
 {
     scene_obj *extra = c->extra;
@@ -165,22 +165,13 @@ static rast_status scene_obj_file_mesh(scene_parser *p, scene_object_ctx *c)
         s = scene_obj_parse(text.data, text.len, &file, RAST_SCENE_MAX_VERTICES - p->vertices,
                             RAST_SCENE_MAX_INDICES - p->indices, p->mem, &warn, p->err, extra);
     }
-    for (int k = 0; s == RAST_OK && k < 3; k++) {
-        if (extra->part[k].index_count > 0) {
-            c->obj.mesh = extra->part[k];
-            extra->part[k] = (rast_mesh){0};
-            break;
-        }
-    }
-    /* The faces' normals and material, when the faces are the object's
-     * mesh; a material block of the scene wins over the file's. */
-    if (s == RAST_OK && c->obj.mesh.primitive == RAST_TRIANGLES) {
-        c->corner_normals = extra->corner_normals;
-        extra->corner_normals = NULL;
-        if (extra->has_material && !c->material_given) {
-            c->obj.material = extra->material;
-            c->obj.colors_material = false;
-        }
+    if (s == RAST_OK) {
+        c->obj.mesh = (rast_mesh){.primitive = extra->parts[0].primitive,
+                                  .positions = extra->positions,
+                                  .colors = extra->colors,
+                                  .vertex_count = extra->vertex_count};
+        extra->positions = NULL;
+        extra->colors = NULL;
     }
     /* The MTL files are inputs of the scene too. */
     for (size_t i = 0; s == RAST_OK && i < extra->mtls.input_count; i++) {
@@ -350,10 +341,13 @@ static rast_status scene_push_object(scene_parser *p, scene_object_ctx *c)
     if (!scene_reserve(p->mem, (void **)&sc->objects, &p->object_cap, sc->object_count + 1,
                        sizeof *sc->objects) ||
         !scene_reserve(p->mem, (void **)&p->corner_normals, &p->corner_normals_cap,
-                       sc->object_count + 1, sizeof *p->corner_normals)) {
+                       sc->object_count + 1, sizeof *p->corner_normals) ||
+        !scene_reserve(p->mem, (void **)&p->normals_span, &p->normals_span_cap,
+                       sc->object_count + 1, sizeof *p->normals_span)) {
         return scene_nomem(p, &c->at);
     }
     p->corner_normals[sc->object_count] = c->corner_normals;
+    p->normals_span[sc->object_count] = 1;
     c->corner_normals = NULL;
     c->obj.xforms = c->xforms;
     c->obj.xform_count = c->xform_count;
@@ -366,20 +360,13 @@ static rast_status scene_push_object(scene_parser *p, scene_object_ctx *c)
     return RAST_OK;
 }
 
-/* Another kind drawn by the object's OBJ file, as an object like the one
- * just added (index `main` in the scene): its colours and its transforms. */
-static rast_status scene_push_part(scene_parser *p, scene_object_ctx *c, size_t main, rast_mesh *m)
+/* The transforms of a part after the first: a copy of the first's. */
+static rast_status scene_part_xforms(scene_parser *p, scene_object_ctx *c, const rast_object *o)
 {
-    rast_scene *sc = p->scene;
-    const rast_object *o = &sc->objects[main];
     if (o->xform_count > RAST_SCENE_MAX_XFORMS - p->xforms) {
         return scene_fail_tok(p, &c->at, RAST_ELIMIT, "the scene has more than %d transforms",
                               RAST_SCENE_MAX_XFORMS);
     }
-    c->obj = *o;
-    c->obj.mesh = *m;
-    *m = (rast_mesh){0};
-    memcpy(c->obj.mesh.colors, o->mesh.colors, o->mesh.vertex_count * sizeof *o->mesh.colors);
     if (o->xform_count > 0) {
         c->xforms = scene_alloc_array(p->mem, o->xform_count, sizeof *c->xforms);
         if (c->xforms == NULL) {
@@ -390,30 +377,68 @@ static rast_status scene_push_part(scene_parser *p, scene_object_ctx *c, size_t 
     c->xform_count = o->xform_count;
     c->xform_cap = o->xform_count;
     p->xforms += o->xform_count;
-    return scene_push_object(p, c);
+    return RAST_OK;
+}
+
+/* One part of an OBJ file as an object (all: the coloured vertices of the
+ * file): the object's settings, with the part's material unless the scene
+ * gave a `material` block. */
+static rast_status scene_push_obj_part(scene_parser *p, scene_object_ctx *c, const rast_object *o,
+                                       rast_mesh *all, scene_obj_part *part, bool last)
+{
+    c->obj = *o;
+    if (part->has_material && !c->material_given) {
+        c->obj.material = part->material;
+        c->obj.colors_material = false;
+    }
+    if (scene_obj_part_mesh(p->mem, all, part, last, &c->obj.mesh) != RAST_OK) {
+        return scene_nomem(p, &c->at);
+    }
+    c->corner_normals = part->corner_normals;
+    part->corner_normals = NULL;
+    rast_status s = scene_budget(p, &c->at, c->obj.mesh.vertex_count, c->obj.mesh.index_count);
+    return s == RAST_OK ? scene_push_object(p, c) : s;
+}
+
+/* An OBJ file's parts, each an object of the scene, in order; the first
+ * takes the object's transforms, the others copies. The normals of the
+ * face parts are computed together (scene/normals.h), as one mesh. */
+static rast_status scene_push_obj_parts(scene_parser *p, scene_object_ctx *c, scene_obj *file)
+{
+    rast_mesh all = c->obj.mesh;
+    rast_object o = c->obj;
+    o.mesh = (rast_mesh){0};
+    c->obj.mesh = (rast_mesh){0};
+    size_t first = p->scene->object_count, faces = 0;
+    rast_status s = RAST_OK;
+    for (size_t i = 0; s == RAST_OK && i < file->part_count; i++) {
+        if (i > 0) {
+            s = scene_part_xforms(p, c, &p->scene->objects[first]);
+        }
+        if (s == RAST_OK) {
+            s = scene_push_obj_part(p, c, &o, &all, &file->parts[i], i + 1 == file->part_count);
+        }
+        faces += (s == RAST_OK && file->parts[i].primitive == RAST_TRIANGLES);
+    }
+    for (size_t j = 0; s == RAST_OK && j < faces; j++) {
+        p->normals_span[first + j] = (j == 0) ? faces : 0;
+    }
+    scene_mesh_free(&all);
+    return s;
 }
 
 rast_status scene_object_build(scene_parser *p, scene_object_ctx *c)
 {
-    scene_obj extra = {0};
-    c->extra = &extra;
+    scene_obj file = {0};
+    c->extra = &file;
     rast_status s = c->kind->mesh(p, c);
     c->extra = NULL;
     if (s == RAST_OK) {
         s = scene_object_colors(p, c);
     }
-    size_t main = p->scene->object_count;
     if (s == RAST_OK) {
-        s = scene_push_object(p, c);
+        s = file.part_count > 0 ? scene_push_obj_parts(p, c, &file) : scene_push_object(p, c);
     }
-    for (int k = 0; s == RAST_OK && k < 3; k++) {
-        if (extra.part[k].index_count > 0) {
-            s = scene_budget(p, &c->at, extra.part[k].vertex_count, extra.part[k].index_count);
-            if (s == RAST_OK) {
-                s = scene_push_part(p, c, main, &extra.part[k]);
-            }
-        }
-    }
-    scene_obj_free(&extra);
+    scene_obj_free(&file);
     return s;
 }

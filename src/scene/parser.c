@@ -352,7 +352,9 @@ static rast_status scene_finish(scene_parser *p, const scene_file *root)
     }
     rast_status s = RAST_OK;
     for (size_t i = 0; s == RAST_OK && sc->lighting.light_count > 0 && i < sc->object_count; i++) {
-        s = scene_object_normals(p, i, p->corner_normals[i]);
+        if (p->normals_span[i] > 0) {
+            s = scene_object_normals(p, i, p->normals_span[i], &p->corner_normals[i]);
+        }
     }
     return s;
 }
@@ -364,6 +366,8 @@ static void scene_corner_normals_free(scene_parser *p)
     }
     free(p->corner_normals);
     p->corner_normals = NULL;
+    free(p->normals_span);
+    p->normals_span = NULL;
 }
 
 /* Parse text as the scene file `name`. read is the identity of the file the

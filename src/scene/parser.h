@@ -39,6 +39,11 @@ typedef struct scene_parser {
      * or NULL, until the scene is read. */
     rast_vec3 **corner_normals;
     size_t corner_normals_cap;
+    /* For each object, how many objects from it on have their normals
+     * computed together as one mesh: 1, or for an OBJ file's first face
+     * part the number of its face parts, and 0 for the others. */
+    size_t *normals_span;
+    size_t normals_span_cap;
 } scene_parser;
 
 /* ---- errors ---- */

@@ -2,11 +2,12 @@
  * fuzz_obj - a libFuzzer target for the Wavefront OBJ reader.
  *
  * Each input is the text of an OBJ file, read by scene_obj_parse as
- * `object obj` would read it (the scene's limits apply). Each kind of mesh
- * that loads (triangles, lines, points) must hold whole primitives that
- * index only its own vertices; a failure must leave every mesh empty and
- * give a message located in the OBJ file, and every warning is located
- * there too.
+ * `object obj` would read it (the scene's limits apply). Each part that
+ * loads (triangles, lines or points of one material) must hold whole
+ * primitives that index only the file's vertices, with a normal per index
+ * when it has normals, and the parts come in the order faces, lines,
+ * points; a failure must leave the result empty and give a message located
+ * in the OBJ file, and every warning is located there too.
  *
  * docs/fuzzing.md says how to build and run it; replay.c runs the same
  * function over saved inputs as an ordinary test.
@@ -21,14 +22,19 @@
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
-/* A kind's mesh is empty, or whole primitives over its own vertices. */
-static void check_mesh(const rast_mesh *m, size_t per)
+/* A part holds whole primitives over the file's vertices, and comes after
+ * the parts of the kinds before its own (kind: the previous part's). */
+static void check_part(const scene_obj *obj, const scene_obj_part *part, rast_primitive *kind)
 {
-    if (m->index_count % per != 0 || (m->index_count > 0) != (m->positions != NULL)) {
+    static const size_t per[3] = {3, 2, 1};
+    if (part->index_count == 0 || part->index_count % per[part->primitive] != 0 ||
+        part->primitive < *kind ||
+        (part->corner_normals != NULL && part->primitive != RAST_TRIANGLES)) {
         abort();
     }
-    for (size_t i = 0; i < m->index_count; i++) {
-        if (m->indices[i] >= m->vertex_count) {
+    *kind = part->primitive;
+    for (size_t i = 0; i < part->index_count; i++) {
+        if (part->indices[i] >= obj->vertex_count) {
             abort();
         }
     }
@@ -49,12 +55,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     scene_obj obj;
     rast_status st = scene_obj_parse(text, size, &file, RAST_SCENE_MAX_VERTICES,
                                      RAST_SCENE_MAX_INDICES, &mem, &warn, &err, &obj);
-    static const size_t per[3] = {3, 2, 1};
-    for (int k = 0; k < 3; k++) {
-        check_mesh(&obj.part[k], per[k]);
-        if (st != RAST_OK && obj.part[k].positions != NULL) {
-            abort();
-        }
+    rast_primitive kind = RAST_TRIANGLES;
+    for (size_t i = 0; i < obj.part_count; i++) {
+        check_part(&obj, &obj.parts[i], &kind);
+    }
+    if ((st == RAST_OK) != (obj.part_count > 0 && obj.positions != NULL)) {
+        abort();
     }
     if (st != RAST_OK && strncmp(err.message, "fuzz.obj:", 9) != 0) {
         abort();

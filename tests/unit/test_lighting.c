@@ -341,7 +341,10 @@ static void mtl_materials_are_read(void **state)
     check_near(m->diffuse.a, 0.75, 0, "d", __FILE__, __LINE__);
     assert_true(has_warning(&s, "m.mtl:8:1: warning: 'illum' skipped"));
     assert_true(has_warning(&s, "m.mtl:9:1: warning: 'map_Kd' skipped"));
-    assert_true(has_warning(&s, "m.obj:8:1: warning: these faces use material 'blue'"));
+    /* The faces drawn with blue are an object of their own. */
+    assert_int_equal(s.object_count, 2);
+    check_near(s.objects[1].material.diffuse.b, 1, 0, "blue's Kd", __FILE__, __LINE__);
+    check_near(s.objects[1].material.diffuse.r, 0, 0, "blue's Kd", __FILE__, __LINE__);
     /* The MTL file is one of the scene's inputs (an output may not be it). */
     bool listed = false;
     for (size_t i = 0; i < s.input_count; i++) {
@@ -351,8 +354,10 @@ static void mtl_materials_are_read(void **state)
     rast_scene_free(&s);
     /* The scene's own material wins over the file's. */
     load("object obj \"m.obj\" {\n  material {\n    shininess 3\n  }\n}\n", &s);
-    check_near(s.objects[0].material.shininess, 3, 0, "the scene's", __FILE__, __LINE__);
-    check_near(s.objects[0].material.diffuse.r, 0.8, 0, "GL's default", __FILE__, __LINE__);
+    for (size_t i = 0; i < 2; i++) {
+        check_near(s.objects[i].material.shininess, 3, 0, "the scene's", __FILE__, __LINE__);
+        check_near(s.objects[i].material.diffuse.r, 0.8, 0, "GL's default", __FILE__, __LINE__);
+    }
     rast_scene_free(&s);
 }
 

@@ -28,12 +28,24 @@ static rast_status parse_n(const char *text, size_t len, size_t max_v, size_t ma
 {
     scene_obj obj;
     rast_status st = scene_obj_parse(text, len, &obj_file, max_v, max_i, NULL, NULL, err, &obj);
-    assert_int_equal(obj.part[RAST_LINES].index_count + obj.part[RAST_POINTS].index_count, 0);
-    *m = obj.part[RAST_TRIANGLES];
+    *m = (rast_mesh){0};
+    if (st == RAST_OK) {
+        assert_int_equal(obj.part_count, 1);
+        assert_int_equal(obj.parts[0].primitive, RAST_TRIANGLES);
+        /* Its mesh over all the file's vertices. */
+        *m = (rast_mesh){.primitive = RAST_TRIANGLES,
+                         .positions = obj.positions,
+                         .colors = obj.colors,
+                         .vertex_count = obj.vertex_count,
+                         .indices = obj.parts[0].indices,
+                         .index_count = obj.parts[0].index_count};
+        obj.positions = NULL;
+        obj.colors = NULL;
+        obj.parts[0].indices = NULL;
+    }
     if (colored != NULL) {
         *colored = obj.has_colors;
     }
-    obj.part[RAST_TRIANGLES] = (rast_mesh){0};
     scene_obj_free(&obj); /* what else it read: normals, materials */
     return st;
 }
@@ -375,10 +387,10 @@ static void mutated_obj_never_crashes(void **state)
         scene_obj obj;
         rast_status st = scene_obj_parse(buf, n, &obj_file, 1000, 1000, NULL, NULL, &err, &obj);
         if (st == RAST_OK) {
-            for (int k = 0; k < 3; k++) {
-                const rast_mesh *m = &obj.part[k];
-                for (size_t i = 0; i < m->index_count; i++) {
-                    assert_true(m->indices[i] < m->vertex_count);
+            for (size_t k = 0; k < obj.part_count; k++) {
+                const scene_obj_part *part = &obj.parts[k];
+                for (size_t i = 0; i < part->index_count; i++) {
+                    assert_true(part->indices[i] < obj.vertex_count);
                 }
             }
             scene_obj_free(&obj);

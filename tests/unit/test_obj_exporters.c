@@ -7,6 +7,7 @@
 
 #include "scene/context.h"
 #include "scene/obj.h"
+#include "scene/shapes.h"
 
 #include "rast/scene.h"
 
@@ -56,13 +57,12 @@ static void parse_fails(const char *text, const char *want)
     if (parse(text, &obj, &w, &err) == RAST_OK || strcmp(err.message, want) != 0) {
         fail_msg("want '%s', got '%s'", want, err.message);
     }
-    for (int k = 0; k < 3; k++) {
-        assert_null(obj.part[k].positions);
-    }
+    assert_int_equal(obj.part_count, 0);
+    assert_null(obj.positions);
     warnings_free(&w);
 }
 
-static void assert_indices(const rast_mesh *m, const uint32_t *want, size_t n)
+static void assert_indices(const scene_obj_part *m, const uint32_t *want, size_t n)
 {
     assert_int_equal(m->index_count, n);
     for (size_t i = 0; i < n; i++) {
@@ -82,21 +82,37 @@ static void lines_and_points(void **state)
     warnings w = {0};
     snprintf(text, sizeof text, "%sl 1 2 3\nl 4/1 -4/1\np 1 3\np -1\n", square);
     parse_ok(text, &obj, &w);
-    assert_int_equal(obj.part[RAST_TRIANGLES].index_count, 0);
-    assert_null(obj.part[RAST_TRIANGLES].positions);
+    assert_int_equal(obj.part_count, 2);
     static const uint32_t lines[] = {0, 1, 1, 2, 3, 0};
     static const uint32_t points[] = {0, 2, 3};
-    assert_int_equal(obj.part[RAST_LINES].primitive, RAST_LINES);
-    assert_indices(&obj.part[RAST_LINES], lines, 6);
-    assert_int_equal(obj.part[RAST_POINTS].primitive, RAST_POINTS);
-    assert_indices(&obj.part[RAST_POINTS], points, 3);
-    /* Each kind has its own copy of every vertex. */
-    for (int k = RAST_LINES; k <= RAST_POINTS; k++) {
-        assert_int_equal(obj.part[k].vertex_count, 4);
-        assert_vec3_near(obj.part[k].positions[2], rast_vec3_make(1, 1, 0), 0);
-    }
-    assert_ptr_not_equal(obj.part[RAST_LINES].positions, obj.part[RAST_POINTS].positions);
+    assert_int_equal(obj.parts[0].primitive, RAST_LINES);
+    assert_indices(&obj.parts[0], lines, 6);
+    assert_int_equal(obj.parts[1].primitive, RAST_POINTS);
+    assert_indices(&obj.parts[1], points, 3);
+    assert_int_equal(obj.vertex_count, 4);
+    assert_vec3_near(obj.positions[2], rast_vec3_make(1, 1, 0), 0);
     assert_int_equal(w.count, 0);
+    /* As a mesh of its own a part keeps the vertices it uses, in order. */
+    rast_mesh all = {
+        .positions = obj.positions, .colors = obj.colors, .vertex_count = obj.vertex_count};
+    rast_mesh m = {0};
+    assert_ok(scene_obj_part_mesh(NULL, &all, &obj.parts[1], true, &m));
+    assert_int_equal(m.primitive, RAST_POINTS);
+    assert_int_equal(m.vertex_count, 3);
+    static const uint32_t renumbered[] = {0, 1, 2};
+    assert_indices(&(scene_obj_part){.indices = m.indices, .index_count = m.index_count},
+                   renumbered, 3);
+    assert_vec3_near(m.positions[1], rast_vec3_make(1, 1, 0), 0);
+    assert_ptr_not_equal(m.positions, obj.positions);
+    scene_mesh_free(&m);
+    /* One that uses them all takes the file's arrays when it may. */
+    assert_ok(scene_obj_part_mesh(NULL, &all, &obj.parts[0], true, &m));
+    assert_int_equal(m.vertex_count, 4);
+    assert_ptr_equal(m.positions, obj.positions);
+    assert_null(all.positions);
+    obj.positions = NULL;
+    obj.colors = NULL;
+    scene_mesh_free(&m);
     scene_obj_free(&obj);
     snprintf(text, sizeof text, "%sl 1\n", square);
     parse_fails(text, "m.obj:6:1: error: a line needs at least 2 vertices, this one has 1");
@@ -122,7 +138,7 @@ static void skipped_statements_warn_once_per_kind(void **state)
              "  usemap off\nend\nparm u 0 1\n",
              square);
     parse_ok(text, &obj, &w);
-    assert_int_equal(obj.part[RAST_TRIANGLES].index_count, 3);
+    assert_int_equal(obj.parts[0].index_count, 3);
     static const char *const want[] = {
         "m.obj:6:1: warning: 'lod' skipped: rast does not use display and render attributes "
         "(later 'lod' lines of this file are skipped without a warning)",
@@ -168,9 +184,9 @@ static void backslash_continues_a_line(void **state)
              "# not continued \\\nf 1 2 3\n");
     parse_ok(text, &obj, &w);
     static const uint32_t want[] = {0, 1, 2, 0, 2, 3, 0, 1, 2};
-    assert_indices(&obj.part[RAST_TRIANGLES], want, 9);
-    assert_int_equal(obj.part[RAST_TRIANGLES].vertex_count, 4);
-    assert_vec3_near(obj.part[RAST_TRIANGLES].positions[1], rast_vec3_make(1, 0, 0), 0);
+    assert_indices(&obj.parts[0], want, 9);
+    assert_int_equal(obj.vertex_count, 4);
+    assert_vec3_near(obj.positions[1], rast_vec3_make(1, 0, 0), 0);
     scene_obj_free(&obj);
     /* Errors in a continuation line are located there; a file may end in
      * a backslash. */
@@ -186,7 +202,7 @@ static void byte_order_marks(void **state)
     scene_obj obj;
     warnings w = {0};
     parse_ok("\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n", &obj, &w);
-    assert_int_equal(obj.part[RAST_TRIANGLES].index_count, 3);
+    assert_int_equal(obj.parts[0].index_count, 3);
     scene_obj_free(&obj);
     /* Columns count from after it. */
     parse_fails("\xEF\xBB\xBFv 0 x 0\n", "m.obj:1:5: error: expected a finite number, found 'x'");
@@ -242,7 +258,7 @@ static void concave_faces_are_cut_by_their_shape(void **state)
     /* An arrow head whose fan from the first corner would cover the notch
      * (corner 2). */
     parse_ok("v -1 -1 0\nv 0 0 0\nv 1 -1 0\nv 0 2 0\nf 1 2 3 4\n", &obj, &w);
-    const rast_mesh *m = &obj.part[RAST_TRIANGLES];
+    const scene_obj_part *m = &obj.parts[0];
     assert_int_equal(m->index_count, 6);
     for (size_t t = 0; t < 2; t++) {
         /* No triangle has both outer tips of the notch and not the notch. */
@@ -270,8 +286,9 @@ static void make_dirs(void)
     test_make_dir(WORK);
 }
 
-/* In a scene, each kind an OBJ file draws is an object of its own with the
- * object's colours and transforms (a group's too); the scene keeps the
+/* In a scene, each kind an OBJ file draws is an object of its own, over
+ * the vertices it uses, with the object's colours and transforms (a
+ * group's too); the scene keeps the
  * warnings, with the include chain, once for each place in a file. */
 static void mixed_files_in_a_scene(void **state)
 {
@@ -291,13 +308,15 @@ static void mixed_files_in_a_scene(void **state)
     static const rast_primitive want[] = {RAST_TRIANGLES, RAST_LINES, RAST_POINTS};
     for (size_t i = 0; i < 6; i++) {
         const rast_object *o = &s.objects[i];
+        size_t nv = 3 - i % 3; /* f 1 2 3, l 1 2, p 3 */
         assert_string_equal(o->kind, "obj");
         assert_int_equal(o->mesh.primitive, want[i % 3]);
-        assert_int_equal(o->mesh.vertex_count, 3);
+        assert_int_equal(o->mesh.vertex_count, nv);
+        assert_vec3_near(o->mesh.positions[nv - 1], rast_vec3_make(1, nv == 2 ? 0 : 1, 0), 0);
         assert_int_equal(o->xform_count, i < 3 ? 2 : 1);
         assert_int_equal(o->xforms[o->xform_count - 1].kind, RAST_XF_TRANSLATE);
-        assert_near(o->mesh.colors[2].r, 1.0, 0);
-        assert_near(o->mesh.colors[2].g, i < 3 ? 0.0 : 1.0, 0);
+        assert_near(o->mesh.colors[nv - 1].r, 1.0, 0);
+        assert_near(o->mesh.colors[nv - 1].g, i < 3 ? 0.0 : 1.0, 0);
     }
     assert_int_equal(s.objects[1].xforms[0].kind, RAST_XF_ROTATE_Z);
     /* The file read twice warns once, from where it was read first. */
