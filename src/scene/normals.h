@@ -7,8 +7,7 @@
  *   sphere                 the exact one, the direction from the centre;
  *   cube, pyramid, quad,   the exact one, the face's own (their faces are
  *   grid                   flat);
- *   obj, corners with vn   the file's (an OBJ file's face parts, one per
- *                          material, count as one mesh here);
+ *   obj, corners with vn   the file's;
  *   any other corner       computed: with `shading flat` the face's normal;
  *                          with `shading smooth` the sum of the normals
  *                          (each as long as twice its face's area) of the
@@ -16,6 +15,8 @@
  *                          same position count as one place) whose normal
  *                          lies within SCENE_CREASE_DEG of this face's, so
  *                          an edge sharper than that stays sharp.
+ * The face parts of one OBJ file (one per material, scene/obj.h) count as
+ * one mesh here, so a material seam is as smooth as the mesh around it.
  * A vertex whose corners got different normals is then split into one
  * vertex per normal (same position and colour), since OpenGL gives a vertex
  * one normal. Not part of the public API.

@@ -560,11 +560,10 @@ static rast_status obj_usemtl(obj_reader *r, const obj_token *at)
         r->open[k] = SIZE_MAX;
     }
     char shown[SCENE_SHOWN_SIZE];
-    if (m == NULL &&
-        !scene_warn(r->warn, r->mem, r->file, t.line, t.col,
-                    "material '%s' is in no MTL file read: the faces after it keep the "
-                    "object's colours and material",
-                    scene_shown(t.s, t.n, shown))) {
+    if (m == NULL && !scene_warn(r->warn, r->mem, r->file, t.line, t.col,
+                                 "material '%s' is in no MTL file read: what follows it keeps the "
+                                 "object's own colours and material",
+                                 scene_shown(t.s, t.n, shown))) {
         return obj_nomem(r, &t);
     }
     return RAST_OK;

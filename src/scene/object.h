@@ -44,10 +44,11 @@ struct scene_object_ctx {
     const scene_kind *kind;
     scene_token at; /* the `object` word */
     char *path;     /* an OBJ file, as written */
-    /* While an OBJ file is read: the kinds it draws after the first, which
-     * become objects of their own (scene_object_build). */
+    /* While an OBJ file is read: its parts, each to become an object of
+     * its own once the object is coloured (scene_object_build). */
     struct scene_obj *extra;
-    /* The file's normals, one per index of the mesh (scene_obj), or NULL. */
+    /* An OBJ part's normals from the file, one per index of the mesh
+     * (scene_obj_part), or NULL. */
     rast_vec3 *corner_normals;
     rast_xform *xforms;
     size_t xform_count, xform_cap;

@@ -2,7 +2,8 @@
  * Building an object once its block is read (scene/object.h): the table of
  * kinds and their meshes (a built-in shape, the vertex lines, or an OBJ
  * file), within the scene's vertex and index limits; its colours; and its
- * place in the scene.
+ * place in the scene: one object, or for an OBJ file one for each part
+ * (kind and material, scene/obj.h), coloured before it is split.
  *
  * Colours, weakest first: white; the OBJ file's vertex colours; `color`
  * (one colour, or a colour from each vertex's place: `position`,

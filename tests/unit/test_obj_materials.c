@@ -120,8 +120,8 @@ static void reader_splits_by_material(void **state)
      * does (using several materials is no longer a warning). */
     assert_int_equal(count, 1);
     assert_string_equal(list[0], WORK "/mat.obj:18:9: warning: material 'nosuch' is in no MTL "
-                                      "file read: the faces after it keep the object's colours "
-                                      "and material");
+                                      "file read: what follows it keeps the object's own "
+                                      "colours and material");
     free(list[0]);
     free(list);
     scene_obj_free(&obj);
