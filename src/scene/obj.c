@@ -36,16 +36,16 @@ typedef struct obj_reader {
     size_t nvt, nvn; /* texture coordinates and normals seen */
     rast_vec3 *vn;   /* the normals */
     size_t vn_cap;
-    uint32_t *corner; /* the face being read: its vertices */
+    scene_mtl_list mtls; /* every material of the files `mtllib` named */
+    size_t current;      /* what `usemtl` picked, in mtls (SIZE_MAX: none) */
+    uint32_t *corner;    /* the face being read: its vertices */
     size_t corner_cap;
     size_t *corner_vn; /* and their normals (SIZE_MAX: none) */
     size_t corner_vn_cap;
     uint32_t *tri; /* and its triangles, as corner numbers */
     size_t tri_cap;
     scene_tri_work work;
-    uint32_t warned;     /* the skipped statements already warned of, a bit each */
-    scene_mtl_list mtls; /* every material of the files `mtllib` named */
-    size_t current;      /* what `usemtl` picked, in mtls (SIZE_MAX: none) */
+    uint32_t warned; /* the skipped statements already warned of, a bit each */
     /* The physical line being read, without a final backslash. */
     scene_lines lines;
     const char *text;

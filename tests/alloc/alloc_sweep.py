@@ -21,7 +21,8 @@ picture. Each run must either
 and never crash, abort, hang or (in the sanitizer build) report a leak or
 any other error. The cases: the default scene on one worker thread, and on
 two with --depth-out; an OBJ model; a lit OBJ model with normals and an MTL
-material; a scene of includes and groups; lines
+material; a lit OBJ model in several materials, split into parts whose
+normals are computed together; a scene of includes and groups; lines
 and points; rast-diff comparing two of those pictures, one read from
 standard input, with --diff. Small images keep it quick; the runs go two
 at a time.
@@ -58,6 +59,8 @@ def cases(src, work):
         Case("obj", "rast", ["render", os.path.join(scenes, "obj-house.scene")] + one, None, 1),
         Case("lit-obj", "rast", ["render", os.path.join(scenes, "lit-mesh-vn.scene")] + one,
              None, 1),
+        Case("lit-obj-parts", "rast",
+             ["render", os.path.join(scenes, "lit-obj-materials.scene")] + one, None, 1),
         Case("includes", "rast", ["render", os.path.join(scenes, "include-demo.scene")] + one,
              None, 1),
         Case("lines-points", "rast", ["render", os.path.join(scenes, "lines-points.scene")] + one,

@@ -75,6 +75,17 @@ rast_cli_test(render_trace_says_so_first --code 0
 rast_cli_test(render_trace_all --code 0 --stdout "^vertex 481$" --stdout-lacks "^trace:"
               -- ${RAST} render -q --trace-all ${S}/sphere-grid.scene -o ${W}/trace-all.png)
 
+# An OBJ file in several materials is an object per part (docs/scene-format.md
+# §9, "Parts"): in scenes/lit-obj-materials.scene the first ball's parts are
+# objects 0 to 2 (the band without a material, red, blue) and the second's
+# 3 to 5, all located at their `object` statement; object 2 is the blue cap
+# alone, its 61 vertices (3 rings of 20 and the pole).
+rast_cli_test(render_trace_object_obj_part --code 0
+              --stdout "^object 2: obj, 61 vertices, triangles \\(.*lit-obj-materials\\.scene:32:1\\)$"
+              --stdout-lacks "^object [013-5]:"
+              -- ${RAST} render -q --trace-object 2 --size 32x16 ${S}/lit-obj-materials.scene
+                 -o ${W}/trace-obj-part.png)
+
 # --trace on chapter 1's example 2 (scenes/window2d-1-2-example-2.scene):
 # the labelled point P through T_w, S and T_v to the notes' (0.65, 0.6),
 # and the 2D clipping's decisions, Liang-Barsky's t for the line, the
