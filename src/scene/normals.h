@@ -15,6 +15,8 @@
  *                          same position count as one place) whose normal
  *                          lies within SCENE_CREASE_DEG of this face's, so
  *                          an edge sharper than that stays sharp.
+ * The face parts of one OBJ file (one per material, scene/obj.h) count as
+ * one mesh here, so a material seam is as smooth as the mesh around it.
  * A vertex whose corners got different normals is then split into one
  * vertex per normal (same position and colour), since OpenGL gives a vertex
  * one normal. Not part of the public API.
@@ -29,10 +31,14 @@
 /* Faces meeting at more than this angle keep their own normals. */
 #define SCENE_CREASE_DEG 60.0
 
-/* Normals for object `index` of the scene (a triangle mesh): corners holds
- * one normal per index from the file (x NaN: none), or is NULL. Splitting
- * vertices counts against RAST_SCENE_MAX_VERTICES (RAST_ELIMIT, located at
- * the object). */
-rast_status scene_object_normals(scene_parser *p, size_t index, const rast_vec3 *corners);
+/* Normals for objects first .. first + count - 1 of the scene (triangle
+ * meshes: the face parts of one OBJ file, or one object), computed as for
+ * one mesh, so that faces of different parts meeting at a place smooth
+ * across the seam as faces of one part do: corners[j] holds one normal per
+ * index of object first + j from the file (x NaN: none), or is NULL.
+ * Splitting vertices counts against RAST_SCENE_MAX_VERTICES (RAST_ELIMIT,
+ * located at the object). */
+rast_status scene_object_normals(scene_parser *p, size_t first, size_t count,
+                                 rast_vec3 *const *corners);
 
 #endif
