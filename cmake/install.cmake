@@ -7,6 +7,10 @@
 #                        exported targets rast::rast, rast::cli, rast::rast-diff
 #                        (and rast::rast-osmesa), RastImageTest.cmake
 #   lib/pkgconfig/       rast.pc
+#   share/man/man1/      rast.1, rast-diff.1 (and rast-osmesa.1)
+#   share/rast/scenes/   the scenes of scenes/ with their parts and models:
+#                        examples for `rast render`, and bench/, the folder
+#                        an installed rast-bench runs by default
 #
 # README, "Using rast from another project", shows both ways in.
 include(CMakePackageConfigHelpers)
@@ -58,11 +62,34 @@ endif()
 configure_file(${CMAKE_CURRENT_LIST_DIR}/rast.pc.in ${PROJECT_BINARY_DIR}/rast.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/rast.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
-# The manual pages (docs/man/), rast-osmesa's only with the program.
+# The manual pages (docs/man/), rast-osmesa's only with the program,
+# compressed with gzip -9n where gzip is (as Debian's policy wants them; man
+# reads them either way): the same page gives the same bytes.
 set(rast_man_pages ${PROJECT_SOURCE_DIR}/docs/man/rast.1)
 foreach(tool IN ITEMS rast-diff rast-osmesa)
   if(TARGET ${tool})
     list(APPEND rast_man_pages ${PROJECT_SOURCE_DIR}/docs/man/${tool}.1)
   endif()
 endforeach()
+find_program(RAST_GZIP gzip)
+if(RAST_GZIP)
+  set(rast_man_built)
+  foreach(page IN LISTS rast_man_pages)
+    get_filename_component(name ${page} NAME)
+    set(out ${PROJECT_BINARY_DIR}/man/${name})
+    add_custom_command(OUTPUT ${out}.gz
+      COMMAND ${CMAKE_COMMAND} -E copy ${page} ${out}
+      COMMAND ${RAST_GZIP} -9nf ${out}
+      DEPENDS ${page} COMMENT "Compressing the manual page ${name}" VERBATIM)
+    list(APPEND rast_man_built ${out}.gz)
+  endforeach()
+  add_custom_target(rast_man_pages ALL DEPENDS ${rast_man_built})
+  set(rast_man_pages ${rast_man_built})
+endif()
 install(FILES ${rast_man_pages} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+
+# The scenes, with what they include and read (parts/, models/), keep their
+# folder layout: bench/*.scene reach ../models/. tools/rast-bench finds
+# bench/ here from its own folder.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rast/scenes
+        FILES_MATCHING PATTERN "*.scene" PATTERN "*.obj" PATTERN "*.mtl")

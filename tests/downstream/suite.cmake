@@ -6,6 +6,10 @@
 #                         temporary prefix (fixture setup for the next two)
 #   downstream_package    find_package(rast) against that prefix
 #   downstream_pkgconfig  pkg-config --cflags --libs rast against it
+#   downstream_bench      rast-bench with no SCENE: the installed one runs the
+#                         scenes installed beside it, also when the prefix
+#                         is copied elsewhere; the build tree's, the
+#                         source tree's (with OSMesa only)
 #   downstream_subdir     add_subdirectory of the source tree, without OSMesa
 #                         and with a shared librast (BUILD_SHARED_LIBS=ON):
 #                         also checks its SONAME and that it exports only
@@ -24,13 +28,22 @@ elseif(RAST_SANITIZE_THREAD)
 endif()
 
 add_test(NAME downstream_install COMMAND bash ${DS_SH} install ${CMAKE_BINARY_DIR} ${DS_DIR}/prefix)
-set_tests_properties(downstream_install PROPERTIES LABELS config FIXTURES_SETUP rast_installed)
+# cpack installs this build tree too (tests/package): one at a time.
+set_tests_properties(downstream_install PROPERTIES LABELS config FIXTURES_SETUP rast_installed
+  RESOURCE_LOCK rast_build_install)
 foreach(way IN ITEMS package pkgconfig)
   add_test(NAME downstream_${way}
     COMMAND bash ${DS_SH} ${way} ${DS_DIR}/prefix ${DS_DIR}/${way} ${DS_ARGS})
   set_tests_properties(downstream_${way} PROPERTIES LABELS config TIMEOUT 300
     FIXTURES_REQUIRED rast_installed)
 endforeach()
+if(TARGET rast-bench)
+  add_test(NAME downstream_bench
+    COMMAND bash ${DS_SH} bench ${DS_DIR}/prefix ${DS_DIR}/bench ${CMAKE_BINARY_DIR}
+            ${PROJECT_SOURCE_DIR})
+  set_tests_properties(downstream_bench PROPERTIES LABELS config TIMEOUT 300
+    FIXTURES_REQUIRED rast_installed)
+endif()
 add_test(NAME downstream_subdir
   COMMAND bash ${DS_SH} subdir ${PROJECT_SOURCE_DIR} ${DS_DIR}/subdir ${DS_ARGS}
     -DRAST_WITH_OSMESA=OFF -DBUILD_SHARED_LIBS=ON -DRAST_WERROR=${RAST_WERROR})

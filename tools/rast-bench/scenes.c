@@ -1,15 +1,13 @@
 /* scenes.h: the bench folder, listed and sorted; scenes parsed. */
 #include "scenes.h"
 
+#include "scene_dir.h"
+
 #include <dirent.h>
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-#ifndef RAST_SOURCE_DIR
-#define RAST_SOURCE_DIR "."
-#endif
 
 static char *dup_string(const char *s)
 {
@@ -98,9 +96,11 @@ rast_status bench_scene_paths(const bench_options *o, char ***paths, size_t *cou
             *count = i + 1;
         }
     } else {
-        const char *dir = getenv("RAST_BENCH_SCENES");
-        st = list_folder(dir != NULL && *dir != '\0' ? dir : RAST_SOURCE_DIR "/scenes/bench", paths,
-                         count, err);
+        char dir[4096];
+        st = bench_scene_dir(dir, sizeof dir, err);
+        if (st == RAST_OK) {
+            st = list_folder(dir, paths, count, err);
+        }
     }
     if (st != RAST_OK) {
         bench_scene_paths_free(*paths, *count);

@@ -6,9 +6,8 @@
 #include "options.h"
 
 /* The scene files: the SCENE arguments, or else every *.scene of the folder
- * RAST_BENCH_SCENES names, or else of RAST_SOURCE_DIR/scenes/bench, in name
- * order. *paths (and each path in it) is allocated; RAST_EIO when the
- * folder cannot be read or holds no scene. */
+ * of bench scenes (scene_dir.h), in name order. *paths (and each path in it) is allocated; RAST_EIO
+ * when the folder cannot be read or holds no scene. */
 rast_status bench_scene_paths(const bench_options *o, char ***paths, size_t *count,
                               rast_error *err);
 void bench_scene_paths_free(char **paths, size_t count);
