@@ -110,6 +110,8 @@ if(RAST_BUILD_TOOLS OR RAST_BUILD_TESTS)
 endif()
 
 include(cmake/install.cmake)
+# cpack -G DEB: a Debian package of what that installs (cmake/Packaging.cmake).
+include(cmake/Packaging.cmake)
 
 if(RAST_BUILD_TESTS)
   enable_testing()

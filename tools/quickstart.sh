@@ -6,7 +6,9 @@
 #   tools/quickstart.sh test   build, then run the suite through ctest: all of
 #                              it in the sanitizer build, the threaded
 #                              rendering tests under ThreadSanitizer, all of
-#                              it in Release
+#                              it in Release, then the Debian package of the
+#                              Release build (cpack -G DEB, its contents,
+#                              lintian: the label `package`)
 #   tools/quickstart.sh fuzz [SECONDS]
 #                              build the libFuzzer targets with clang and run
 #                              each for SECONDS (default 60) with a fixed
@@ -30,9 +32,10 @@ if [ "$mode" = test ] || [ "$mode" = fuzz ]; then
     packages+=(clang libclang-rt-dev)
 fi
 # Only the tests need these: real-world OBJ files (tests/obj, test_obj_render);
-# groff for the manual pages (tests/man).
+# groff for the manual pages (tests/man); dpkg-shlibdeps (dpkg-dev) and
+# lintian for the Debian package (tests/package).
 if [ "$mode" = test ]; then
-    packages+=(assimp-testmodels glmark2-data groff-base)
+    packages+=(assimp-testmodels glmark2-data groff-base dpkg-dev lintian)
 fi
 
 missing_packages() {
@@ -81,7 +84,9 @@ test)
     build tsan
     ctest --preset tsan -j "$jobs" --no-label-summary -L "threads|render|unit"
     build release
-    ctest --preset release -j "$jobs" --no-label-summary
+    ctest --preset release -j "$jobs" --no-label-summary -LE package
+    # The .deb of what passed (tests/package): made and checked last.
+    ctest --preset release --no-label-summary -L package
     ;;
 fuzz)
     build fuzz

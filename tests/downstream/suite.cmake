@@ -41,8 +41,10 @@ if(TARGET rast-bench)
   add_test(NAME downstream_bench
     COMMAND bash ${DS_SH} bench ${DS_DIR}/prefix ${DS_DIR}/bench ${CMAKE_BINARY_DIR}
             ${PROJECT_SOURCE_DIR})
+  # rast-bench keeps some of Mesa's memory until exit (tests/bench).
   set_tests_properties(downstream_bench PROPERTIES LABELS config TIMEOUT 300
-    FIXTURES_REQUIRED rast_installed)
+    FIXTURES_REQUIRED rast_installed ENVIRONMENT
+    "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/bench/lsan.supp:print_suppressions=0")
 endif()
 add_test(NAME downstream_subdir
   COMMAND bash ${DS_SH} subdir ${PROJECT_SOURCE_DIR} ${DS_DIR}/subdir ${DS_ARGS}
