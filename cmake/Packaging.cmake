@@ -2,6 +2,7 @@
 #
 #   cmake --preset release && cmake --build --preset release
 #   cd build/release && cpack -G DEB      # -> rast_VERSION-REVISION_ARCH.deb
+#   (or cpack --preset release from the source tree: CMakePresets.json)
 #
 # One package, rast, holds everything: the programs, the library, headers,
 # CMake package, rast.pc, the manual pages, the image-test module and the

@@ -1,11 +1,13 @@
 # The Debian package (cmake/Packaging.cmake): package_deb runs `cpack -G DEB`
 # in this build tree, as docs/install.md tells users to, and checks the
 # package's contents with dpkg-deb -c and the package with lintian
-# (check_deb.sh). Labelled `package`. Made only for a release-type build
-# without sanitizers (the package of a sanitized build means nothing), a
-# static librast (the package's layout), and where cpack, dpkg-deb,
-# dpkg-shlibdeps and lintian are (Debian: dpkg-dev, lintian).
-if(RAST_SANITIZE OR RAST_SANITIZE_THREAD OR BUILD_SHARED_LIBS)
+# (check_deb.sh). Labelled `package`. Made only for a Release build without
+# sanitizers (the package of a sanitized build means nothing), with a
+# static librast (the package's layout), and where dpkg-deb, dpkg-shlibdeps
+# and lintian are (Debian: dpkg-dev, lintian). tests/config's OSMesa-free
+# build runs it too, so the package without rast-osmesa is checked as well.
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Release" OR RAST_SANITIZE OR RAST_SANITIZE_THREAD
+   OR BUILD_SHARED_LIBS)
   return()
 endif()
 find_program(RAST_DPKG_DEB dpkg-deb)
