@@ -19,9 +19,9 @@
 #                       /usr/share/doc/rast/changelog.Debian.gz (gzip -9n)
 #   lintian-overrides   tags lintian is told to accept, each explained,
 #                       installed as /usr/share/lintian/overrides/rast
-#   check-deb.sh        the package's checks: its contents (dpkg-deb -c)
-#                       and lintian (the test package_deb, tests/package)
 # The copyright file (machine-readable Debian format) is made from LICENSE.
+# The test package_deb (tests/package/check_deb.sh) makes the package and
+# checks its contents (dpkg-deb -c), dependencies and lintian's verdict.
 #
 # Dependencies come from the programs' shared libraries (dpkg-shlibdeps).
 # The files only the package has are laid out at configure time in
