@@ -1,11 +1,13 @@
 # The Debian package (cmake/Packaging.cmake): package_deb runs `cpack -G DEB`
 # in this build tree, as docs/install.md tells users to, and checks the
 # package's contents with dpkg-deb -c and the package with lintian
-# (check_deb.sh). Labelled `package`. Made only for a Release build without
-# sanitizers (the package of a sanitized build means nothing), with a
-# static librast (the package's layout), and where dpkg-deb, dpkg-shlibdeps
-# and lintian are (Debian: dpkg-dev, lintian). tests/config's OSMesa-free
-# build runs it too, so the package without rast-osmesa is checked as well.
+# (check_deb.sh). Labelled `package`, and `config` as downstream_install
+# is: it installs this build tree again (and cpack may configure it again),
+# so the builds of tests/config, which leave out `config`, do not repeat
+# it. Made only for a Release build without sanitizers (the package of a
+# sanitized build means nothing), with a static librast (the package's
+# layout), and where dpkg-deb, dpkg-shlibdeps and lintian are (Debian:
+# dpkg-dev, lintian).
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Release" OR RAST_SANITIZE OR RAST_SANITIZE_THREAD
    OR BUILD_SHARED_LIBS)
   return()
@@ -35,5 +37,5 @@ add_test(NAME package_deb
   COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/check_deb.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
           ${PACKAGE_EXTRA})
 # cpack installs this build tree as downstream_install does: one at a time.
-set_tests_properties(package_deb PROPERTIES LABELS package TIMEOUT 600
+set_tests_properties(package_deb PROPERTIES LABELS "package;config" TIMEOUT 600
   RESOURCE_LOCK rast_build_install)
