@@ -16,18 +16,37 @@
 
 #include <pthread.h>
 #include <stdatomic.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
 #define WORKER_STACK (512 * 1024)
+
+/* The first chunk of a frame holds FIRST_CHUNK primitives, and each next
+ * one twice as many up to RAST_TILER_CHUNK. With full chunks only, the
+ * workers waited for the whole first chunk of every frame, and a mesh of a
+ * few chunks was set up and drawn nearly one after the other; a short
+ * first chunk starts them early, and the doubling keeps the hand-overs few
+ * (each costs a wake-up, and with more threads than cores the workers then
+ * compete with the calling thread). Where chunks end never changes a
+ * pixel: a tile's primitives are drawn in the order they were pushed,
+ * chunk after chunk. */
+#define FIRST_CHUNK 2048
 
 typedef struct bin {
     uint32_t *idx;
     uint32_t count, cap;
 } bin;
 
+/* The calling thread writes a chunk's counts for every primitive it bins,
+ * while the workers read the other chunk's pointers for every primitive
+ * they draw: each chunk has a cache line of its own, or every count
+ * written would take the line from the workers (false sharing; geometry's
+ * frame was about a quarter slower with the two chunks in one line). */
+#define CACHE_LINE 64
+
 typedef struct chunk {
-    rast_prim *prims; /* RAST_TILER_CHUNK of them */
+    _Alignas(CACHE_LINE) rast_prim *prims; /* RAST_TILER_CHUNK of them */
     uint32_t count;
     bin *bins;         /* one per tile */
     uint32_t *touched; /* the tiles whose bin is not empty */
@@ -36,10 +55,9 @@ typedef struct chunk {
 
 /* Counters of one worker, a cache line each so that they share none. */
 typedef struct worker_slot {
-    rast_tiler *tiler;
+    _Alignas(CACHE_LINE) rast_tiler *tiler;
     pthread_t thread;
     uint64_t tested, written;
-    char pad[40];
 } worker_slot;
 
 struct rast_tiler {
@@ -59,11 +77,14 @@ struct rast_tiler {
     bool all_tiles;
     uint32_t task_count;
     atomic_uint next_task;
-    /* The frame. */
+    /* The frame's chunks (each on its own cache lines), and what only the
+     * calling thread reads while it fills one. */
     chunk chunks[2];
-    int filling;
+    _Alignas(CACHE_LINE) int filling;
+    uint32_t limit; /* the size of the chunk being filled (FIRST_CHUNK, doubling) */
     size_t tile_cap;
-    uint8_t *cleared; /* per tile: drawn (and so cleared) this frame */
+    /* What the workers read, set when a frame begins. */
+    _Alignas(CACHE_LINE) uint8_t *cleared; /* per tile: drawn (and so cleared) this frame */
     rast_framebuffer *fb;
     int tiles_x, tiles_y;
     uint8_t clear_row[4 * RAST_TILE_SIZE]; /* one tile's row of the background */
@@ -72,6 +93,20 @@ struct rast_tiler {
     rast_block_kernel kernel;
     struct rast_probes *probes;
 };
+
+/* calloc for the aligned structures above (calloc promises only 16 bytes). */
+static void *zalloc_aligned(size_t count, size_t size)
+{
+    if (count != 0 && size > SIZE_MAX / count) {
+        return NULL;
+    }
+    size_t bytes = (count * size + CACHE_LINE - 1) / CACHE_LINE * CACHE_LINE;
+    void *p = aligned_alloc(CACHE_LINE, bytes);
+    if (p != NULL) {
+        memset(p, 0, bytes);
+    }
+    return p;
+}
 
 static rast_rect tile_rect(const rast_tiler *t, uint32_t tile)
 {
@@ -247,7 +282,7 @@ void rast_tiler_destroy(rast_tiler *t)
 rast_status rast_tiler_create(int threads, rast_tiler **out, rast_error *err)
 {
     *out = NULL;
-    rast_tiler *t = calloc(1, sizeof *t);
+    rast_tiler *t = zalloc_aligned(1, sizeof *t);
     if (t == NULL) {
         return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the renderer");
     }
@@ -258,7 +293,7 @@ rast_status rast_tiler_create(int threads, rast_tiler **out, rast_error *err)
     atomic_init(&t->next_task, 0u);
     atomic_init(&t->generation, 0ul);
     atomic_init(&t->busy, 0);
-    t->workers = calloc((size_t)threads, sizeof *t->workers);
+    t->workers = zalloc_aligned((size_t)threads, sizeof *t->workers);
     if (t->workers == NULL) {
         rast_tiler_destroy(t);
         return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the renderer");
@@ -340,6 +375,7 @@ rast_status rast_tiler_begin(rast_tiler *t, rast_framebuffer *fb, double zr,
     t->depth_clear = depth_clear;
     t->kernel = k;
     t->filling = 0;
+    t->limit = FIRST_CHUNK;
     for (int i = 0; i < 2; i++) {
         t->chunks[i].count = 0;
         t->chunks[i].touched_count = 0;
@@ -355,6 +391,7 @@ rast_status rast_tiler_begin(rast_tiler *t, rast_framebuffer *fb, double zr,
 static void flush(rast_tiler *t)
 {
     submit(t, &t->chunks[t->filling], false);
+    t->limit = t->limit < RAST_TILER_CHUNK / 2 ? 2 * t->limit : RAST_TILER_CHUNK;
     t->filling ^= 1;
     chunk *next = &t->chunks[t->filling];
     next->count = 0;
@@ -394,29 +431,9 @@ static rast_status bin_push(chunk *c, uint32_t tile, uint32_t id, rast_error *er
     return RAST_OK;
 }
 
-/* Primitives a chunk holds before it may go to the workers early. */
-#define EARLY_HANDOVER 2048
-
-/* Whether to hand the chunk being filled to the workers now: when it is
- * full, or early, at each multiple of EARLY_HANDOVER, when they have
- * finished the other and sit idle. Without the early hand-over the workers
- * would wait for the whole first chunk of a frame, and a mesh of a few
- * chunks would be set up and drawn nearly one after the other. Where
- * chunks end never changes a pixel: a tile's primitives are drawn in the
- * order they were pushed, chunk after chunk. busy is only a hint here
- * (submit waits for it under the lock). */
-static bool hand_over_now(rast_tiler *t, const chunk *c)
-{
-    if (c->count == RAST_TILER_CHUNK) {
-        return true;
-    }
-    return c->count != 0 && c->count % EARLY_HANDOVER == 0 &&
-           atomic_load_explicit(&t->busy, memory_order_relaxed) == 0;
-}
-
 rast_prim *rast_tiler_next(rast_tiler *t)
 {
-    if (hand_over_now(t, &t->chunks[t->filling])) {
+    if (t->chunks[t->filling].count == t->limit) {
         flush(t);
     }
     chunk *c = &t->chunks[t->filling];
