@@ -81,7 +81,7 @@ rast_cli_test(render_trace_all --code 0 --stdout "^vertex 481$" --stdout-lacks "
 # 3 to 5, all located at their `object` statement; object 2 is the blue cap
 # alone, its 61 vertices (3 rings of 20 and the pole).
 rast_cli_test(render_trace_object_obj_part --code 0
-              --stdout "^object 2: obj, 61 vertices, triangles \\(.*lit-obj-materials\\.scene:32:1\\)$"
+              --stdout "^object 2: obj, 61 vertices, triangles \\(.*lit-obj-materials\\.scene:33:1\\)$"
               --stdout-lacks "^object [013-5]:"
               -- ${RAST} render -q --trace-object 2 --size 32x16 ${S}/lit-obj-materials.scene
                  -o ${W}/trace-obj-part.png)
