@@ -8,6 +8,7 @@
 #                        (and rast::rast-osmesa), RastImageTest.cmake
 #   lib/pkgconfig/       rast.pc
 #   share/man/man1/      rast.1, rast-diff.1 (and rast-osmesa.1)
+#   share/man/man5/      rast-scene.5
 #   share/rast/scenes/   the scenes of scenes/ with their parts and models:
 #                        examples for `rast render`, and bench/, the folder
 #                        an installed rast-bench runs by default
@@ -65,7 +66,8 @@ install(FILES ${PROJECT_BINARY_DIR}/rast.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/
 # The manual pages (docs/man/), rast-osmesa's only with the program,
 # compressed with gzip -9n where gzip is (as Debian's policy wants them; man
 # reads them either way): the same page gives the same bytes.
-set(rast_man_pages ${PROJECT_SOURCE_DIR}/docs/man/rast.1)
+set(rast_man_pages ${PROJECT_SOURCE_DIR}/docs/man/rast.1
+                   ${PROJECT_SOURCE_DIR}/docs/man/rast-scene.5)
 foreach(tool IN ITEMS rast-diff rast-osmesa)
   if(TARGET ${tool})
     list(APPEND rast_man_pages ${PROJECT_SOURCE_DIR}/docs/man/${tool}.1)
@@ -86,7 +88,12 @@ if(RAST_GZIP)
   add_custom_target(rast_man_pages ALL DEPENDS ${rast_man_built})
   set(rast_man_pages ${rast_man_built})
 endif()
-install(FILES ${rast_man_pages} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+# Each page goes to the section its name ends in (rast.1 to man1,
+# rast-scene.5 to man5).
+foreach(page IN LISTS rast_man_pages)
+  string(REGEX REPLACE "^.*\\.([0-9])(\\.gz)?$" "\\1" section ${page})
+  install(FILES ${page} DESTINATION ${CMAKE_INSTALL_MANDIR}/man${section})
+endforeach()
 
 # The scenes, with what they include and read (parts/, models/), keep their
 # folder layout: bench/*.scene reach ../models/. tools/rast-bench finds

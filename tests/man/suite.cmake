@@ -6,6 +6,9 @@
 #   man_rast         rast.1 against rast --help, render --help, calc --help
 #   man_rast-diff    rast-diff.1 against rast-diff --help
 #   man_rast-osmesa  rast-osmesa.1 against rast-osmesa --help (with OSMesa)
+#   man_rast-scene   rast-scene.5 against docs/scene-format.md section 13, the
+#                    statement reference test_scene_words holds to the
+#                    parser's tables (check_scene_page.sh)
 find_program(RAST_GROFF groff)
 if(NOT RAST_GROFF)
   message(STATUS "groff not found (Debian: groff-base): the man_* tests are not made")
@@ -30,3 +33,8 @@ if(TARGET rast-osmesa)
   set_tests_properties(man_rast-osmesa PROPERTIES ENVIRONMENT
     "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/osmesa/lsan.supp:print_suppressions=0")
 endif()
+
+add_test(NAME man_rast-scene
+  COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/check_scene_page.sh ${MAN_DIR}/rast-scene.5
+    ${PROJECT_SOURCE_DIR}/docs/scene-format.md)
+set_tests_properties(man_rast-scene PROPERTIES LABELS docs)

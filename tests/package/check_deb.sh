@@ -42,6 +42,7 @@ expected=(
     usr/lib/pkgconfig/rast.pc
     usr/share/man/man1/rast.1.gz
     usr/share/man/man1/rast-diff.1.gz
+    usr/share/man/man5/rast-scene.5.gz
     usr/share/doc/rast/copyright
     usr/share/doc/rast/changelog.Debian.gz
     usr/share/lintian/overrides/rast
