@@ -7,7 +7,7 @@
 #                        exported targets rast::rast, rast::cli, rast::rast-diff
 #                        (and rast::rast-osmesa), RastImageTest.cmake
 #   lib/pkgconfig/       rast.pc
-#   share/man/man1/      rast.1, rast-diff.1 (and rast-osmesa.1)
+#   share/man/man1/      rast.1, rast-diff.1 (and rast-osmesa.1, rast-bench.1)
 #   share/man/man5/      rast-scene.5
 #   share/rast/scenes/   the scenes of scenes/ with their parts and models:
 #                        examples for `rast render`, and bench/, the folder
@@ -68,7 +68,7 @@ install(FILES ${PROJECT_BINARY_DIR}/rast.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/
 # reads them either way): the same page gives the same bytes.
 set(rast_man_pages ${PROJECT_SOURCE_DIR}/docs/man/rast.1
                    ${PROJECT_SOURCE_DIR}/docs/man/rast-scene.5)
-foreach(tool IN ITEMS rast-diff rast-osmesa)
+foreach(tool IN ITEMS rast-diff rast-osmesa rast-bench)
   if(TARGET ${tool})
     list(APPEND rast_man_pages ${PROJECT_SOURCE_DIR}/docs/man/${tool}.1)
   endif()

@@ -6,6 +6,7 @@
 #   man_rast         rast.1 against rast --help, render --help, calc --help
 #   man_rast-diff    rast-diff.1 against rast-diff --help
 #   man_rast-osmesa  rast-osmesa.1 against rast-osmesa --help (with OSMesa)
+#   man_rast-bench   rast-bench.1 against rast-bench --help (with OSMesa)
 #   man_rast-scene   rast-scene.5 against docs/scene-format.md section 13, the
 #                    statement reference test_scene_words holds to the
 #                    parser's tables (check_scene_page.sh)
@@ -34,6 +35,11 @@ if(TARGET rast-osmesa)
     "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/osmesa/lsan.supp:print_suppressions=0")
 endif()
 
+if(TARGET rast-bench)
+  man_test(rast-bench rast-bench)
+  set_tests_properties(man_rast-bench PROPERTIES ENVIRONMENT
+    "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/osmesa/lsan.supp:print_suppressions=0")
+endif()
 add_test(NAME man_rast-scene
   COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/check_scene_page.sh ${MAN_DIR}/rast-scene.5
     ${PROJECT_SOURCE_DIR}/docs/scene-format.md)

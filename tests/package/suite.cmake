@@ -32,6 +32,9 @@ endforeach()
 if(TARGET rast-osmesa)
   list(APPEND PACKAGE_EXTRA usr/share/man/man1/rast-osmesa.1.gz)
 endif()
+if(TARGET rast-bench)
+  list(APPEND PACKAGE_EXTRA usr/share/man/man1/rast-bench.1.gz)
+endif()
 
 add_test(NAME package_deb
   COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/check_deb.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
