@@ -174,7 +174,8 @@ static void ellipse_and_offset_viewport(void **state)
         " vertex 0 2\n}\n",
         "size 80 80\nviewport 30 50 40 40\ncamera {\n window2d circle 5 5 2\n"
         " viewport2d circle 0.5 0.5 0.25\n}\n"
-        "object polygon2d {\n depth on\n color 0.2 0.6 0.9\n vertex 2 2\n vertex 8 3\n vertex 5 9\n}\n"
+        "object polygon2d {\n depth on\n color 0.2 0.6 0.9\n"
+        " vertex 2 2\n vertex 8 3\n vertex 5 9\n}\n"
         "object polyline2d {\n color 1 1 0\n vertex 0 5\n vertex 10 5.1\n}\n",
     };
     for (size_t k = 0; k < sizeof texts / sizeof texts[0]; k++) {
