@@ -7,16 +7,12 @@
 # every long option that `PROGRAM --help` prints, and `PROGRAM COMMAND
 # --help` for each COMMAND, must appear in the rendered page.
 set -u
+. "$(dirname "${BASH_SOURCE[0]}")/renders_quietly.sh"
 page=$1 prog=$2
 shift 2
 fail=0
 
-warnings=$(groff -ww -z -man -Tutf8 "$page" 2>&1)
-if [ -n "$warnings" ]; then
-    echo "FAIL: groff warns about $page:"
-    echo "$warnings"
-    fail=1
-fi
+renders_quietly "$page" || fail=1
 
 text=$(groff -man -Tascii -P-cbou "$page" 2>/dev/null)
 helps=$("$prog" --help)

@@ -8,15 +8,11 @@
 # which test_scene_words checks against the parser's tables) must appear in
 # the rendered page as its usage, the part before a bracketed note.
 set -u
+. "$(dirname "${BASH_SOURCE[0]}")/renders_quietly.sh"
 page=$1 doc=$2
 fail=0
 
-warnings=$(groff -ww -z -man -Tutf8 "$page" 2>&1)
-if [ -n "$warnings" ]; then
-    echo "FAIL: groff warns about $page:"
-    echo "$warnings"
-    fail=1
-fi
+renders_quietly "$page" || fail=1
 
 # A wide line, so that no usage is broken across two.
 text=$(groff -man -Tascii -P-cbou -rLL=400n "$page" 2>/dev/null)
