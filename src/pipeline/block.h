@@ -108,6 +108,19 @@ static inline void rast_block_colour_corner(rast_block_job *job)
     }
 }
 
+/* 1 / (2^24 - 1): T's z to GL's window depth, which is what the blocks
+ * interpolate (as llvmpipe does). */
+#define RAST_GL_DEPTH_SCALE (1.0 / 16777215.0)
+
+/* Depth at the job's corner, from its double plane, rounded once to
+ * float. */
+static inline void rast_block_depth_corner(rast_block_job *job)
+{
+    const rast_attr_plane *z = &job->prim->s.shade.z;
+    job->z = (float)((z->a0 + z->dadx * (double)job->x + z->dady * (double)job->y) *
+                     RAST_GL_DEPTH_SCALE);
+}
+
 /* A kernel may write job's colour fields (rast_block_colour_corner). */
 typedef void (*rast_block_kernel)(rast_block_job *job, rast_block_target *t);
 
@@ -118,6 +131,13 @@ void rast_block_c(rast_block_job *job, rast_block_target *t);
 void rast_block_sse2(rast_block_job *job, rast_block_target *t);
 void rast_block_avx2(rast_block_job *job, rast_block_target *t);
 #endif
+
+/* The pixels of a primitive whose small box setup has covered
+ * (rast_setup_prim's cover), those of `cover` only (the same bits, cut to
+ * the rectangle being drawn): one at a time with the plain kernel's
+ * arithmetic, each from the corner of the 8 x 8 block holding it, so the
+ * bytes are the block kernels'. job holds the primitive and its steps. */
+void rast_block_cover(rast_block_job *job, unsigned cover, rast_block_target *t);
 
 /* The SIMD paths. */
 typedef enum rast_simd {
@@ -136,7 +156,10 @@ rast_block_kernel rast_simd_kernel(rast_simd s);
 
 /* Draw p over the pixels of rect (aligned or not) with the kernel k; what
  * the SIMD kernels cannot take (RAST_PRIM_WIDE, a target's depth_double or
- * coverage hook) goes to the plain kernel. */
+ * coverage hook) goes to the plain kernel. With any other kernel, a
+ * primitive whose pixels setup found (covered) goes to rast_block_cover,
+ * unless pixel histories are kept: the plain kernel stays the reference
+ * the faster paths are compared with. */
 void rast_prim_raster(const rast_prim *p, rast_rect rect, rast_block_kernel k,
                       rast_block_target *t);
 

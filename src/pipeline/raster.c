@@ -73,14 +73,6 @@ rast_block_target rast_block_target_of(rast_framebuffer *fb, double zr)
     return t;
 }
 
-static double plane_at(const rast_attr_plane *pl, int x, int y)
-{
-    return pl->a0 + pl->dadx * (double)x + pl->dady * (double)y;
-}
-
-/* 1 / (2^24 - 1): T's z to GL's window depth. */
-#define GL_DEPTH_SCALE (1.0 / RAST_DEPTH_GL_RANGE)
-
 /* The crossing edges of p over the 8 x 8 block at (x, y) into job; false
  * when the block is outside one edge. */
 /* One edge over the blocks of one primitive: its value at the current
@@ -129,21 +121,14 @@ static bool classify_edges(const rast_prim *p, const edge_walk *ew, rast_block_j
  * GL's window depth z / (2^24 - 1), as llvmpipe interpolates it. */
 static void shade_steps(const rast_shade_setup *sh, rast_block_job *job)
 {
-    job->dzdx = (float)(sh->z.dadx * GL_DEPTH_SCALE);
-    job->dzdy = (float)(sh->z.dady * GL_DEPTH_SCALE);
+    job->dzdx = (float)(sh->z.dadx * RAST_GL_DEPTH_SCALE);
+    job->dzdy = (float)(sh->z.dady * RAST_GL_DEPTH_SCALE);
     job->dwdx = (float)sh->oow.dadx;
     job->dwdy = (float)sh->oow.dady;
     for (int i = 0; i < 4; i++) {
         job->dcdx[i] = (float)sh->cw[i].dadx;
         job->dcdy[i] = (float)sh->cw[i].dady;
     }
-}
-
-/* Depth at the block's corner, from its double plane (the colour waits for
- * the kernel: rast_block_colour_corner). */
-static void depth_corner(const rast_shade_setup *sh, int x, int y, rast_block_job *job)
-{
-    job->z = (float)(plane_at(&sh->z, x, y) * GL_DEPTH_SCALE);
 }
 
 /* Where each edge crosses a row: x = k0 + k1 y on the line c + a x + b y =
@@ -231,8 +216,28 @@ static void raster_one_block(const rast_prim *p, int x0, int y0, int x1, int y1,
     job.row0 = y0 - by;
     job.row1 = y1 - by;
     job.col_mask = ((1u << (x1 - bx)) - 1u) & ~((1u << (x0 - bx)) - 1u);
-    depth_corner(&p->s.shade, bx, by, &job);
+    rast_block_depth_corner(&job); /* the colour waits for the kernel */
     run_kernel(k, &job, t);
+}
+
+/* A primitive whose pixels setup found, those of them inside
+ * [x0, x1) x [y0, y1). */
+static void raster_covered(const rast_prim *p, int x0, int y0, int x1, int y1, rast_block_target *t)
+{
+    int bx = (int)p->s.x0, by = (int)p->s.y0;
+    unsigned row = (1u << (x1 - bx)) - (1u << (x0 - bx));
+    unsigned rows = 0;
+    for (int y = y0; y < y1; y++) {
+        rows |= row << (RAST_COVER_SIZE * (y - by));
+    }
+    unsigned cover = p->s.cover & rows;
+    if (cover == 0) {
+        return;
+    }
+    rast_block_job job;
+    job.prim = p;
+    shade_steps(&p->s.shade, &job);
+    rast_block_cover(&job, cover, t);
 }
 
 void rast_prim_raster(const rast_prim *p, rast_rect rect, rast_block_kernel k, rast_block_target *t)
@@ -246,6 +251,10 @@ void rast_prim_raster(const rast_prim *p, rast_rect rect, rast_block_kernel k, r
     }
     if ((p->flags & RAST_PRIM_WIDE) != 0 || t->depth_double || t->coverage != NULL) {
         k = rast_block_c;
+    }
+    if (p->s.covered && k != rast_block_c && t->probes == NULL) {
+        raster_covered(p, x0, y0, x1, y1, t);
+        return;
     }
     const int mask = RAST_BLOCK_SIZE - 1;
     int bx0 = x0 & ~mask, by0 = y0 & ~mask;
@@ -291,7 +300,7 @@ void rast_prim_raster(const rast_prim *p, rast_rect rect, rast_block_kernel k, r
             int c1 = x1 - bx < RAST_BLOCK_SIZE ? x1 - bx : RAST_BLOCK_SIZE;
             job.x = bx;
             job.col_mask = ((1u << c1) - 1u) & ~((1u << c0) - 1u);
-            depth_corner(&p->s.shade, bx, by, &job);
+            rast_block_depth_corner(&job);
             run_kernel(k, &job, t);
         }
         for (int i = 0; i < p->s.edge_count; i++) {

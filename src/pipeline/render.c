@@ -410,6 +410,9 @@ static rast_status out_of_memory(rast_error *err)
  * its box misses the framebuffer). */
 static rast_status emit(render_ctx *c, rast_prim *p, bool depth_test, rast_error *err)
 {
+    if (p->s.covered && p->s.cover == 0) {
+        return RAST_OK; /* a small box with no pixel centre inside */
+    }
     if (!rast_prim_finish(p, depth_test, c->fb->width, c->fb->height)) {
         return RAST_OK;
     }

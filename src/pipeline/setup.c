@@ -72,6 +72,7 @@ void rast_setup_edges(const int64_t *x, const int64_t *y, int n, rast_setup_prim
     }
     out->edge_count = n;
     out->max_step = max_step;
+    out->covered = false;
     /* Pixels whose centre can pass: 256 px in [min, max). The fill rule
      * never keeps a centre on the rightmost or topmost boundary. A
      * primitive smaller than a pixel can hold no centre at all: its box is
@@ -208,6 +209,11 @@ rast_setup_result rast_setup_triangle_snapped(const rast_window_vertex *const v[
         /* No pixel centre can be inside: nothing will read the planes
          * (most triangles of a dense mesh are smaller than a pixel). */
         out->shade.constant_mask = 0xfu;
+        return RAST_SETUP_OK;
+    }
+    rast_setup_cover(out);
+    if (out->covered && out->cover == 0) {
+        out->shade.constant_mask = 0xfu; /* a small box with no centre inside */
         return RAST_SETUP_OK;
     }
     shade_triangle(o, shading == RAST_SHADE_FLAT, &out->shade);

@@ -288,6 +288,13 @@ typedef struct rast_setup_prim {
     int64_t max_step;
     rast_edge edge[4];
     int64_t x0, y0, x1, y1;
+    /* A box of at most RAST_COVER_SIZE x RAST_COVER_SIZE pixels (most
+     * triangles of a dense mesh) has its pixels found at setup
+     * (rast_setup_cover), with the rasteriser's own exact test: then
+     * `covered` is set and bit RAST_COVER_SIZE dy + dx of `cover` says
+     * whether the centre of pixel (x0 + dx, y0 + dy) is inside. */
+    bool covered;
+    uint16_t cover;
     rast_shade_setup shade;
 } rast_setup_prim;
 
@@ -309,10 +316,18 @@ int64_t rast_snapped_area(const int64_t x[3], const int64_t y[3]);
  * centre exactly on an edge belongs to it when the edge is a left edge
  * (going down) or a bottom edge (horizontal, going right). */
 void rast_setup_edges(const int64_t *x, const int64_t *y, int n, rast_setup_prim *out);
+/* The side of the boxes rast_setup_cover takes. */
+#define RAST_COVER_SIZE 4
+
+/* The pixels of p's box inside its edges, into p->cover with p->covered
+ * set, when the box (not empty) is at most RAST_COVER_SIZE pixels each way;
+ * otherwise p->covered is false and the rasteriser tests the edges. */
+void rast_setup_cover(rast_setup_prim *p);
 /* Triangle setup: snap, area, culling, edges, shading planes. v[2] is the
  * provoking vertex (flat shading takes its colour). A triangle whose box
- * holds no pixel centre (x0 >= x1 or y0 >= y1) draws nothing, and its
- * planes are left unset. */
+ * holds no pixel centre (x0 >= x1 or y0 >= y1), or whose small box has
+ * none inside (covered with cover 0), draws nothing, and its planes are
+ * left unset. */
 rast_setup_result rast_setup_triangle(const rast_window_vertex *const v[3], rast_cull cull,
                                       rast_shading shading, rast_setup_prim *out);
 /* The snapped position of v (rast_snap of x and y); false when a coordinate
