@@ -18,6 +18,12 @@
 
 typedef int32_t lanes4 __attribute__((vector_size(16)));
 
+/* Bit 4 dy + dx for the pixel in lane dx of row dy. */
+#define ROW_BITS(dy)                                                                               \
+    {                                                                                              \
+        1 << (4 * (dy)), 2 << (4 * (dy)), 4 << (4 * (dy)), 8 << (4 * (dy))                         \
+    }
+
 void rast_setup_cover(rast_setup_prim *p)
 {
     int64_t w = p->x1 - p->x0, h = p->y1 - p->y0;
@@ -25,26 +31,27 @@ void rast_setup_cover(rast_setup_prim *p)
     if (w > RAST_COVER_SIZE || h > RAST_COVER_SIZE) {
         return;
     }
-    lanes4 in[RAST_COVER_SIZE] = {
-        {-1, -1, -1, -1}, {-1, -1, -1, -1}, {-1, -1, -1, -1}, {-1, -1, -1, -1}};
+    /* All four rows, whatever the box's height, so that everything stays
+     * in registers; the rows and columns outside the box are cut below. */
+    lanes4 in0 = {-1, -1, -1, -1}, in1 = in0, in2 = in0, in3 = in0;
     for (int i = 0; i < p->edge_count; i++) {
         const rast_edge *e = &p->edge[i];
         int32_t e0 = (int32_t)(e->c + e->a * p->x0 + e->b * p->y0);
         int32_t a = (int32_t)e->a, b = (int32_t)e->b;
         lanes4 v = {e0, e0 + a, e0 + 2 * a, e0 + 3 * a};
-        for (int dy = 0; dy < h; dy++) {
-            in[dy] &= v > 0;
-            v += b;
-        }
+        in0 &= v > 0;
+        v += b;
+        in1 &= v > 0;
+        v += b;
+        in2 &= v > 0;
+        v += b;
+        in3 &= v > 0;
     }
-    const lanes4 bit = {1, 2, 4, 8};
-    unsigned cover = 0;
-    for (int dy = 0; dy < h; dy++) {
-        lanes4 m = in[dy] & bit;
-        cover |= (unsigned)(m[0] | m[1] | m[2] | m[3]) << (RAST_COVER_SIZE * dy);
-    }
-    /* Lanes right of the box are not its pixels. */
-    unsigned columns = (1u << w) - 1u;
-    p->cover = (uint16_t)(cover & (columns * 0x1111u));
+    const lanes4 bits0 = ROW_BITS(0), bits1 = ROW_BITS(1), bits2 = ROW_BITS(2), bits3 = ROW_BITS(3);
+    lanes4 m = (in0 & bits0) | (in1 & bits1) | (in2 & bits2) | (in3 & bits3);
+    m |= __builtin_shuffle(m, (lanes4){2, 3, 0, 1});
+    m |= __builtin_shuffle(m, (lanes4){1, 0, 3, 2});
+    unsigned columns = (1u << w) - 1u, rows = (1u << (RAST_COVER_SIZE * h)) - 1u;
+    p->cover = (uint16_t)((unsigned)m[0] & columns * 0x1111u & rows);
     p->covered = true;
 }
