@@ -51,27 +51,31 @@ int64_t rast_snapped_area(const int64_t x[3], const int64_t y[3])
     return (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
 }
 
-void rast_setup_edges(const int64_t *x, const int64_t *y, int n, rast_setup_prim *out)
+/* The body of rast_setup_edges, inlined where n is known so that the
+ * triangle's three edges are unrolled. */
+static inline __attribute__((always_inline)) void setup_edges(const int64_t *x, const int64_t *y,
+                                                              int n, rast_setup_prim *out)
 {
-    int64_t minx = x[0], maxx = x[0], miny = y[0], maxy = y[0], max_step = 0;
+    int64_t minx = x[0], maxx = x[0], miny = y[0], maxy = y[0];
     for (int i = 0; i < n; i++) {
         int j = i + 1 < n ? i + 1 : 0;
         int64_t dx = x[j] - x[i], dy = y[j] - y[i];
         /* Left edges (going down) and bottom edges (horizontal, going right)
-         * keep the centres on them. */
-        int64_t bias = (dy < 0 || (dy == 0 && dx > 0)) ? 1 : 0;
+         * keep the centres on them; written without branches, since the
+         * directions of a mesh's edges are as good as random. */
+        int64_t bias = (int64_t)(dy < 0) | ((int64_t)(dy == 0) & (int64_t)(dx > 0));
         out->edge[i].a = -dy;
         out->edge[i].b = dx;
         out->edge[i].c = rast_ceil_div_subpixel(dy * x[i] - dx * y[i] + bias);
-        int64_t step = (dx < 0 ? -dx : dx) + (dy < 0 ? -dy : dy);
-        max_step = step > max_step ? step : max_step;
         minx = x[i] < minx ? x[i] : minx;
         maxx = x[i] > maxx ? x[i] : maxx;
         miny = y[i] < miny ? y[i] : miny;
         maxy = y[i] > maxy ? y[i] : maxy;
     }
     out->edge_count = n;
-    out->max_step = max_step;
+    /* Every edge joins two corners inside the box of the corners, so its
+     * |dx| + |dy| is at most the box's width plus height. */
+    out->max_step = (maxx - minx) + (maxy - miny);
     out->covered = false;
     out->shaded = true; /* the caller fits the planes next */
     /* Pixels whose centre can pass: 256 px in [min, max). The fill rule
@@ -82,6 +86,11 @@ void rast_setup_edges(const int64_t *x, const int64_t *y, int n, rast_setup_prim
     out->x1 = rast_floor_div_subpixel(maxx - 1) + 1;
     out->y0 = rast_ceil_div_subpixel(miny);
     out->y1 = rast_floor_div_subpixel(maxy - 1) + 1;
+}
+
+void rast_setup_edges(const int64_t *x, const int64_t *y, int n, rast_setup_prim *out)
+{
+    setup_edges(x, y, n, out);
 }
 
 /* The plane through (x_i, y_i, a_i), i = 0..2, evaluated at pixel centres,
@@ -205,7 +214,7 @@ static rast_setup_result setup_snapped(const rast_window_vertex *const v[3],
         o[0] = v[1];
         o[1] = v[0];
     }
-    rast_setup_edges(x, y, 3, out);
+    setup_edges(x, y, 3, out);
     if (out->x0 >= out->x1 || out->y0 >= out->y1) {
         /* No pixel centre can be inside: nothing will read the planes
          * (most triangles of a dense mesh are smaller than a pixel). */

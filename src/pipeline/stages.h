@@ -283,7 +283,8 @@ void rast_shade_constant(rast_shade_setup *s, int channel, double value);
  * all edges, within the bounding box [x0, x1) x [y0, y1). */
 typedef struct rast_setup_prim {
     int edge_count; /* 3 for a triangle, 4 for a line, 0 for a point */
-    /* The largest |a| + |b| of the edges: how far one pixel's step moves an
+    /* At least the largest |a| + |b| of the edges (the width plus the
+     * height of the corners' box): how far one pixel's step can move an
      * edge function (the rasteriser picks its arithmetic by it). */
     int64_t max_step;
     rast_edge edge[4];
