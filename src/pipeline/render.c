@@ -237,14 +237,22 @@ static rast_status check_mesh(const rast_object *obj, rast_error *err)
         (m->index_count > 0 && m->indices == NULL)) {
         return rast_error_at_loc(err, RAST_EINVAL, obj->loc, "malformed mesh");
     }
+    /* The largest index first, in a loop without branches that the
+     * compiler turns into vector code (this runs every frame over every
+     * index); the first bad index only when there is one. */
+    uint32_t largest = 0;
     for (size_t i = 0; i < m->index_count; i++) {
-        if (m->indices[i] >= m->vertex_count) {
-            return rast_error_at_loc(err, RAST_EINVAL, obj->loc,
-                                     "index %u is past the %zu vertices", (unsigned)m->indices[i],
-                                     m->vertex_count);
-        }
+        largest = m->indices[i] > largest ? m->indices[i] : largest;
     }
-    return RAST_OK;
+    if (m->index_count == 0 || largest < m->vertex_count) {
+        return RAST_OK;
+    }
+    size_t bad = 0;
+    while (m->indices[bad] < m->vertex_count) {
+        bad++;
+    }
+    return rast_error_at_loc(err, RAST_EINVAL, obj->loc, "index %u is past the %zu vertices",
+                             (unsigned)m->indices[bad], m->vertex_count);
 }
 
 /* Two-sided lighting: the back colours of a clipped triangle's new window
