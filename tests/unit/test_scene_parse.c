@@ -102,6 +102,14 @@ static void assert_scene_eq(const rast_scene *a, const rast_scene *b)
         assert_int_equal(oa->loc.line, ob->loc.line);
         assert_int_equal(oa->loc.col, ob->loc.col);
     }
+    assert_int_equal(a->label_count, b->label_count);
+    for (size_t i = 0; i < a->label_count; i++) {
+        const rast_label *la = &a->labels[i], *lb = &b->labels[i];
+        assert_string_equal(la->text, lb->text);
+        assert_vec3_near(la->at, lb->at, 0.0);
+        assert_color_eq(la->color, lb->color);
+        assert_int_equal(la->loc.line, lb->loc.line);
+    }
 }
 
 /* ---- the matrix of a transform, built from rast/transform.h ---- */
@@ -754,6 +762,9 @@ static void default_scene_matches_its_file(void **state)
     assert_string_equal(a.objects[0].kind, "cube");
     assert_string_equal(a.objects[1].kind, "pyramid");
     assert_true(a.camera.has_look_at);
+    /* Two titles, the seven corners of the cube that show and the images
+     * of the pyramid's four. */
+    assert_int_equal(a.label_count, 13);
     rast_scene_free(&a);
     rast_scene_free(&b);
 }
