@@ -3,8 +3,11 @@
 # rendering the reference at test time. Included by suite.cmake and by the
 # selftest's project (tests/compare/selftest/), so both make the same tests.
 #
-#   rast_compare(NAME test SCENE file OUT dir RAST prog OSMESA prog
+#   rast_compare(NAME test [SCENE file] OUT dir RAST prog OSMESA prog
 #                [DEPTH] [NOTE text] POLICY option...)
+#
+# Without SCENE both programs draw their embedded default scene (rast render
+# and rast-osmesa given no scene file), and no scene-path is written.
 #
 # A picture comparison writes into OUT:
 #   rast.png      rast render SCENE
@@ -31,7 +34,9 @@ function(rast_compare)
   if(C_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "rast_compare(${C_NAME}): unknown arguments ${C_UNPARSED_ARGUMENTS}")
   endif()
-  cmake_path(ABSOLUTE_PATH C_SCENE)
+  if(C_SCENE)
+    cmake_path(ABSOLUTE_PATH C_SCENE)
+  endif()
   file(MAKE_DIRECTORY ${C_OUT})
   set(judge DIFF_OUT ${C_OUT}/diff.png JSON_OUT ${C_OUT}/result.json
     COMMAND_LOG ${C_OUT}/rast.log REFERENCE_LOG ${C_OUT}/osmesa.log DIFF_OPTIONS ${C_POLICY})
@@ -44,7 +49,9 @@ function(rast_compare)
       REFERENCE ${C_OUT}/osmesa-depth.png NOTE "${C_NOTE}" ${judge})
     return()
   endif()
-  file(WRITE ${C_OUT}/scene-path "${C_SCENE}\n")
+  if(C_SCENE)
+    file(WRITE ${C_OUT}/scene-path "${C_SCENE}\n")
+  endif()
   rast_add_image_test(NAME ${C_NAME}
     COMMAND ${C_RAST} render ${C_SCENE} -o ${C_OUT}/rast.png --label-boxes ${C_OUT}/labels.txt
       --circle-mask ${C_OUT}/circle.txt

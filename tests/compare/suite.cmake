@@ -7,6 +7,7 @@
 #   compare_prepare   starts a run: a new run id in compare/run-id (fixture setup)
 #   compare_<name>    scenes/<name>.scene: writes compare/<name>/rast.png,
 #                     osmesa.png, diff.png and result.json
+#   compare_embedded-default  the same for the built-in scene (no scene file)
 #   compare_gallery   gallery/index.html from every compare/<name>/ (fixture
 #                     cleanup: it runs after all compare tests, passed or failed)
 #   compare_selftest  the comparison's and the gallery's own tests (selftest.sh)
@@ -85,6 +86,15 @@ foreach(scene IN LISTS CMP_SCENES)
   set_tests_properties(compare_${name} PROPERTIES LABELS compare
     ENVIRONMENT "${CMP_ENV}" FIXTURES_REQUIRED compare_run TIMEOUT 300)
 endforeach()
+
+# The built-in scene (src/scene/default_scene.c), as `rast render` and
+# rast-osmesa draw it given no scene file: the text of scenes/default.scene,
+# compared like it, its labels masked (rast-osmesa draws none). Not in the
+# gallery, which shows compare_default.
+rast_compare(NAME compare_embedded-default OUT ${CMP_OUT}/embedded-default ${CMP_PROGRAMS}
+  POLICY ${RAST_COMPARE_POLICY})
+set_tests_properties(compare_embedded-default PROPERTIES LABELS compare
+  ENVIRONMENT "${CMP_ENV}" FIXTURES_REQUIRED compare_run TIMEOUT 300)
 
 # The stage scenes of `rast render --stages` (rast/stages.h): world.scene
 # and cube.scene derived from a few scenes of scenes/ at test time, then
