@@ -64,7 +64,7 @@ static const char default_scene_text[] =
     "label \"F\" at 0.2 -0.18 0.5\n"
     "label \"G\" at 1.25 0 0.5\n"
     "label \"H\" at 1.2 1 0.5\n"
-    "label \"O'\" at -1 -0.05 0.154\n"
+    "label \"O'\" at -1 -0.09 0.154\n"
     "label \"B'\" at -0.293 0.646 -0.346\n"
     "label \"C'\" at -1.5 1 0.3\n"
     "label \"D'\" at -0.5 0.293 1.007\n";
