@@ -51,7 +51,6 @@ rast_setup_result rast_setup_point(const rast_window_vertex *v, int fb_height, r
     out->y0 = row;
     out->y1 = row + 1;
     out->covered = true; /* its one pixel */
-    out->shaded = true;
     out->cover = 1;
     rast_shade_setup *s = &out->shade;
     s->z = (rast_attr_plane){v->z, 0.0, 0.0};

@@ -470,8 +470,7 @@ static rast_status raster_triangles(render_ctx *c, const rast_object *obj, size_
             }
         }
         if (r == RAST_SETUP_OK) {
-            /* The drawing threads fit the planes (rast_setup_shade). */
-            r = rast_setup_triangle_later(v, snapped, obj->cull, obj->shading, &slot->s);
+            r = rast_setup_triangle_snapped(v, snapped, obj->cull, obj->shading, &slot->s);
         }
         slot->object = c->object;
         slot->source = w->source[p / 3];

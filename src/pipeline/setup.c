@@ -77,7 +77,6 @@ static inline __attribute__((always_inline)) void setup_edges(const int64_t *x, 
      * |dx| + |dy| is at most the box's width plus height. */
     out->max_step = (maxx - minx) + (maxy - miny);
     out->covered = false;
-    out->shaded = true; /* the caller fits the planes next */
     /* Pixels whose centre can pass: 256 px in [min, max). The fill rule
      * never keeps a centre on the rightmost or topmost boundary. A
      * primitive smaller than a pixel can hold no centre at all: its box is
@@ -188,9 +187,9 @@ rast_setup_result rast_setup_triangle(const rast_window_vertex *const v[3], rast
     return rast_setup_triangle_snapped(v, at, cull, shading, out);
 }
 
-static rast_setup_result setup_snapped(const rast_window_vertex *const v[3],
-                                       const int64_t *const snapped[3], rast_cull cull,
-                                       rast_shading shading, bool later, rast_setup_prim *out)
+rast_setup_result rast_setup_triangle_snapped(const rast_window_vertex *const v[3],
+                                              const int64_t *const snapped[3], rast_cull cull,
+                                              rast_shading shading, rast_setup_prim *out)
 {
     int64_t x[3] = {snapped[0][0], snapped[1][0], snapped[2][0]};
     int64_t y[3] = {snapped[0][1], snapped[1][1], snapped[2][1]};
@@ -226,41 +225,6 @@ static rast_setup_result setup_snapped(const rast_window_vertex *const v[3],
         out->shade.constant_mask = 0xfu; /* a small box with no centre inside */
         return RAST_SETUP_OK;
     }
-    bool flat = shading == RAST_SHADE_FLAT;
-    if (later) {
-        out->shaded = false;
-        out->flat = flat;
-        for (int i = 0; i < 3; i++) {
-            out->corner[i] = *o[i];
-        }
-        return RAST_SETUP_OK;
-    }
-    shade_triangle(o, flat, &out->shade);
+    shade_triangle(o, shading == RAST_SHADE_FLAT, &out->shade);
     return RAST_SETUP_OK;
-}
-
-rast_setup_result rast_setup_triangle_snapped(const rast_window_vertex *const v[3],
-                                              const int64_t *const snapped[3], rast_cull cull,
-                                              rast_shading shading, rast_setup_prim *out)
-{
-    return setup_snapped(v, snapped, cull, shading, false, out);
-}
-
-rast_setup_result rast_setup_triangle_later(const rast_window_vertex *const v[3],
-                                            const int64_t *const snapped[3], rast_cull cull,
-                                            rast_shading shading, rast_setup_prim *out)
-{
-    return setup_snapped(v, snapped, cull, shading, true, out);
-}
-
-void rast_setup_shade(rast_setup_prim *p)
-{
-    if (p->shaded) {
-        return;
-    }
-    /* The planes overwrite the vertices they are fitted from. */
-    const rast_window_vertex corner[3] = {p->corner[0], p->corner[1], p->corner[2]};
-    const rast_window_vertex *const o[3] = {&corner[0], &corner[1], &corner[2]};
-    shade_triangle(o, p->flat, &p->shade);
-    p->shaded = true;
 }

@@ -296,17 +296,7 @@ typedef struct rast_setup_prim {
      * whether the centre of pixel (x0 + dx, y0 + dy) is inside. */
     bool covered;
     uint16_t cover;
-    /* Whether `shade` holds the planes. A triangle set up for later
-     * shading (rast_setup_triangle_later) keeps its window vertices in
-     * `corner` instead, counter-clockwise with the provoking vertex last,
-     * and `flat`; the thread that draws it fits the planes from them
-     * (rast_setup_shade), so that the drawing threads share that work. */
-    bool shaded;
-    bool flat;
-    union {
-        rast_shade_setup shade;
-        rast_window_vertex corner[3];
-    };
+    rast_shade_setup shade;
 } rast_setup_prim;
 
 typedef enum rast_setup_result {
@@ -350,15 +340,6 @@ bool rast_snap_vertex(const rast_window_vertex *v, int64_t *x, int64_t *y);
 rast_setup_result rast_setup_triangle_snapped(const rast_window_vertex *const v[3],
                                               const int64_t *const snapped[3], rast_cull cull,
                                               rast_shading shading, rast_setup_prim *out);
-/* The same with the planes left for later: a triangle that can draw
- * something keeps its vertices (shaded false) for rast_setup_shade. */
-rast_setup_result rast_setup_triangle_later(const rast_window_vertex *const v[3],
-                                            const int64_t *const snapped[3], rast_cull cull,
-                                            rast_shading shading, rast_setup_prim *out);
-/* Fit the planes of a triangle set up for later from its vertices, in
- * place (nothing when shaded): the same planes rast_setup_triangle_snapped
- * fits. */
-void rast_setup_shade(rast_setup_prim *p);
 
 /* ---- line.c / point.c ------------------------------------------------ */
 

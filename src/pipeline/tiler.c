@@ -142,16 +142,7 @@ static void draw_tile(rast_tiler *t, chunk *c, uint32_t tile, worker_slot *w)
     rast_block_target bt = rast_block_target_of(t->fb, t->zr);
     bt.probes = t->probes;
     for (uint32_t k = 0; k < b->count; k++) {
-        const rast_prim *p = &c->prims[b->idx[k]];
-        if (p->s.shaded) {
-            rast_prim_raster(p, r, t->kernel, &bt);
-            continue;
-        }
-        /* Planes left for the drawing threads: fitted into a copy, since
-         * other workers may draw the same primitive in their tiles. */
-        rast_prim shaded = *p;
-        rast_setup_shade(&shaded.s);
-        rast_prim_raster(&shaded, r, t->kernel, &bt);
+        rast_prim_raster(&c->prims[b->idx[k]], r, t->kernel, &bt);
     }
     b->count = 0;
     w->tested += bt.tested;
