@@ -16,6 +16,7 @@
 #include "pipeline/block.h"
 #include "pipeline/color.h"
 
+#include <float.h>
 #include <string.h>
 
 /* The attributes at the start of one row of the block. */
@@ -40,10 +41,16 @@ static inline rast_row_values rast_row_start(const rast_block_job *j, int r)
  * fraction bits, so the sum is rounded by the FPU's mode, which is to
  * nearest even unless a program changed it (the SIMD kernels, and
  * llvmpipe, assume the same). Two additions, against rast_round_half_even's
- * dozen instructions for any mode. */
+ * dozen instructions for any mode. Where doubles are evaluated in a wider
+ * format (FLT_EVAL_METHOD != 0, the x87 unit) the sum would not be rounded
+ * to a double, so the portable rounding is used there. */
 static inline uint32_t rast_pixel_round(double v)
 {
+#if FLT_EVAL_METHOD == 0
     return (uint32_t)((v + 0x1p52) - 0x1p52);
+#else
+    return (uint32_t)rast_round_half_even(v);
+#endif
 }
 
 /* GL's window depth in float (clamped to [0, zmax]; NaN lands on 0) to the
