@@ -51,6 +51,9 @@ typedef struct work {
     rast_color *back;
     size_t back_cap;
     bool back_on;
+    /* Every vertex of the object lies inside the volume, so pass 2 was
+     * skipped: the pieces are the mesh's own triangles (pieces_of). */
+    bool all_inside;
 } work;
 
 struct rast_renderer {
@@ -437,19 +440,43 @@ static bool seen_from_behind(const int64_t *const snapped[3])
     return rast_snapped_area(x, y) < 0;
 }
 
+/* The triangle pieces pass 3 draws: the index triples (count indices)
+ * and for each piece its mesh triangle (NULL: piece k is triangle k). */
+typedef struct pieces {
+    const uint32_t *idx;
+    const uint32_t *source;
+    size_t count;
+} pieces;
+
+static pieces pieces_of(const work *w, const rast_object *obj)
+{
+    if (w->all_inside) {
+        pieces own = {obj->mesh.indices, NULL, obj->mesh.index_count};
+        return own;
+    }
+    pieces clipped = {w->prim, w->source, w->prim_count};
+    return clipped;
+}
+
+static uint32_t piece_source(const pieces *ps, size_t k)
+{
+    return ps->source != NULL ? ps->source[k] : (uint32_t)k;
+}
+
 /* Pass 3 for the triangle pieces from piece `from` on. */
 static rast_status raster_triangles(render_ctx *c, const rast_object *obj, size_t from,
                                     rast_error *err)
 {
     const work *w = c->w;
+    const pieces ps = pieces_of(w, obj);
     triangle_fate fate = FATE_EMPTY;
     rast_status st = RAST_OK;
-    for (size_t p = 3 * from; st == RAST_OK && p + 3 <= w->prim_count; p += 3) {
-        if (p > 3 * from && w->source[p / 3] != w->source[p / 3 - 1]) {
+    for (size_t p = 3 * from; st == RAST_OK && p + 3 <= ps.count; p += 3) {
+        if (p > 3 * from && piece_source(&ps, p / 3) != piece_source(&ps, p / 3 - 1)) {
             count_triangle(c->stats, fate); /* the previous triangle's last piece */
             fate = FATE_EMPTY;
         }
-        const uint32_t *idx = w->prim + p;
+        const uint32_t *idx = ps.idx + p;
         const rast_window_vertex *v[3] = {&w->win[idx[0]], &w->win[idx[1]], &w->win[idx[2]]};
         const int64_t *snapped[3] = {&w->snap[2 * idx[0]], &w->snap[2 * idx[1]],
                                      &w->snap[2 * idx[2]]};
@@ -473,7 +500,7 @@ static rast_status raster_triangles(render_ctx *c, const rast_object *obj, size_
             r = rast_setup_triangle_snapped(v, snapped, obj->cull, obj->shading, &slot->s);
         }
         slot->object = c->object;
-        slot->source = w->source[p / 3];
+        slot->source = piece_source(&ps, p / 3);
         if (c->tracing_triangles) {
             rast_trace_triangle_piece(&c->tri, p / 3 - from, v, snapped, obj->cull, r, slot);
         }
@@ -484,7 +511,7 @@ static rast_status raster_triangles(render_ctx *c, const rast_object *obj, size_
             fate = FATE_CULLED;
         }
     }
-    if (w->prim_count > 3 * from) {
+    if (ps.count > 3 * from) {
         count_triangle(c->stats, fate);
     }
     return st;
@@ -571,6 +598,17 @@ static void vertex_task(void *ctx, size_t task)
             w->code[i] = RAST_CLIP_DEGENERATE;
         }
     }
+}
+
+/* Whether every vertex has clip code 0: inside all six planes, with
+ * window coordinates. */
+static bool codes_all_inside(const unsigned *code, size_t vertices)
+{
+    unsigned any = 0;
+    for (size_t i = 0; i < vertices; i++) {
+        any |= code[i];
+    }
+    return any == 0;
 }
 
 /* Whether every vertex of the object's mesh has w <= 0 in clip
@@ -690,8 +728,15 @@ static rast_status render_object(render_ctx *c, size_t index, rast_error *err)
     c->tracing_triangles = traced(c, index) && m->primitive == RAST_TRIANGLES && !c->tri.stopped;
     c->tri.t = &mats.t;
     double t2 = t1;
+    /* A mesh wholly inside the volume (the common case) needs no clip
+     * pass: every triangle is drawn as it is, from the mesh's indices. */
+    w->all_inside = !c->tracing_triangles && m->primitive == RAST_TRIANGLES &&
+                    codes_all_inside(w->code, m->vertex_count);
     if (c->tracing_triangles) {
         st = traced_triangles(c, obj, &mats.t, err);
+    } else if (w->all_inside) {
+        c->stats->triangles_in += m->index_count / 3;
+        st = raster_pass(c, obj, err);
     } else {
         st = clip_pass(c, obj, &mats.t, err);
         t2 = now_ms();

@@ -221,6 +221,55 @@ static void stats_count_each_triangle_once(void **state)
     scene_render_free(&s, &fb);
 }
 
+/* A mesh whose every vertex lies inside the volume skips the clip pass and
+ * is drawn from its own indices; one vertex outside (used by no triangle)
+ * sends the same triangles through the clip pass. Both give the same
+ * pixels, depths and counts. */
+static void mesh_inside_needs_no_clip_pass(void **state)
+{
+    (void)state;
+    enum { N = 40 };
+    rast_vec3 pos[N + 1];
+    rast_color col[N + 1];
+    uint32_t idx[3 * (N - 2)];
+    rast_test_rng rng = rast_test_rng_seed(7);
+    for (int i = 0; i < N; i++) {
+        pos[i] = (rast_vec3){rast_test_rng_uniform(&rng, -0.8, 0.8),
+                             rast_test_rng_uniform(&rng, -0.8, 0.8),
+                             rast_test_rng_uniform(&rng, -4, -2)};
+        col[i] = (rast_color){rast_test_rng_uniform(&rng, 0, 1), rast_test_rng_uniform(&rng, 0, 1),
+                              rast_test_rng_uniform(&rng, 0, 1), 1};
+    }
+    for (int i = 0; i < N - 2; i++) {
+        idx[3 * i] = (uint32_t)i;
+        idx[3 * i + 1] = (uint32_t)(i + 1);
+        idx[3 * i + 2] = (uint32_t)(i + 2);
+    }
+    pos[N] = (rast_vec3){50, 0, -2}; /* far right of the volume */
+    col[N] = (rast_color){1, 1, 1, 1};
+    rast_framebuffer fb[2];
+    rast_render_stats st[2];
+    for (int k = 0; k < 2; k++) {
+        rast_scene s;
+        scene_build_init(&s, 48, 40);
+        scene_build_add(&s, RAST_TRIANGLES, k == 0 ? N : N + 1, pos, col, 3 * (N - 2), idx);
+        scene_render(&s, &fb[k], &st[k]);
+        scene_build_free(&s);
+    }
+    assert_true(st[0].ms_clip == 0.0); /* no clip pass: the pieces are the mesh's */
+    assert_int_equal(st[0].triangles_in, N - 2);
+    assert_int_equal(st[1].triangles_in, N - 2);
+    assert_int_equal(st[0].triangles_drawn, st[1].triangles_drawn);
+    assert_int_equal(st[0].triangles_empty, st[1].triangles_empty);
+    assert_int_equal(st[0].pixels_tested, st[1].pixels_tested);
+    assert_int_equal(st[0].pixels_written, st[1].pixels_written);
+    assert_true(st[0].pixels_written > 200);
+    assert_memory_equal(fb[0].rgba, fb[1].rgba, 4u * 48u * 40u);
+    assert_memory_equal(fb[0].depth, fb[1].depth, sizeof *fb[0].depth * 48u * 40u);
+    rast_framebuffer_free(&fb[0]);
+    rast_framebuffer_free(&fb[1]);
+}
+
 static void errors_are_reported(void **state)
 {
     (void)state;
@@ -376,6 +425,7 @@ int main(void)
         cmocka_unit_test(back_faces_culled),
         cmocka_unit_test(clipped_and_behind_the_eye),
         cmocka_unit_test(stats_count_each_triangle_once),
+        cmocka_unit_test(mesh_inside_needs_no_clip_pass),
         cmocka_unit_test(errors_are_reported),
         cmocka_unit_test(progress_is_reported),
         cmocka_unit_test(ch3_notes_example_trace),
