@@ -315,6 +315,52 @@ rast_trace_test(default_embedded
   ARGS render --trace -o ${RENDER_OUT}/trace-embedded.png
   LINES ${DEFAULT_MATRICES})
 
+# Chapter 1's 2D scenes: T_w . S . T_v as `--trace` prints it, the three
+# rows right after the heading and before the first 2D object, each the
+# notes' answer. rast_trace_2d_matrix(NAME SCENE ROW1 ROW2 ROW3), a row's
+# three numbers as regexes separated by " +".
+function(rast_trace_2d_matrix name scene r1 r2 r3)
+  rast_trace_test(${name}
+    ARGS render --trace ${RENDER_SCENES}/${scene}.scene -o ${RENDER_OUT}/trace-${scene}.png
+    LINES "^T_w \\. S \\. T_v =$"
+          "^  ${ROW}${r1}${END}$" "^  ${ROW}${r2}${END}$" "^  ${ROW}${r3}${END}$"
+          "^2D object 0: ")
+endfunction()
+# §1.2 example 1(a): (1, 1)-(3, 5) onto the whole screen.
+rast_trace_2d_matrix(window2d_1_2_example_1a window2d-1-2-example-1a
+  "0\\.5 +0 +0" "0 +0\\.25 +0" "-0\\.5 +-0\\.25 +1")
+# Tutorial 1: (2, 3)-(4, 7) onto (a) the whole screen, (b) (0.1, 0.3)-(0.4, 0.5).
+rast_trace_2d_matrix(window2d_1_2_tutorial_1a window2d-1-2-tutorial-1a
+  "0\\.5 +0 +0" "0 +0\\.25 +0" "-1 +-0\\.75 +1")
+rast_trace_2d_matrix(window2d_1_2_tutorial_1b window2d-1-2-tutorial-1b
+  "0\\.15 +0 +0" "0 +0\\.05 +0" "-0\\.2 +0\\.15 +1")
+# Tutorial 3: the first stage T_1 = (1/18 0 0; 0 1/18 0; 7/36 -1/18 1)
+# (1/18 = 0.0556, 7/36 = 0.1944), and the overall T = (2 0 0; 0 2 0;
+# -1 -10 1) on the device 0..10, which is a tenth of it in the image's
+# normalised coordinates.
+rast_trace_2d_matrix(window2d_1_2_tutorial_3a_ndc window2d-1-2-tutorial-3a-ndc
+  "0\\.0556 +0 +0" "0 +0\\.0556 +0" "0\\.1944 +-0\\.0556 +1")
+rast_trace_2d_matrix(window2d_1_2_tutorial_3b_device window2d-1-2-tutorial-3b-device
+  "0\\.2 +0 +0" "0 +0\\.2 +0" "-0\\.1 +-1 +1")
+# Tutorial 5: the normalised screen onto the device 0..199 x 0..639. The
+# 2D map is the identity; the workstation transformation is N then T,
+# N = (2 0; 0 2; -1 -1) and T = (99.5 0; 0 319.5; 99.5 319.5) on x and y,
+# whose product is the notes' diag(199, 639): the screen's centre
+# (0.5, 0.5), the scene's last object, lands on the window point
+# (99.5, 319.5).
+rast_trace_2d_matrix(window2d_1_2_tutorial_5_identity window2d-1-2-tutorial-5-workstation
+  "1 +0 +0" "0 +1 +0" "0 +0 +1")
+rast_trace_test(window2d_1_2_tutorial_5_workstation
+  ARGS render --trace ${RENDER_SCENES}/window2d-1-2-tutorial-5-workstation.scene
+       -o ${RENDER_OUT}/trace-window2d-1-2-tutorial-5.png
+  LINES "^object 8: points2d, 1 vertices"
+        "^N =$" "^  ${ROW}2 +0 +0 +0${END}$" "^  ${ROW}0 +2 +0 +0${END}$"
+        "^  ${ROW}0 +0 +1 +0${END}$" "^  ${ROW}-1 +-1 +0 +1${END}$"
+        "^T =$" "^  ${ROW}99\\.5 +0 +0 +0${END}$" "^  ${ROW}0 +319\\.5 +0 +0${END}$"
+        "^  ${ROW}0 +0 +[0-9.]+ +0${END}$" "^  ${ROW}99\\.5 +319\\.5 +[0-9.]+ +1${END}$"
+        "^  object +\\(0\\.5, 0\\.5, 0, 1\\)$"
+        "^  window +\\(99\\.5, 319\\.5, ")
+
 # ---- the benchmark scenes still load ----
 # scenes/bench/*.scene (rast-bench's default run) and the scaling series of
 # scenes/bench/scaling/ (bench_parse_scaling_<name>).
