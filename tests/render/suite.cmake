@@ -298,6 +298,39 @@ rast_trace_test(projection_per_3_2_3
         "^  Per +\\(-12, -20, -14, -6\\)"
         "^  image +\\(2, 3\\.3333, 2\\.3333\\)"
         "^  clip +\\(.*, 6\\)")
+# Chapter 3's projections of single points and a segment, each the notes'
+# answer: rast_trace_projection(NAME CAMERA LINES...) runs `--trace` on
+# scenes/NAME.scene, finds the camera line CAMERA, then LINES in order.
+function(rast_trace_projection name camera)
+  string(MAKE_C_IDENTIFIER "${name}" id)
+  rast_trace_test(${id}
+    ARGS render --trace ${RENDER_SCENES}/${name}.scene -o ${RENDER_OUT}/trace-${name}.png
+    LINES "^camera: ${camera}" ${ARGN})
+endfunction()
+# §3.2.3 example 1: (2, -3, 4) from C(1, 2, 1): the notes' row
+# (12, -46, 32, 2), the image (6, -23, 16).
+rast_trace_projection(projection-per-3-2-3-example-1 "Per onto the plane x - 2y - 3z = 4"
+  "^vertex 0" "^  Per +\\(12, -46, 32, 2\\)$" "^  image +\\(6, -23, 16\\)$")
+# Tutorial 1: (-1, 4, 3) onto 5x - 2y + 3z = 2 -> (-4/19, 70/19, 66/19).
+rast_trace_projection(projection-orthographic-tutorial-1 "T_orth onto the plane 5x - 2y \\+ 3z = 2"
+  "^vertex 0" "^  T_orth +\\(-8, 140, 132, 38\\)$" "^  image +\\(-0\\.2105, 3\\.6842, 3\\.4737\\)$")
+# Tutorial 2: onto x + y + 2z = 0, (1, 1, 2) -> O and (-1, 4, -3) ->
+# (-0.5, 4.5, -2).
+rast_trace_projection(projection-orthographic-tutorial-2 "T_orth onto the plane x \\+ y \\+ 2z = 0"
+  "^vertex 0" "^  image +\\(0, 0, 0\\)$" "^vertex 1" "^  T_orth +\\(-3, 27, -12, 6\\)$"
+  "^  image +\\(-0\\.5, 4\\.5, -2\\)$")
+# Tutorials 6 and 9: (5, 4, -6) onto 2x + 3y - z = 3 from the origin ->
+# (15/28, 3/7, -9/14), from (1, -1, 1) -> (5/3, -1/6, -1/6) by the row
+# (50, -5, -5, 30).
+rast_trace_projection(projection-per-tutorial-6 "Per_n onto the plane 2x \\+ 3y - z = 3"
+  "^vertex 0" "^  image +\\(0\\.5357, 0\\.4286, -0\\.6429\\)$")
+rast_trace_projection(projection-per-tutorial-9 "Per onto the plane 2x \\+ 3y - z = 3"
+  "^vertex 0" "^  Per +\\(50, -5, -5, 30\\)$" "^  image +\\(1\\.6667, -0\\.1667, -0\\.1667\\)$")
+# Tutorial 7 (as docs/errata.md ch3-tut7 corrects it): the ends go to
+# (2/5)(-1, 2, -4) and (2/15)(1, 5, -9).
+rast_trace_projection(projection-per-tutorial-7 "Per_n onto the plane x \\+ y - z = 2"
+  "^vertex 0" "^  image +\\(-0\\.4, 0\\.8, -1\\.6\\)$"
+  "^vertex 1" "^  image +\\(0\\.1333, 0\\.6667, -1\\.2\\)$")
 # The default scene (near 1, far 10, 512 x 512): N(1, 10) has
 # (f + n)/(f - n) = 11/9 and 2fn/(f - n) = 20/9; T (§3.2.4) scales by
 # (256, 256, ZR/2) and moves by (256, 256, ZR/2), ZR = 2^24 - 1.
