@@ -327,10 +327,12 @@ rast_trace_projection(projection-per-tutorial-6 "Per_n onto the plane 2x \\+ 3y 
 rast_trace_projection(projection-per-tutorial-9 "Per onto the plane 2x \\+ 3y - z = 3"
   "^vertex 0" "^  Per +\\(50, -5, -5, 30\\)$" "^  image +\\(1\\.6667, -0\\.1667, -0\\.1667\\)$")
 # Tutorial 7 (as docs/errata.md ch3-tut7 corrects it): the ends go to
-# (2/5)(-1, 2, -4) and (2/15)(1, 5, -9).
-rast_trace_projection(projection-per-tutorial-7 "Per_n onto the plane x \\+ y - z = 2"
-  "^vertex 0" "^  image +\\(-0\\.4, 0\\.8, -1\\.6\\)$"
+# (2/5)(-1, 2, -4) and (2/15)(1, 5, -9), as points (object 0) and as the
+# segment's ends (object 1).
+set(TUT7_ENDS "^vertex 0" "^  image +\\(-0\\.4, 0\\.8, -1\\.6\\)$"
   "^vertex 1" "^  image +\\(0\\.1333, 0\\.6667, -1\\.2\\)$")
+rast_trace_projection(projection-per-tutorial-7 "Per_n onto the plane x \\+ y - z = 2"
+  ${TUT7_ENDS} "^object 1: lines" ${TUT7_ENDS})
 # The default scene (near 1, far 10, 512 x 512): N(1, 10) has
 # (f + n)/(f - n) = 11/9 and 2fn/(f - n) = 20/9; T (§3.2.4) scales by
 # (256, 256, ZR/2) and moves by (256, 256, ZR/2), ZR = 2^24 - 1.
