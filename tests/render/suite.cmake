@@ -311,6 +311,12 @@ endfunction()
 # (12, -46, 32, 2), the image (6, -23, 16).
 rast_trace_projection(projection-per-3-2-3-example-1 "Per onto the plane x - 2y - 3z = 4"
   "^vertex 0" "^  Per +\\(12, -46, 32, 2\\)$" "^  image +\\(6, -23, 16\\)$")
+# §3.2.1 example 2(b), D = 1: the matrix's row for P1 has w = -1 (P1 is
+# behind the centre, outside the volume: docs/errata.md ch3-per-ex2b);
+# P2 is its own image.
+rast_trace_projection(projection-per-k-3-2-1-example-2 "Per_k onto the plane z = 0"
+  "^vertex 0" "^  Per_k +\\(-1, 1, 0, -1\\)$" "^  outside the volume"
+  "^vertex 1" "^  image +\\(2, -2, 0\\)$")
 # Tutorial 1: (-1, 4, 3) onto 5x - 2y + 3z = 2 -> (-4/19, 70/19, 66/19).
 rast_trace_projection(projection-orthographic-tutorial-1 "T_orth onto the plane 5x - 2y \\+ 3z = 2"
   "^vertex 0" "^  T_orth +\\(-8, 140, 132, 38\\)$" "^  image +\\(-0\\.2105, 3\\.6842, 3\\.4737\\)$")
