@@ -339,6 +339,18 @@ set(TUT7_ENDS "^vertex 0" "^  image +\\(-0\\.4, 0\\.8, -1\\.6\\)$"
   "^vertex 1" "^  image +\\(0\\.1333, 0\\.6667, -1\\.2\\)$")
 rast_trace_projection(projection-per-tutorial-7 "Per_n onto the plane x \\+ y - z = 2"
   ${TUT7_ENDS} "^object 1: lines" ${TUT7_ENDS})
+# Tutorials 11 and 12: the point's place in the cube, then on the screen
+# at 100 (tutorial 11) and 50 (tutorial 12) pixels to the screen's unit:
+# (1.094, 1.672) and (2.2, 5.3); tutorial 12's second point is outside.
+rast_trace_test(clip_volume_tutorial_11
+  ARGS render --trace ${RENDER_SCENES}/clip-volume-tutorial-11.scene
+       -o ${RENDER_OUT}/trace-clip-volume-tutorial-11.png
+  LINES "^vertex 0" "^  cube +\\(0\\.0625, -0\\.4375, " "^  window +\\(109\\.375, 167\\.1875, ")
+rast_trace_test(clip_volume_tutorial_12
+  ARGS render --trace ${RENDER_SCENES}/clip-volume-tutorial-12.scene
+       -o ${RENDER_OUT}/trace-clip-volume-tutorial-12.png
+  LINES "^vertex 0" "^  cube +\\(0\\.1, 0\\.2, " "^  window +\\(110, 265, "
+        "^vertex 1" "^  cube +\\(0\\.3333, 1\\.3333, " "^  outside the volume")
 # The default scene (near 1, far 10, 512 x 512): N(1, 10) has
 # (f + n)/(f - n) = 11/9 and 2fn/(f - n) = 20/9; T (§3.2.4) scales by
 # (256, 256, ZR/2) and moves by (256, 256, ZR/2), ZR = 2^24 - 1.
