@@ -298,6 +298,59 @@ rast_trace_test(projection_per_3_2_3
         "^  Per +\\(-12, -20, -14, -6\\)"
         "^  image +\\(2, 3\\.3333, 2\\.3333\\)"
         "^  clip +\\(.*, 6\\)")
+# Chapter 3's projections of single points and a segment, each the notes'
+# answer: rast_trace_projection(NAME CAMERA LINES...) runs `--trace` on
+# scenes/NAME.scene, finds the camera line CAMERA, then LINES in order.
+function(rast_trace_projection name camera)
+  string(MAKE_C_IDENTIFIER "${name}" id)
+  rast_trace_test(${id}
+    ARGS render --trace ${RENDER_SCENES}/${name}.scene -o ${RENDER_OUT}/trace-${name}.png
+    LINES "^camera: ${camera}" ${ARGN})
+endfunction()
+# §3.2.3 example 1: (2, -3, 4) from C(1, 2, 1): the notes' row
+# (12, -46, 32, 2), the image (6, -23, 16).
+rast_trace_projection(projection-per-3-2-3-example-1 "Per onto the plane x - 2y - 3z = 4"
+  "^vertex 0" "^  Per +\\(12, -46, 32, 2\\)$" "^  image +\\(6, -23, 16\\)$")
+# §3.2.1 example 2(b), D = 1: the matrix's row for P1 has w = -1 (P1 is
+# behind the centre, outside the volume: docs/errata.md ch3-per-ex2b);
+# P2 is its own image.
+rast_trace_projection(projection-per-k-3-2-1-example-2 "Per_k onto the plane z = 0"
+  "^vertex 0" "^  Per_k +\\(-1, 1, 0, -1\\)$" "^  outside the volume"
+  "^vertex 1" "^  image +\\(2, -2, 0\\)$")
+# Tutorial 1: (-1, 4, 3) onto 5x - 2y + 3z = 2 -> (-4/19, 70/19, 66/19).
+rast_trace_projection(projection-orthographic-tutorial-1 "T_orth onto the plane 5x - 2y \\+ 3z = 2"
+  "^vertex 0" "^  T_orth +\\(-8, 140, 132, 38\\)$" "^  image +\\(-0\\.2105, 3\\.6842, 3\\.4737\\)$")
+# Tutorial 2: onto x + y + 2z = 0, (1, 1, 2) -> O and (-1, 4, -3) ->
+# (-0.5, 4.5, -2).
+rast_trace_projection(projection-orthographic-tutorial-2 "T_orth onto the plane x \\+ y \\+ 2z = 0"
+  "^vertex 0" "^  image +\\(0, 0, 0\\)$" "^vertex 1" "^  T_orth +\\(-3, 27, -12, 6\\)$"
+  "^  image +\\(-0\\.5, 4\\.5, -2\\)$")
+# Tutorials 6 and 9: (5, 4, -6) onto 2x + 3y - z = 3 from the origin ->
+# (15/28, 3/7, -9/14), from (1, -1, 1) -> (5/3, -1/6, -1/6) by the row
+# (50, -5, -5, 30).
+rast_trace_projection(projection-per-tutorial-6 "Per_n onto the plane 2x \\+ 3y - z = 3"
+  "^vertex 0" "^  image +\\(0\\.5357, 0\\.4286, -0\\.6429\\)$")
+rast_trace_projection(projection-per-tutorial-9 "Per onto the plane 2x \\+ 3y - z = 3"
+  "^vertex 0" "^  Per +\\(50, -5, -5, 30\\)$" "^  image +\\(1\\.6667, -0\\.1667, -0\\.1667\\)$")
+# Tutorial 7 (as docs/errata.md ch3-tut7 corrects it): the ends go to
+# (2/5)(-1, 2, -4) and (2/15)(1, 5, -9), as points (object 0) and as the
+# segment's ends (object 1).
+set(TUT7_ENDS "^vertex 0" "^  image +\\(-0\\.4, 0\\.8, -1\\.6\\)$"
+  "^vertex 1" "^  image +\\(0\\.1333, 0\\.6667, -1\\.2\\)$")
+rast_trace_projection(projection-per-tutorial-7 "Per_n onto the plane x \\+ y - z = 2"
+  ${TUT7_ENDS} "^object 1: lines" ${TUT7_ENDS})
+# Tutorials 11 and 12: the point's place in the cube, then on the screen
+# at 100 (tutorial 11) and 50 (tutorial 12) pixels to the screen's unit:
+# (1.094, 1.672) and (2.2, 5.3); tutorial 12's second point is outside.
+rast_trace_test(clip_volume_tutorial_11
+  ARGS render --trace ${RENDER_SCENES}/clip-volume-tutorial-11.scene
+       -o ${RENDER_OUT}/trace-clip-volume-tutorial-11.png
+  LINES "^vertex 0" "^  cube +\\(0\\.0625, -0\\.4375, " "^  window +\\(109\\.375, 167\\.1875, ")
+rast_trace_test(clip_volume_tutorial_12
+  ARGS render --trace ${RENDER_SCENES}/clip-volume-tutorial-12.scene
+       -o ${RENDER_OUT}/trace-clip-volume-tutorial-12.png
+  LINES "^vertex 0" "^  cube +\\(0\\.1, 0\\.2, " "^  window +\\(110, 265, "
+        "^vertex 1" "^  cube +\\(0\\.3333, 1\\.3333, " "^  outside the volume")
 # The default scene (near 1, far 10, 512 x 512): N(1, 10) has
 # (f + n)/(f - n) = 11/9 and 2fn/(f - n) = 20/9; T (§3.2.4) scales by
 # (256, 256, ZR/2) and moves by (256, 256, ZR/2), ZR = 2^24 - 1.
@@ -314,6 +367,52 @@ rast_trace_test(default_scene
 rast_trace_test(default_embedded
   ARGS render --trace -o ${RENDER_OUT}/trace-embedded.png
   LINES ${DEFAULT_MATRICES})
+
+# Chapter 1's 2D scenes: T_w . S . T_v as `--trace` prints it, the three
+# rows right after the heading and before the first 2D object, each the
+# notes' answer. rast_trace_2d_matrix(NAME SCENE ROW1 ROW2 ROW3), a row's
+# three numbers as regexes separated by " +".
+function(rast_trace_2d_matrix name scene r1 r2 r3)
+  rast_trace_test(${name}
+    ARGS render --trace ${RENDER_SCENES}/${scene}.scene -o ${RENDER_OUT}/trace-${scene}.png
+    LINES "^T_w \\. S \\. T_v =$"
+          "^  ${ROW}${r1}${END}$" "^  ${ROW}${r2}${END}$" "^  ${ROW}${r3}${END}$"
+          "^2D object 0: ")
+endfunction()
+# §1.2 example 1(a): (1, 1)-(3, 5) onto the whole screen.
+rast_trace_2d_matrix(window2d_1_2_example_1a window2d-1-2-example-1a
+  "0\\.5 +0 +0" "0 +0\\.25 +0" "-0\\.5 +-0\\.25 +1")
+# Tutorial 1: (2, 3)-(4, 7) onto (a) the whole screen, (b) (0.1, 0.3)-(0.4, 0.5).
+rast_trace_2d_matrix(window2d_1_2_tutorial_1a window2d-1-2-tutorial-1a
+  "0\\.5 +0 +0" "0 +0\\.25 +0" "-1 +-0\\.75 +1")
+rast_trace_2d_matrix(window2d_1_2_tutorial_1b window2d-1-2-tutorial-1b
+  "0\\.15 +0 +0" "0 +0\\.05 +0" "-0\\.2 +0\\.15 +1")
+# Tutorial 3: the first stage T_1 = (1/18 0 0; 0 1/18 0; 7/36 -1/18 1)
+# (1/18 = 0.0556, 7/36 = 0.1944), and the overall T = (2 0 0; 0 2 0;
+# -1 -10 1) on the device 0..10, which is a tenth of it in the image's
+# normalised coordinates.
+rast_trace_2d_matrix(window2d_1_2_tutorial_3a_ndc window2d-1-2-tutorial-3a-ndc
+  "0\\.0556 +0 +0" "0 +0\\.0556 +0" "0\\.1944 +-0\\.0556 +1")
+rast_trace_2d_matrix(window2d_1_2_tutorial_3b_device window2d-1-2-tutorial-3b-device
+  "0\\.2 +0 +0" "0 +0\\.2 +0" "-0\\.1 +-1 +1")
+# Tutorial 5: the normalised screen onto the device 0..199 x 0..639. The
+# 2D map is the identity; the workstation transformation is N then T,
+# N = (2 0; 0 2; -1 -1) and T = (99.5 0; 0 319.5; 99.5 319.5) on x and y,
+# whose product is the notes' diag(199, 639): the screen's centre
+# (0.5, 0.5), the scene's last object, lands on the window point
+# (99.5, 319.5).
+rast_trace_2d_matrix(window2d_1_2_tutorial_5_identity window2d-1-2-tutorial-5-workstation
+  "1 +0 +0" "0 +1 +0" "0 +0 +1")
+rast_trace_test(window2d_1_2_tutorial_5_workstation
+  ARGS render --trace ${RENDER_SCENES}/window2d-1-2-tutorial-5-workstation.scene
+       -o ${RENDER_OUT}/trace-window2d-1-2-tutorial-5.png
+  LINES "^object 8: points2d, 1 vertices"
+        "^N =$" "^  ${ROW}2 +0 +0 +0${END}$" "^  ${ROW}0 +2 +0 +0${END}$"
+        "^  ${ROW}0 +0 +1 +0${END}$" "^  ${ROW}-1 +-1 +0 +1${END}$"
+        "^T =$" "^  ${ROW}99\\.5 +0 +0 +0${END}$" "^  ${ROW}0 +319\\.5 +0 +0${END}$"
+        "^  ${ROW}0 +0 +[0-9.]+ +0${END}$" "^  ${ROW}99\\.5 +319\\.5 +[0-9.]+ +1${END}$"
+        "^  object +\\(0\\.5, 0\\.5, 0, 1\\)$"
+        "^  window +\\(99\\.5, 319\\.5, ")
 
 # ---- the benchmark scenes still load ----
 # scenes/bench/*.scene (rast-bench's default run) and the scaling series of
