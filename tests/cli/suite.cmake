@@ -106,15 +106,13 @@ rast_cli_test(render_trace_2d_matrix --code 0
               --stdout "^T_w \\. S \\. T_v =$"
               -- ${RAST} render -q --trace ${EX2} -o ${W}/trace-2d-matrix.png)
 
-# --trace on tutorial 6's circular window (scenes/window2d-1-2-tutorial-6-circle.scene):
-# the notes' answer as the product, the per-pixel rule with the scene's
+# --trace on tutorial 6's circular window (scenes/window2d-1-2-tutorial-6-circle.scene;
+# the notes' answer as the product is trace_window2d_1_2_tutorial_6_circle in
+# tests/render): the per-pixel rule with the scene's
 # numbers, each point inside or outside the circle, and a point the square
 # keeps but the mask hides (in the rule a "." matches each ";", at which
 # CMake would split the argument).
 set(TUT6 ${S}/window2d-1-2-tutorial-6-circle.scene)
-rast_cli_test(render_trace_2d_circle_matrix --code 0
-              --stdout "T_w \\. S \\. T_v =\n  \\(       0\\.1         0         0 \\)\n  \\(         0       0\\.1         0 \\)\n  \\(       0\\.4       0\\.4         1 \\)\n"
-              -- ${RAST} render -q --trace ${TUT6} -o ${W}/trace-2d-circle-matrix.png)
 rast_cli_test(render_trace_2d_circle_rule --code 0
               --stdout "^  each primitive is clipped against the window's square below. then, per pixel, a pixel is kept when its centre \\(X, Y\\) = \\(x \\+ 1/2, y \\+ 1/2\\) in window coordinates has \\(X - 128\\)\\^2 \\+ \\(Y - 128\\)\\^2 <= 128\\^2 \\(a centre on the circle is kept\\). every other pixel is the background$"
               -- ${RAST} render -q --trace ${TUT6} -o ${W}/trace-2d-circle-rule.png)

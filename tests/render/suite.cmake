@@ -403,6 +403,13 @@ rast_trace_2d_matrix(window2d_1_2_tutorial_3b_device window2d-1-2-tutorial-3b-de
 # (99.5, 319.5).
 rast_trace_2d_matrix(window2d_1_2_tutorial_5_identity window2d-1-2-tutorial-5-workstation
   "1 +0 +0" "0 +1 +0" "0 +0 +1")
+# Tutorial 6's circles: T_w . S . T_v of their bounding squares, the
+# notes' answer, row by row after the heading.
+rast_trace_test(window2d_1_2_tutorial_6_circle
+  ARGS render --trace ${RENDER_SCENES}/window2d-1-2-tutorial-6-circle.scene
+       -o ${RENDER_OUT}/trace-window2d-1-2-tutorial-6.png
+  LINES "^T_w \\. S \\. T_v =$" "^  ${ROW}0\\.1 +0 +0${END}$" "^  ${ROW}0 +0\\.1 +0${END}$"
+        "^  ${ROW}0\\.4 +0\\.4 +1${END}$")
 rast_trace_test(window2d_1_2_tutorial_5_workstation
   ARGS render --trace ${RENDER_SCENES}/window2d-1-2-tutorial-5-workstation.scene
        -o ${RENDER_OUT}/trace-window2d-1-2-tutorial-5.png
