@@ -49,8 +49,8 @@ void rast_setup_cover(rast_setup_prim *p)
     }
     const lanes4 bits0 = ROW_BITS(0), bits1 = ROW_BITS(1), bits2 = ROW_BITS(2), bits3 = ROW_BITS(3);
     lanes4 m = (in0 & bits0) | (in1 & bits1) | (in2 & bits2) | (in3 & bits3);
-    m |= __builtin_shuffle(m, (lanes4){2, 3, 0, 1});
-    m |= __builtin_shuffle(m, (lanes4){1, 0, 3, 2});
+    m |= __builtin_shufflevector(m, m, 2, 3, 0, 1);
+    m |= __builtin_shufflevector(m, m, 1, 0, 3, 2);
     unsigned columns = (1u << w) - 1u, rows = (1u << (RAST_COVER_SIZE * h)) - 1u;
     p->cover = (uint16_t)((unsigned)m[0] & columns * 0x1111u & rows);
     p->covered = true;
