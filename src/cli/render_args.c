@@ -111,28 +111,24 @@ static rast_option_result render_option(const rast_picture_program *prog, int ar
     if (rast_args_option(argc, argv, i, "--pixel", &v)) {
         return pixel_option(prog, out, v);
     }
-    if (rast_args_option(argc, argv, i, "--label-boxes", &v)) {
+    /* The options that name a file or folder to write. */
+    const struct {
+        const char *name, *what;
+        const char **path;
+    } paths[] = {
+        {"--label-boxes", "a file", &out->label_boxes},
+        {"--circle-mask", "a file", &out->circle_mask},
+        {"--stages", "a folder", &out->stages},
+    };
+    for (size_t k = 0; k < sizeof paths / sizeof paths[0]; k++) {
+        if (!rast_args_option(argc, argv, i, paths[k].name, &v)) {
+            continue;
+        }
         if (v == NULL || *v == '\0') {
-            rast_args_usage_error(prog, "option --label-boxes needs a file");
+            rast_args_usage_error(prog, "option %s needs %s", paths[k].name, paths[k].what);
             return RAST_OPTION_BAD;
         }
-        out->label_boxes = v;
-        return RAST_OPTION_TAKEN;
-    }
-    if (rast_args_option(argc, argv, i, "--circle-mask", &v)) {
-        if (v == NULL || *v == '\0') {
-            rast_args_usage_error(prog, "option --circle-mask needs a file");
-            return RAST_OPTION_BAD;
-        }
-        out->circle_mask = v;
-        return RAST_OPTION_TAKEN;
-    }
-    if (rast_args_option(argc, argv, i, "--stages", &v)) {
-        if (v == NULL || *v == '\0') {
-            rast_args_usage_error(prog, "option --stages needs a folder");
-            return RAST_OPTION_BAD;
-        }
-        out->stages = v;
+        *paths[k].path = v;
         return RAST_OPTION_TAKEN;
     }
     if (rast_args_option(argc, argv, i, "--trace-object", &v)) {
