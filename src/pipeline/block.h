@@ -29,6 +29,7 @@
 #ifndef RAST_PIPELINE_BLOCK_H
 #define RAST_PIPELINE_BLOCK_H
 
+#include "pipeline/depth.h"
 #include "pipeline/stages.h"
 
 #include <stdbool.h>
@@ -110,7 +111,7 @@ static inline void rast_block_colour_corner(rast_block_job *job)
 
 /* 1 / (2^24 - 1): T's z to GL's window depth, which is what the blocks
  * interpolate (as llvmpipe does). */
-#define RAST_GL_DEPTH_SCALE (1.0 / 16777215.0)
+#define RAST_GL_DEPTH_SCALE (1.0 / RAST_DEPTH_GL_RANGE)
 
 /* Depth at the job's corner, from its double plane, rounded once to
  * float. */
