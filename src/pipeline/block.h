@@ -32,6 +32,7 @@
 #include "pipeline/depth.h"
 #include "pipeline/stages.h"
 
+#include <math.h>
 #include <stdbool.h>
 #include <stdint.h>
 
@@ -69,6 +70,10 @@ typedef struct rast_block_target {
     bool depth_double;          /* ZR past 2^24 - 1: depth in double, plain kernel only */
     uint32_t *coverage;         /* test hook (stages.h); plain kernel only */
     struct rast_probes *probes; /* pixel history (history.h): its blocks go to the plain kernel */
+    /* The depth floors of the tile being drawn, or NULL: for each of its
+     * 8 x 8 blocks, a value no stored depth of the block is below
+     * (rast_floor_at). Used and raised by the SIMD kernels only. */
+    uint32_t *floor;
     uint64_t tested, written;
 } rast_block_target;
 
@@ -84,6 +89,7 @@ typedef struct rast_block_job {
     int32_t e[4];         /* their values at the corner pixel */
     int32_t ea[4], eb[4]; /* their steps per column and per row */
     float z, dzdx, dzdy;
+    double zreach, zslack; /* rast_block_floor_steps */
     float w, dwdx, dwdy;
     float c[4], dcdx[4], dcdy[4];
     const rast_prim *prim;
@@ -120,6 +126,54 @@ static inline void rast_block_depth_corner(rast_block_job *job)
     const rast_attr_plane *z = &job->prim->s.shade.z;
     job->z = (float)((z->a0 + z->dadx * (double)job->x + z->dady * (double)job->y) *
                      RAST_GL_DEPTH_SCALE);
+}
+
+/* The depth floor. The depth test keeps a fragment only when it is nearer,
+ * that is larger (depth.h), so within a frame a stored depth never goes
+ * down: a value once below every depth of a block stays below them, however
+ * the block is drawn afterwards and by whichever kernel. A kernel that has
+ * read all 64 depths of a block after drawing it raises the block's floor
+ * to their least; a job none of whose pixels can come out above the floor
+ * fails the depth test everywhere, and the kernel only counts its covered
+ * pixels. The picture is the same with or without it.
+ *
+ * Whether no pixel of the job's rows can pass the depth test against
+ * stored depths of at least `floor`. The kernels compute a pixel's depth in
+ * float (block.h: two products and two sums from the corner, then the scale
+ * to 2^24 - 1 and the rounding); in double, the plane's largest value over
+ * the rows is bounded from above, each float operation's rounding by
+ * 2^-24 of its operands' size (one unit of the 24-bit depth per unit of
+ * size; four operations, counted twice over), and the scaling and rounding
+ * by two units. A NaN or infinite depth is never hidden. */
+/* The floors are kept tile by tile, the 64 blocks of a 64 x 64 tile
+ * together (the tiler's tile: tiler.h checks it), so that the threads
+ * drawing neighbouring tiles never write to the same cache line. */
+#define RAST_FLOOR_TILE 64
+
+/* In the floors of a tile, the floor of the block whose corner is pixel
+ * (x, y) of the framebuffer (multiples of 8). */
+static inline uint32_t *rast_floor_at(uint32_t *tile, int x, int y)
+{
+    const unsigned side = RAST_FLOOR_TILE / RAST_BLOCK_SIZE, mask = RAST_FLOOR_TILE - 1;
+    return tile + ((unsigned)y & mask) / RAST_BLOCK_SIZE * side +
+           ((unsigned)x & mask) / RAST_BLOCK_SIZE;
+}
+
+static inline bool rast_block_hidden(const rast_block_job *j, uint32_t floor)
+{
+    double z = (double)j->z;
+    double bound = (z + j->zreach) * RAST_DEPTH_GL_RANGE + 8.0 * fabs(z) + j->zslack;
+    return bound <= (double)floor;
+}
+
+/* The parts of that bound which are the same for every block: the depth's
+ * largest rise from a block's corner over its 8 x 8 pixels, and the
+ * rounding of the rises, 8 units per unit of their size, plus 2. */
+static inline void rast_block_floor_steps(rast_block_job *j)
+{
+    double dx = 7.0 * (double)j->dzdx, dy = 7.0 * (double)j->dzdy;
+    j->zreach = (dx > 0.0 ? dx : 0.0) + (dy > 0.0 ? dy : 0.0);
+    j->zslack = 8.0 * (fabs(dx) + fabs(dy)) + 2.0;
 }
 
 /* A kernel may write job's colour fields (rast_block_colour_corner). */

@@ -2,6 +2,15 @@
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
 
+/* The least of the eight lanes. */
+static inline int avx2_least(__m256i v)
+{
+    __m128i m = _mm_min_epi32(_mm256_castsi256_si128(v), _mm256_extracti128_si256(v, 1));
+    m = _mm_min_epi32(m, _mm_shuffle_epi32(m, 0x4e));
+    m = _mm_min_epi32(m, _mm_shuffle_epi32(m, 0xb1));
+    return _mm_cvtsi128_si32(m);
+}
+
 #define W  8
 #define VF __m256
 #define VI __m256i
@@ -19,6 +28,8 @@
 #define vi_store(p, v)  _mm256_storeu_si256((__m256i *)(void *)(p), v)
 #define vi_add(a, b)    _mm256_add_epi32(a, b)
 #define vi_cmpgt(a, b)  _mm256_cmpgt_epi32(a, b)
+#define vi_min(a, b)    _mm256_min_epi32(a, b)
+#define vi_least(a)     avx2_least(a)
 #define vi_and(a, b)    _mm256_and_si256(a, b)
 #define vi_or(a, b)     _mm256_or_si256(a, b)
 #define vi_andnot(m, a) _mm256_andnot_si256(m, a)

@@ -23,9 +23,9 @@
  *
  * The including file defines W, VF, VI, KERNEL (the function's name) and:
  *   vf_set1 vf_load vf_add vf_mul vf_div vf_max vf_min vf_cvt (to VI)
- *   vi_set1 vi_load vi_store vi_add vi_cmpgt vi_and vi_or vi_andnot vi_slli
- *   vi_bits (the lanes' sign bits as an int)
- *   vi_mul_lanes(a, first) (a * (first + k) in lane k)
+ *   vi_set1 vi_load vi_store vi_add vi_cmpgt vi_min vi_least (of the lanes) vi_and vi_or vi_andnot
+ * vi_slli vi_bits (the lanes' sign bits as an int) vi_mul_lanes(a, first) (a * (first + k) in lane
+ * k)
  */
 #include "pipeline/block.h"
 
@@ -71,9 +71,27 @@ static const uint32_t keep_of[16] = {
     KEEP(8u), KEEP(9u), KEEP(10u), KEEP(11u), KEEP(12u), KEEP(13u), KEEP(14u), KEEP(15u),
 };
 
-INLINE void block_init(const rast_block_job *j, simd_block *s)
+/* The crossing edges along the first row, their steps, and the box's
+ * columns: all that coverage needs. */
+INLINE void coverage_init(const rast_block_job *j, simd_block *s)
 {
     static const int32_t bits[RAST_BLOCK_SIZE] = {1, 2, 4, 8, 16, 32, 64, 128};
+    for (int e = 0; e < j->edge_count; e++) {
+        s->eb[e] = vi_set1(j->eb[e]);
+    }
+    for (int g = 0; g < GROUPS; g++) {
+        for (int e = 0; e < j->edge_count; e++) {
+            /* e + eb row + ea column, stepped exactly in 32 bits (block.h) */
+            s->e[e][g] =
+                vi_add(vi_set1(j->e[e] + j->eb[e] * j->row0), vi_mul_lanes(j->ea[e], g * W));
+        }
+        VI inside = vi_and(vi_set1((int32_t)j->col_mask), vi_load(bits + g * W));
+        s->col[g] = vi_cmpgt(inside, vi_set1(0));
+    }
+}
+
+INLINE void block_init(const rast_block_job *j, simd_block *s)
+{
     const rast_shade_setup *p = &j->prim->s.shade;
     s->ready = false;
     /* Set by colour_init before any use; zero here only so that GCC's
@@ -93,19 +111,10 @@ INLINE void block_init(const rast_block_job *j, simd_block *s)
     s->constant = vi_set1(constant & ~keep);
     s->keep = vi_set1(keep);
     s->cm = p->constant_mask;
-    for (int e = 0; e < j->edge_count; e++) {
-        s->eb[e] = vi_set1(j->eb[e]);
-    }
     for (int g = 0; g < GROUPS; g++) {
         s->dz[g] = vf_mul(vf_set1(j->dzdx), vf_load(lanes + g * W));
-        for (int e = 0; e < j->edge_count; e++) {
-            /* e + eb row + ea column, stepped exactly in 32 bits (block.h) */
-            s->e[e][g] =
-                vi_add(vi_set1(j->e[e] + j->eb[e] * j->row0), vi_mul_lanes(j->ea[e], g * W));
-        }
-        VI inside = vi_and(vi_set1((int32_t)j->col_mask), vi_load(bits + g * W));
-        s->col[g] = vi_cmpgt(inside, vi_set1(0));
     }
+    coverage_init(j, s);
 }
 
 /* The colour's corner values and steps, for the channels a body computes
@@ -157,9 +166,16 @@ INLINE VI unorm8(VF c)
  * each body below so that the compiler drops what a body does not need. */
 typedef enum channels {
     ALL_CONSTANT,   /* one RGBA word for the whole primitive */
-    ALPHA_CONSTANT, /* red, green, blue from their planes (some may be constant) */
-    ANY_CONSTANT,   /* all four from their planes */
+    RGB_VARY,       /* red, green, blue from their planes, alpha constant */
+    ALL_VARY,       /* all four from their planes */
+    ALPHA_CONSTANT, /* red, green, blue, some of them constant */
+    ANY_CONSTANT,   /* all four, some of them constant */
 } channels;
+
+/* The channels a body computes, and whether it must skip the constant
+ * ones among them. */
+#define CHANNELS(ch) ((ch) == RGB_VARY || (ch) == ALPHA_CONSTANT ? 3 : 4)
+#define MIXED(ch)    ((ch) == ALPHA_CONSTANT || (ch) == ANY_CONSTANT)
 
 /* The RGBA8 colours of group g of row r, as one int per pixel (r in the low
  * byte). A constant channel is skipped (the branch goes the same way for
@@ -174,8 +190,8 @@ INLINE VI colours(const simd_block *s, float fr, int g, channels ch, bool flat)
     /* The perspective divide, or its one value for the block. */
     VF ow = flat ? s->ow : vf_div(vf_set1(1.0f), vf_add(vf_set1(s->w + s->dwdy * fr), s->dw[g]));
     VI out = vi_set1(0);
-    for (int i = 0; i < (ch == ALPHA_CONSTANT ? 3 : 4); i++) {
-        if ((s->cm >> i) & 1u) {
+    for (int i = 0; i < CHANNELS(ch); i++) {
+        if (MIXED(ch) && ((s->cm >> i) & 1u)) {
             continue; /* constant: its byte comes from s->constant (the same branch every row) */
         }
         VF row = vf_set1(s->c[i] + s->dcdy[i] * fr);
@@ -195,8 +211,12 @@ typedef struct block_counts {
     unsigned tested, written;
 } block_counts;
 
+/* One group of W pixels of a row: depth, test, colour. With the depth test,
+ * *low takes the least of the depths the group leaves (the floor's new
+ * value, when the block is visited whole). */
 INLINE void group(rast_block_job *j, simd_block *s, float fr, int g, VI cov, uint32_t *depth,
-                  uint8_t *rgba, VF zmax, block_counts *n, bool depth_test, channels ch, bool flat)
+                  uint8_t *rgba, VF zmax, block_counts *n, VI *low, bool depth_test, channels ch,
+                  bool flat)
 {
     VI pass = cov;
     if (depth_test) {
@@ -204,31 +224,37 @@ INLINE void group(rast_block_job *j, simd_block *s, float fr, int g, VI cov, uin
         VI q = depth_of(z, zmax);
         VI stored = vi_load(depth);
         pass = vi_and(cov, vi_cmpgt(q, stored));
-        vi_store(depth, blend(pass, q, stored));
+        VI left = blend(pass, q, stored);
+        vi_store(depth, left);
+        *low = vi_min(*low, left);
     }
     int bits = vi_bits(pass);
     if (bits == 0) {
         return;
     }
     if (ch != ALL_CONSTANT && !s->ready) {
-        colour_init(j, s, ch == ALPHA_CONSTANT ? 3 : 4);
+        colour_init(j, s, CHANNELS(ch));
     }
     VI col = colours(s, fr, g, ch, flat);
     vi_store(rgba, blend(pass, col, vi_load(rgba)));
     n->written += (unsigned)__builtin_popcount((unsigned)bits);
 }
 
-INLINE void block_body(rast_block_job *j, rast_block_target *t, bool depth_test, channels ch,
-                       bool flat)
+/* floor: the block's depth floor when the body visits all its rows with
+ * the depth test, else NULL; it is raised to the least depth the block
+ * holds afterwards (the groups no pixel covers are read for it too). */
+INLINE void block_body(rast_block_job *j, rast_block_target *t, uint32_t *floor, int edges,
+                       bool depth_test, channels ch, bool flat)
 {
     simd_block s;
     block_init(j, &s);
-    const int edges = j->edge_count, width = t->width;
+    const int width = t->width;
     const VF zmax = vf_set1(t->zmax);
     size_t first = (size_t)(j->y + j->row0) * (size_t)width + (size_t)j->x;
     uint32_t *depth = t->depth + first;
     uint8_t *rgba = t->rgba + 4 * first;
     block_counts n = {0, 0};
+    VI low = vi_set1(INT32_MAX);
     for (int r = j->row0; r < j->row1; r++) {
         float fr = (float)r;
         for (int g = 0; g < GROUPS; g++) {
@@ -236,8 +262,10 @@ INLINE void block_body(rast_block_job *j, rast_block_target *t, bool depth_test,
             int bits = vi_bits(cov);
             if (bits != 0) {
                 n.tested += (unsigned)__builtin_popcount((unsigned)bits);
-                group(j, &s, fr, g, cov, depth + g * W, rgba + 4 * g * W, zmax, &n, depth_test, ch,
-                      flat);
+                group(j, &s, fr, g, cov, depth + g * W, rgba + 4 * g * W, zmax, &n, &low,
+                      depth_test, ch, flat);
+            } else if (floor != NULL) {
+                low = vi_min(low, vi_load(depth + g * W));
             }
             for (int e = 0; e < edges; e++) {
                 s.e[e][g] = vi_add(s.e[e][g], s.eb[e]);
@@ -246,33 +274,89 @@ INLINE void block_body(rast_block_job *j, rast_block_target *t, bool depth_test,
         depth += width;
         rgba += 4 * (size_t)width;
     }
+    if (floor != NULL) {
+        *floor = (uint32_t)vi_least(low); /* depths are below 2^24: positive */
+    }
     t->tested += n.tested;
     t->written += n.written;
 }
 
-/* One body per depth test, channel kind and constant 1/w: the branches on
- * them leave the row loop. */
-INLINE void body_for(rast_block_job *j, rast_block_target *t, bool depth_test, channels ch)
+/* A job the depth floor hides: nothing to draw, only its covered pixels to
+ * count, as the body would have. */
+INLINE void count_covered(const rast_block_job *j, rast_block_target *t)
 {
-    bool flat = j->dwdx == 0.0f && j->dwdy == 0.0f; /* 1/w constant: ow serves every lane */
-    if (ch == ALL_CONSTANT) {
-        block_body(j, t, depth_test, ALL_CONSTANT, false);
-    } else if (flat) {
-        block_body(j, t, depth_test, ch, true);
-    } else {
-        block_body(j, t, depth_test, ch, false);
+    unsigned rows = (unsigned)(j->row1 - j->row0);
+    if (j->edge_count == 0) {
+        t->tested += rows * (unsigned)__builtin_popcount(j->col_mask);
+        return;
+    }
+    simd_block s;
+    coverage_init(j, &s);
+    unsigned tested = 0;
+    for (unsigned r = 0; r < rows; r++) {
+        for (int g = 0; g < GROUPS; g++) {
+            tested +=
+                (unsigned)__builtin_popcount((unsigned)vi_bits(coverage(j->edge_count, &s, g)));
+            for (int e = 0; e < j->edge_count; e++) {
+                s.e[e][g] = vi_add(s.e[e][g], s.eb[e]);
+            }
+        }
+    }
+    t->tested += tested;
+}
+
+INLINE void body_for_edges(rast_block_job *j, rast_block_target *t, uint32_t *floor,
+                           bool depth_test, channels ch, bool flat)
+{
+    switch (j->edge_count) {
+    case 0:
+        block_body(j, t, floor, 0, depth_test, ch, flat);
+        break;
+    case 1:
+        block_body(j, t, floor, 1, depth_test, ch, flat);
+        break;
+    case 2:
+        block_body(j, t, floor, 2, depth_test, ch, flat);
+        break;
+    case 3:
+        block_body(j, t, floor, 3, depth_test, ch, flat);
+        break;
+    default:
+        block_body(j, t, floor, 4, depth_test, ch, flat);
+        break;
     }
 }
 
-INLINE void body_for_channels(rast_block_job *j, rast_block_target *t, bool depth_test)
+/* One body per depth test, channel kind, constant 1/w and number of
+ * crossing edges: the branches on them leave the row loop, and the loops
+ * over the edges unroll. */
+INLINE void body_for(rast_block_job *j, rast_block_target *t, uint32_t *floor, bool depth_test,
+                     channels ch)
+{
+    bool flat = j->dwdx == 0.0f && j->dwdy == 0.0f; /* 1/w constant: ow serves every lane */
+    if (ch == ALL_CONSTANT) {
+        body_for_edges(j, t, floor, depth_test, ALL_CONSTANT, false);
+    } else if (flat) {
+        body_for_edges(j, t, floor, depth_test, ch, true);
+    } else {
+        body_for_edges(j, t, floor, depth_test, ch, false);
+    }
+}
+
+INLINE void body_for_channels(rast_block_job *j, rast_block_target *t, uint32_t *floor,
+                              bool depth_test)
 {
     unsigned cm = j->prim->s.shade.constant_mask;
     if (cm == 0xfu) {
-        body_for(j, t, depth_test, ALL_CONSTANT);
+        body_for(j, t, floor, depth_test, ALL_CONSTANT);
+    } else if (cm == 0x8u) {
+        body_for(j, t, floor, depth_test, RGB_VARY);
+    } else if (cm == 0u) {
+        body_for(j, t, floor, depth_test, ALL_VARY);
     } else if (cm & 0x8u) {
-        body_for(j, t, depth_test, ALPHA_CONSTANT);
+        body_for(j, t, floor, depth_test, ALPHA_CONSTANT);
     } else {
-        body_for(j, t, depth_test, ANY_CONSTANT);
+        body_for(j, t, floor, depth_test, ANY_CONSTANT);
     }
 }
 
@@ -282,9 +366,20 @@ void KERNEL(rast_block_job *j, rast_block_target *t)
         rast_block_c(j, t);
         return;
     }
-    if ((j->prim->flags & RAST_PRIM_DEPTH_TEST) != 0) {
-        body_for_channels(j, t, true);
-    } else {
-        body_for_channels(j, t, false);
+    if ((j->prim->flags & RAST_PRIM_DEPTH_TEST) == 0) {
+        body_for_channels(j, t, NULL, false);
+        return;
     }
+    uint32_t *floor = NULL;
+    if (t->floor != NULL) {
+        floor = rast_floor_at(t->floor, j->x, j->y);
+        if (rast_block_hidden(j, *floor)) {
+            count_covered(j, t);
+            return;
+        }
+        if (j->row0 != 0 || j->row1 != RAST_BLOCK_SIZE) {
+            floor = NULL; /* part of the block only: its least depth is not known */
+        }
+    }
+    body_for_channels(j, t, floor, true);
 }

@@ -2,6 +2,21 @@
 #if defined(__x86_64__) || defined(__i386__)
 #include <emmintrin.h>
 
+/* SSE2 has no 32-bit minimum (SSE4.1's pminsd): a compare and a blend. */
+static inline __m128i sse2_min_epi32(__m128i a, __m128i b)
+{
+    __m128i a_greater = _mm_cmpgt_epi32(a, b);
+    return _mm_or_si128(_mm_and_si128(a_greater, b), _mm_andnot_si128(a_greater, a));
+}
+
+/* The least of the four lanes. */
+static inline int sse2_least(__m128i v)
+{
+    __m128i m = sse2_min_epi32(v, _mm_shuffle_epi32(v, 0x4e));
+    m = sse2_min_epi32(m, _mm_shuffle_epi32(m, 0xb1));
+    return _mm_cvtsi128_si32(m);
+}
+
 #define W  4
 #define VF __m128
 #define VI __m128i
@@ -19,6 +34,8 @@
 #define vi_store(p, v)  _mm_storeu_si128((__m128i *)(void *)(p), v)
 #define vi_add(a, b)    _mm_add_epi32(a, b)
 #define vi_cmpgt(a, b)  _mm_cmpgt_epi32(a, b)
+#define vi_min(a, b)    sse2_min_epi32(a, b)
+#define vi_least(a)     sse2_least(a)
 #define vi_and(a, b)    _mm_and_si128(a, b)
 #define vi_or(a, b)     _mm_or_si128(a, b)
 #define vi_andnot(m, a) _mm_andnot_si128(m, a)

@@ -64,7 +64,7 @@ bool rast_prim_finish(rast_prim *p, bool depth_test, int width, int height)
 
 rast_block_target rast_block_target_of(rast_framebuffer *fb, double zr)
 {
-    rast_block_target t = {fb->rgba, fb->depth, fb->width, zr, 1.0f, false, NULL, NULL, 0, 0};
+    rast_block_target t = {fb->rgba, fb->depth, fb->width, zr, 1.0f, false, NULL, NULL, NULL, 0, 0};
     if (zr <= RAST_DEPTH_GL_RANGE) {
         t.zmax = (float)(zr / RAST_DEPTH_GL_RANGE);
     } else {
@@ -129,6 +129,7 @@ static void shade_steps(const rast_shade_setup *sh, rast_block_job *job)
         job->dcdx[i] = (float)sh->cw[i].dadx;
         job->dcdy[i] = (float)sh->cw[i].dady;
     }
+    rast_block_floor_steps(job);
 }
 
 /* Where each edge crosses a row: x = k0 + k1 y on the line c + a x + b y =

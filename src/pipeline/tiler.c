@@ -33,6 +33,10 @@
  * chunk after chunk. */
 #define FIRST_CHUNK 2048
 
+/* The depth floors of one tile (block.h keeps them tile by tile). */
+_Static_assert(RAST_TILE_SIZE == RAST_FLOOR_TILE, "the floors are laid out by the tiler's tiles");
+#define FLOORS_PER_TILE ((RAST_TILE_SIZE / RAST_BLOCK_SIZE) * (RAST_TILE_SIZE / RAST_BLOCK_SIZE))
+
 typedef struct bin {
     uint32_t *idx;
     uint32_t count, cap;
@@ -89,6 +93,9 @@ struct rast_tiler {
     int tiles_x, tiles_y;
     uint8_t clear_row[4 * RAST_TILE_SIZE]; /* one tile's row of the background */
     uint32_t depth_clear;
+    /* The depth floor of every 8 x 8 block (block.h), tile by tile, set to
+     * depth_clear with its tile's pixels. */
+    uint32_t *floor;
     double zr;
     rast_block_kernel kernel;
     struct rast_probes *probes;
@@ -118,7 +125,8 @@ static rast_rect tile_rect(const rast_tiler *t, uint32_t tile)
     return r;
 }
 
-static void clear_rect(const rast_tiler *t, rast_rect r)
+/* The pixels of the tile at r, and the depth floors of its blocks. */
+static void clear_tile(const rast_tiler *t, uint32_t tile, rast_rect r)
 {
     rast_framebuffer *fb = t->fb;
     size_t n = (size_t)(r.x1 - r.x0);
@@ -129,18 +137,23 @@ static void clear_rect(const rast_tiler *t, rast_rect r)
             fb->depth[at + x] = t->depth_clear;
         }
     }
+    uint32_t *floor = t->floor + (size_t)tile * FLOORS_PER_TILE;
+    for (int k = 0; k < FLOORS_PER_TILE; k++) {
+        floor[k] = t->depth_clear;
+    }
 }
 
 static void draw_tile(rast_tiler *t, chunk *c, uint32_t tile, worker_slot *w)
 {
     rast_rect r = tile_rect(t, tile);
     if (!t->cleared[tile]) {
-        clear_rect(t, r);
+        clear_tile(t, tile, r);
         t->cleared[tile] = 1;
     }
     bin *b = &c->bins[tile];
     rast_block_target bt = rast_block_target_of(t->fb, t->zr);
     bt.probes = t->probes;
+    bt.floor = t->floor + (size_t)tile * FLOORS_PER_TILE;
     for (uint32_t k = 0; k < b->count; k++) {
         rast_prim_raster(&c->prims[b->idx[k]], r, t->kernel, &bt);
     }
@@ -275,6 +288,7 @@ void rast_tiler_destroy(rast_tiler *t)
         chunk_free(&t->chunks[i], t->tile_cap);
     }
     free(t->cleared);
+    free(t->floor);
     free(t->workers);
     free(t);
 }
@@ -342,10 +356,16 @@ static rast_status grow_tiles(rast_tiler *t, size_t tiles, rast_error *err)
         }
     }
     uint8_t *cleared = realloc(t->cleared, tiles);
-    if (cleared == NULL) {
+    if (cleared != NULL) {
+        t->cleared = cleared;
+    }
+    uint32_t *floor = realloc(t->floor, tiles * FLOORS_PER_TILE * sizeof *floor);
+    if (floor != NULL) {
+        t->floor = floor;
+    }
+    if (cleared == NULL || floor == NULL) {
         return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the tiles");
     }
-    t->cleared = cleared;
     t->tile_cap = tiles;
     return RAST_OK;
 }
