@@ -281,28 +281,44 @@ INLINE void block_body(rast_block_job *j, rast_block_target *t, uint32_t *floor,
     t->written += n.written;
 }
 
-/* A job the depth floor hides: nothing to draw, only its covered pixels to
- * count, as the body would have. */
-INLINE void count_covered(const rast_block_job *j, rast_block_target *t)
+/* The covered pixels of a job with `edges` crossing edges. */
+INLINE unsigned covered_pixels(const rast_block_job *j, int edges)
 {
-    unsigned rows = (unsigned)(j->row1 - j->row0);
-    if (j->edge_count == 0) {
-        t->tested += rows * (unsigned)__builtin_popcount(j->col_mask);
-        return;
-    }
     simd_block s;
     coverage_init(j, &s);
-    unsigned tested = 0;
-    for (unsigned r = 0; r < rows; r++) {
+    unsigned n = 0;
+    for (int r = j->row0; r < j->row1; r++) {
         for (int g = 0; g < GROUPS; g++) {
-            tested +=
-                (unsigned)__builtin_popcount((unsigned)vi_bits(coverage(j->edge_count, &s, g)));
-            for (int e = 0; e < j->edge_count; e++) {
+            n += (unsigned)__builtin_popcount((unsigned)vi_bits(coverage(edges, &s, g)));
+            for (int e = 0; e < edges; e++) {
                 s.e[e][g] = vi_add(s.e[e][g], s.eb[e]);
             }
         }
     }
-    t->tested += tested;
+    return n;
+}
+
+/* A job the depth floor hides: nothing to draw, only its covered pixels to
+ * count, as the body would have. */
+static void count_covered(const rast_block_job *j, rast_block_target *t)
+{
+    switch (j->edge_count) {
+    case 0:
+        t->tested += (unsigned)(j->row1 - j->row0) * (unsigned)__builtin_popcount(j->col_mask);
+        break;
+    case 1:
+        t->tested += covered_pixels(j, 1);
+        break;
+    case 2:
+        t->tested += covered_pixels(j, 2);
+        break;
+    case 3:
+        t->tested += covered_pixels(j, 3);
+        break;
+    default:
+        t->tested += covered_pixels(j, 4);
+        break;
+    }
 }
 
 INLINE void body_for_edges(rast_block_job *j, rast_block_target *t, uint32_t *floor,
