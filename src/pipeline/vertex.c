@@ -16,11 +16,11 @@ rast_mat4 rast_object_clip_matrix(const rast_object_matrices *m)
 
 static double clamp01(double v)
 {
-    /* Written so that NaN fails both tests and lands on 0. */
-    if (v >= 1.0) {
-        return 1.0;
-    }
-    return v > 0.0 ? v : 0.0;
+    /* NaN fails v > 0 and lands on 0; lo is never NaN, so the second test
+     * needs no care. Both are selects the compiler makes maxsd and minsd:
+     * no branch per channel. */
+    double lo = v > 0.0 ? v : 0.0;
+    return lo < 1.0 ? lo : 1.0;
 }
 
 rast_color rast_color_clamp(rast_color c)
@@ -39,10 +39,21 @@ void rast_vertex_stage(const rast_mesh *mesh, const rast_mat4 *clip_matrix, rast
 void rast_vertex_stage_range(const rast_mesh *mesh, const rast_mat4 *clip_matrix,
                              rast_clip_vertex *out, size_t first, size_t end)
 {
+    /* A copy of the matrix that the stores to out cannot alias, so that it
+     * stays in registers; the products are rast_vec4_mul_mat4's. */
+    const rast_mat4 m = *clip_matrix;
     for (size_t i = first; i < end; i++) {
-        out[i].clip = rast_vec4_mul_mat4(rast_vec4_point(mesh->positions[i]), *clip_matrix);
+        out[i].clip = rast_vec4_mul_mat4(rast_vec4_point(mesh->positions[i]), m);
+    }
+    if (mesh->colors == NULL) {
         /* Without colours every vertex is white, GL's initial current colour. */
-        rast_color c = {1.0, 1.0, 1.0, 1.0};
-        out[i].color = mesh->colors != NULL ? rast_color_clamp(mesh->colors[i]) : c;
+        const rast_color white = {1.0, 1.0, 1.0, 1.0};
+        for (size_t i = first; i < end; i++) {
+            out[i].color = white;
+        }
+        return;
+    }
+    for (size_t i = first; i < end; i++) {
+        out[i].color = rast_color_clamp(mesh->colors[i]);
     }
 }

@@ -28,6 +28,19 @@ rast_status rast_perspective_divide(rast_vec4 clip, rast_vec3 *cube)
     return RAST_OK;
 }
 
+/* (c, 1) . T read through the pointer, with rast_vec4_mul_mat4's products
+ * and sums in its order (a by-value matrix is a 128-byte copy a vertex). */
+static rast_vec4 point_times(rast_vec3 c, const rast_mat4 *t)
+{
+    const double(*m)[4] = t->m;
+    rast_vec4 r;
+    r.x = c.x * m[0][0] + c.y * m[1][0] + c.z * m[2][0] + m[3][0];
+    r.y = c.x * m[0][1] + c.y * m[1][1] + c.z * m[2][1] + m[3][1];
+    r.z = c.x * m[0][2] + c.y * m[1][2] + c.z * m[2][2] + m[3][2];
+    r.w = c.x * m[0][3] + c.y * m[1][3] + c.z * m[2][3] + m[3][3];
+    return r;
+}
+
 rast_status rast_viewport_stage(const rast_clip_vertex *v, const rast_mat4 *t,
                                 rast_window_vertex *out)
 {
@@ -36,14 +49,21 @@ rast_status rast_viewport_stage(const rast_clip_vertex *v, const rast_mat4 *t,
     if (st != RAST_OK) {
         return st;
     }
-    rast_vec4 win = rast_vec4_mul_mat4(rast_vec4_point(cube), *t);
+    rast_vec4 win = point_times(cube, t);
     if (!(win.w != 0.0) || !isfinite(win.x) || !isfinite(win.y) || !isfinite(win.z)) {
         return RAST_EDEGENERATE;
     }
-    /* The notes' T keeps w = 1; a general matrix in its place still works. */
-    out->x = win.x / win.w;
-    out->y = win.y / win.w;
-    out->z = win.z / win.w;
+    /* The notes' T keeps w = 1; a general matrix in its place still works.
+     * Dividing by 1 changes nothing, so that division is skipped. */
+    if (win.w == 1.0) {
+        out->x = win.x;
+        out->y = win.y;
+        out->z = win.z;
+    } else {
+        out->x = win.x / win.w;
+        out->y = win.y / win.w;
+        out->z = win.z / win.w;
+    }
     out->oow = 1.0 / v->clip.w;
     out->color = v->color;
     return RAST_OK;
