@@ -417,17 +417,33 @@ static rast_status out_of_memory(rast_error *err)
     return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the renderer");
 }
 
-/* Queue the primitive just set up in the tiler's next slot (nothing when
- * its box misses the framebuffer). */
-static rast_status emit(render_ctx *c, rast_prim *p, bool depth_test, rast_error *err)
+/* Queue the primitive just set up in the tiler's next slot *slot (nothing
+ * when its box misses the framebuffer). Once it is queued *slot is NULL:
+ * the next primitive needs a new slot. One that is not queued leaves the
+ * slot to the next primitive, so rast_tiler_next is asked only after a
+ * commit (it would return the same slot). */
+static inline __attribute__((always_inline)) rast_status emit(render_ctx *c, rast_prim **slot,
+                                                              bool depth_test, rast_error *err)
 {
+    rast_prim *p = *slot;
     if (p->s.covered && p->s.cover == 0) {
         return RAST_OK; /* a small box with no pixel centre inside */
     }
     if (!rast_prim_finish(p, depth_test, c->fb->width, c->fb->height)) {
         return RAST_OK;
     }
+    *slot = NULL;
     return rast_tiler_commit(c->tiler, err);
+}
+
+/* The slot the next primitive is set up in: *slot, or a new one. */
+static inline __attribute__((always_inline)) rast_prim *slot_for_next(render_ctx *c,
+                                                                      rast_prim **slot)
+{
+    if (*slot == NULL) {
+        *slot = rast_tiler_next(c->tiler);
+    }
+    return *slot;
 }
 
 /* Whether a triangle is clockwise in window coordinates: GL's back face,
@@ -471,6 +487,7 @@ static rast_status raster_triangles(render_ctx *c, const rast_object *obj, size_
     const pieces ps = pieces_of(w, obj);
     triangle_fate fate = FATE_EMPTY;
     rast_status st = RAST_OK;
+    rast_prim *next = NULL;
     for (size_t p = 3 * from; st == RAST_OK && p + 3 <= ps.count; p += 3) {
         if (p > 3 * from && piece_source(&ps, p / 3) != piece_source(&ps, p / 3 - 1)) {
             count_triangle(c->stats, fate); /* the previous triangle's last piece */
@@ -484,7 +501,7 @@ static rast_status raster_triangles(render_ctx *c, const rast_object *obj, size_
             (snapped[0][0] == NO_SNAP || snapped[1][0] == NO_SNAP || snapped[2][0] == NO_SNAP)
                 ? RAST_SETUP_OUT_OF_RANGE
                 : RAST_SETUP_OK;
-        rast_prim *slot = rast_tiler_next(c->tiler); /* set up in place */
+        rast_prim *slot = slot_for_next(c, &next); /* set up in place */
         if (slot == NULL) {
             return out_of_memory(err);
         }
@@ -505,7 +522,7 @@ static rast_status raster_triangles(render_ctx *c, const rast_object *obj, size_
             rast_trace_triangle_piece(&c->tri, p / 3 - from, v, snapped, obj->cull, r, slot);
         }
         if (r == RAST_SETUP_OK) {
-            st = emit(c, slot, obj->depth_test, err);
+            st = emit(c, &next, obj->depth_test, err);
             fate = FATE_DRAWN;
         } else if (r == RAST_SETUP_CULLED && fate == FATE_EMPTY) {
             fate = FATE_CULLED;
@@ -527,9 +544,10 @@ static rast_status raster_pass(render_ctx *c, const rast_object *obj, rast_error
     }
     size_t per = prim_size(m->primitive);
     rast_status st = RAST_OK;
+    rast_prim *next = NULL;
     for (size_t p = 0; st == RAST_OK && p + per <= w->prim_count; p += per) {
         const uint32_t *idx = w->prim + p;
-        rast_prim *slot = rast_tiler_next(c->tiler); /* set up in place */
+        rast_prim *slot = slot_for_next(c, &next); /* set up in place */
         if (slot == NULL) {
             return out_of_memory(err);
         }
@@ -542,7 +560,7 @@ static rast_status raster_pass(render_ctx *c, const rast_object *obj, rast_error
         if (r != RAST_SETUP_OK) {
             continue;
         }
-        st = emit(c, slot, obj->depth_test, err);
+        st = emit(c, &next, obj->depth_test, err);
         if (m->primitive == RAST_LINES) {
             c->stats->lines_drawn++;
         } else {

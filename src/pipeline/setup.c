@@ -61,9 +61,11 @@ static inline __attribute__((always_inline)) void setup_edges(const int64_t *x, 
         int j = i + 1 < n ? i + 1 : 0;
         int64_t dx = x[j] - x[i], dy = y[j] - y[i];
         /* Left edges (going down) and bottom edges (horizontal, going right)
-         * keep the centres on them; written without branches, since the
-         * directions of a mesh's edges are as good as random. */
-        int64_t bias = (int64_t)(dy < 0) | ((int64_t)(dy == 0) & (int64_t)(dx > 0));
+         * keep the centres on them: dy < 0, or dy = 0 and dx > 0, which is
+         * the sign of dy 2^32 - dx (|dx| < 2^31, docs/pipeline.md), taken
+         * without branches since the directions of a mesh's edges are as
+         * good as random. */
+        int64_t bias = (int64_t)((((uint64_t)dy << 32) - (uint64_t)dx) >> 63);
         out->edge[i].a = -dy;
         out->edge[i].b = dx;
         out->edge[i].c = rast_ceil_div_subpixel(dy * x[i] - dx * y[i] + bias);
@@ -138,6 +140,19 @@ void rast_shade_constant(rast_shade_setup *s, int channel, double value)
     shade_constant(s, channel, value);
 }
 
+/* Channel i with the values c0, c1, c2 at the three vertices: constant
+ * when told so or when the three are equal, else its plane of colour / w. */
+static inline __attribute__((always_inline)) void
+shade_channel(rast_shade_setup *s, int i, bool constant, const plane_fit *f,
+              const rast_window_vertex *const v[3], double c0, double c1, double c2)
+{
+    if (constant || (c0 == c1 && c1 == c2)) {
+        shade_constant(s, i, c2);
+    } else {
+        s->cw[i] = plane_through(f, c0 * v[0]->oow, c1 * v[1]->oow, c2 * v[2]->oow);
+    }
+}
+
 static void shade_triangle(const rast_window_vertex *const v[3], bool flat, rast_shade_setup *s)
 {
     plane_fit f;
@@ -146,15 +161,13 @@ static void shade_triangle(const rast_window_vertex *const v[3], bool flat, rast
      * everywhere instead of dividing by zero. */
     bool fitted = plane_fit_init(v, &f);
     s->constant_mask = 0;
-    for (int i = 0; i < 4; i++) {
-        double c0 = rast_color_channel(&v[0]->color, i), c1 = rast_color_channel(&v[1]->color, i),
-               c2 = rast_color_channel(&v[2]->color, i);
-        if (flat || !fitted || (c0 == c1 && c1 == c2)) {
-            shade_constant(s, i, c2);
-        } else {
-            s->cw[i] = plane_through(&f, c0 * v[0]->oow, c1 * v[1]->oow, c2 * v[2]->oow);
-        }
-    }
+    bool constant = flat || !fitted;
+    /* The channels one by one, each read by name (not by an index the
+     * compiler has to turn back into a choice of field). */
+    shade_channel(s, 0, constant, &f, v, v[0]->color.r, v[1]->color.r, v[2]->color.r);
+    shade_channel(s, 1, constant, &f, v, v[0]->color.g, v[1]->color.g, v[2]->color.g);
+    shade_channel(s, 2, constant, &f, v, v[0]->color.b, v[1]->color.b, v[2]->color.b);
+    shade_channel(s, 3, constant, &f, v, v[0]->color.a, v[1]->color.a, v[2]->color.a);
     if (fitted) {
         s->z = plane_through(&f, v[0]->z, v[1]->z, v[2]->z);
         s->oow = plane_through(&f, v[0]->oow, v[1]->oow, v[2]->oow);

@@ -412,17 +412,28 @@ static bool touches(const rast_prim *p, rast_rect r)
     return true;
 }
 
-static rast_status bin_push(chunk *c, uint32_t tile, uint32_t id, rast_error *err)
+/* Room for one more index in bin b: its array doubled (kept out of line,
+ * since it runs only while the bins grow in the first frames). */
+static __attribute__((noinline)) rast_status bin_grow(bin *b, rast_error *err)
+{
+    uint32_t cap = b->cap < 16 ? 16 : b->cap * 2;
+    uint32_t *idx = realloc(b->idx, cap * sizeof *idx);
+    if (idx == NULL) {
+        return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the tiles");
+    }
+    b->idx = idx;
+    b->cap = cap;
+    return RAST_OK;
+}
+
+static inline rast_status bin_push(chunk *c, uint32_t tile, uint32_t id, rast_error *err)
 {
     bin *b = &c->bins[tile];
     if (b->count == b->cap) {
-        uint32_t cap = b->cap < 16 ? 16 : b->cap * 2;
-        uint32_t *idx = realloc(b->idx, cap * sizeof *idx);
-        if (idx == NULL) {
-            return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the tiles");
+        rast_status st = bin_grow(b, err);
+        if (st != RAST_OK) {
+            return st;
         }
-        b->idx = idx;
-        b->cap = cap;
     }
     if (b->count == 0) {
         c->touched[c->touched_count++] = tile;
@@ -431,7 +442,8 @@ static rast_status bin_push(chunk *c, uint32_t tile, uint32_t id, rast_error *er
     return RAST_OK;
 }
 
-rast_prim *rast_tiler_next(rast_tiler *t)
+/* rast_tiler_next when the chunk being filled is full or not yet made. */
+static __attribute__((noinline)) rast_prim *next_slow(rast_tiler *t)
 {
     if (t->chunks[t->filling].count == t->limit) {
         flush(t);
@@ -448,6 +460,15 @@ rast_prim *rast_tiler_next(rast_tiler *t)
         }
     }
     return &c->prims[c->count];
+}
+
+rast_prim *rast_tiler_next(rast_tiler *t)
+{
+    const chunk *c = &t->chunks[t->filling];
+    if (c->count != t->limit && c->prims != NULL) {
+        return &c->prims[c->count]; /* nearly always */
+    }
+    return next_slow(t);
 }
 
 rast_status rast_tiler_commit(rast_tiler *t, rast_error *err)
