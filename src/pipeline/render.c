@@ -143,11 +143,7 @@ static rast_status reserve_win(work *w, size_t n, rast_error *err)
 /* Window vertex i: T of clip vertex v, and its snapped position. */
 static rast_status window_vertex(work *w, size_t i, const rast_clip_vertex *v, const rast_mat4 *t)
 {
-    rast_status st = rast_viewport_stage(v, t, &w->win[i]);
-    if (st == RAST_OK && !rast_snap_vertex(&w->win[i], &w->snap[2 * i], &w->snap[2 * i + 1])) {
-        w->snap[2 * i] = NO_SNAP;
-    }
-    return st;
+    return rast_window_vertex_snapped(v, t, &w->win[i], &w->snap[2 * i], NO_SNAP);
 }
 
 static void work_free(work *w)
@@ -610,12 +606,7 @@ static void vertex_task(void *ctx, size_t task)
     if (job->lit != NULL && w->back_on) {
         rast_light_vertices_back(job->lit, job->mesh, w->back, first, end);
     }
-    for (size_t i = first; i < end; i++) {
-        w->code[i] = rast_clip_code(w->clip[i].clip);
-        if (w->code[i] == 0 && window_vertex(w, i, &w->clip[i], &job->t) != RAST_OK) {
-            w->code[i] = RAST_CLIP_DEGENERATE;
-        }
-    }
+    rast_window_vertices(w->clip, &job->t, first, end, w->code, w->win, w->snap, NO_SNAP);
 }
 
 /* Whether every vertex has clip code 0: inside all six planes, with

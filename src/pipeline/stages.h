@@ -7,6 +7,7 @@
  *   lighting.c  a lit object's vertex colours, in eye coordinates (GL 2.1 §2.14.1)
  *   clip.c      the six planes -w <= x, y, z <= w (notes §3.2.4)
  *   viewport.c  the divide by w, then T: window pixels (y up), z in [0, ZR]
+ *   window_vertices.c  clip codes, window and snapped positions of a run
  *   setup.c     snap to 1/256 pixel, area, culling, edge functions, planes
  *   line.c      a line as llvmpipe draws it: a 1-pixel-wide quad
  *   point.c     a point as llvmpipe draws it: the pixel holding it
@@ -237,6 +238,20 @@ rast_status rast_perspective_divide(rast_vec4 clip, rast_vec3 *cube);
 /* The divide, then (cube, 1) . T. RAST_EDEGENERATE as above. */
 rast_status rast_viewport_stage(const rast_clip_vertex *v, const rast_mat4 *t,
                                 rast_window_vertex *out);
+
+/* ---- window_vertices.c ----------------------------------------------- */
+
+/* rast_viewport_stage, then v's position snapped (rast_snap_vertex) into
+ * snap[0], snap[1], or snap[0] = no_snap when it cannot be. */
+rast_status rast_window_vertex_snapped(const rast_clip_vertex *v, const rast_mat4 *t,
+                                       rast_window_vertex *out, int64_t snap[2], int64_t no_snap);
+/* For clip vertices first .. end - 1: code[i] = rast_clip_code(clip[i].clip)
+ * and, when that is 0, win[i] and snap[2 i], snap[2 i + 1] from
+ * rast_window_vertex_snapped (code[i] becomes RAST_CLIP_DEGENERATE when
+ * it fails). Two vertices at a time, with the same bits as one by one. */
+void rast_window_vertices(const rast_clip_vertex *clip, const rast_mat4 *t, size_t first,
+                          size_t end, unsigned *code, rast_window_vertex *win, int64_t *snap,
+                          int64_t no_snap);
 
 /* ---- setup.c --------------------------------------------------------- */
 

@@ -5,6 +5,7 @@
 #include "rast/projection.h"
 
 #include <math.h>
+#include <string.h>
 
 static rast_clip_vertex cv(double x, double y, double z, double w)
 {
@@ -101,6 +102,100 @@ static void colour_passes_through(void **state)
     assert_near(w.oow, 0.5, 0);
 }
 
+/* A clip coordinate for the paired window stage: mostly inside the volume
+ * (|c| <= w), now and then on its boundary, outside it, or not finite. */
+static double random_clip(rast_test_rng *rng, double w)
+{
+    switch ((int)rast_test_rng_uniform(rng, 0, 12)) {
+    case 0:
+        return w; /* on a plane: inside */
+    case 1:
+        return rast_test_rng_uniform(rng, -3 * w, 3 * w);
+    case 2:
+        return NAN;
+    case 3:
+        return -INFINITY;
+    default:
+        return rast_test_rng_uniform(rng, -w, w);
+    }
+}
+
+/* A window coordinate near `centre` whose snapped value lies on a tie
+ * of the rounding ((k + 1/2) / 256 pixel past a snapped point) or a
+ * hair beside one. */
+static double near_tie(rast_test_rng *rng, double centre, double reach)
+{
+    double k = floor(rast_test_rng_uniform(rng, -reach, reach) * 256);
+    double off = rast_test_rng_uniform(rng, 0, 4) < 3 ? 0 : rast_test_rng_uniform(rng, -1e-9, 1e-9);
+    return centre + (k + 0.5) / 256 + 0.5 + off;
+}
+
+/* rast_window_vertices, two vertices at a time, gives the same bits as
+ * rast_clip_code and rast_window_vertex_snapped one vertex at a time:
+ * vertices inside and outside, not finite, behind the eye, beyond the
+ * reach of snapping, and on ties of its rounding, through the notes' T
+ * and through matrices whose w is not 1 or whose z overflows. */
+static void paired_window_stage_matches_one_by_one(void **state)
+{
+    (void)state;
+    enum { N = 4001, NO_SNAP = -7 }; /* odd: the last vertex goes alone */
+    static rast_clip_vertex in[N];
+    static rast_window_vertex win[N], win1[N];
+    static unsigned code[N], code1[N];
+    static int64_t snap[2 * N], snap1[2 * N];
+    rast_test_rng rng = rast_test_rng_seed(20261218);
+    for (int round = 0; round < 4; round++) {
+        /* x' = 1024 x / w + 1024, y' = 512 y / w + 512: with w a power of
+         * two, a window coordinate chosen on a tie comes out exactly. */
+        rast_mat4 t = rast_mat4_viewport(2048, 1024, 1, 1024, 512);
+        if (round == 1) {
+            t.m[3][0] = 3e6; /* x beyond the snapping reach of 2^21 pixels */
+        } else if (round == 2) {
+            t.m[0][3] = 0.25; /* w' = 1 + x / 4: divided, but not where x = 0 */
+        } else if (round == 3) {
+            t.m[2][2] = t.m[3][2] = 1e308; /* z' overflows for z / w near 1 */
+        }
+        for (int i = 0; i < N; i++) {
+            double w =
+                rast_test_rng_uniform(&rng, 0, 8) < 1 ? -1.0 : rast_test_rng_uniform(&rng, 0.1, 9);
+            if (i % 3 == 0) {
+                w = ldexp(1.0, (int)rast_test_rng_uniform(&rng, 0, 4));
+            }
+            in[i].clip =
+                rast_vec4_make(random_clip(&rng, w), random_clip(&rng, w), random_clip(&rng, w), w);
+            if (i % 3 == 0) {
+                in[i].clip.x = (near_tie(&rng, 1024, 1000) - 1024) / 1024 * w;
+                in[i].clip.y = (near_tie(&rng, 512, 500) - 512) / 512 * w;
+            }
+            if (i % 7 == 0) {
+                in[i].clip.x = 0.0;
+            }
+            in[i].color = (rast_color){rast_test_rng_uniform(&rng, 0, 1), 0.5, 0.25, 1};
+        }
+        memset(win, 0, sizeof win);
+        memset(win1, 0, sizeof win1);
+        memset(snap, 0, sizeof snap);
+        memset(snap1, 0, sizeof snap1);
+        rast_window_vertices(in, &t, 0, N, code, win, snap, NO_SNAP);
+        size_t inside = 0, snapped = 0;
+        for (int i = 0; i < N; i++) {
+            code1[i] = rast_clip_code(in[i].clip);
+            if (code1[i] == 0 && rast_window_vertex_snapped(&in[i], &t, &win1[i], &snap1[2 * i],
+                                                            NO_SNAP) != RAST_OK) {
+                code1[i] = RAST_CLIP_DEGENERATE;
+            }
+            inside += code1[i] == 0;
+            snapped += code1[i] == 0 && snap1[2 * i] != NO_SNAP;
+        }
+        assert_memory_equal(code, code1, sizeof code);
+        assert_memory_equal(win, win1, sizeof win);
+        assert_memory_equal(snap, snap1, sizeof snap);
+        /* Both paths taken: pairs wholly inside and pairs that are not. */
+        assert_true(inside > N / 4 && inside < N);
+        assert_true(round == 1 ? snapped == 0 : snapped == inside);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -109,6 +204,7 @@ int main(void)
         cmocka_unit_test(t_is_the_general_matrix),
         cmocka_unit_test(no_division_by_zero),
         cmocka_unit_test(colour_passes_through),
+        cmocka_unit_test(paired_window_stage_matches_one_by_one),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
