@@ -484,11 +484,14 @@ static rast_status raster_triangles(render_ctx *c, const rast_object *obj, size_
     triangle_fate fate = FATE_EMPTY;
     rast_status st = RAST_OK;
     rast_prim *next = NULL;
+    uint32_t previous = 0; /* the source of the piece before */
     for (size_t p = 3 * from; st == RAST_OK && p + 3 <= ps.count; p += 3) {
-        if (p > 3 * from && piece_source(&ps, p / 3) != piece_source(&ps, p / 3 - 1)) {
+        uint32_t source = piece_source(&ps, p / 3);
+        if (p > 3 * from && source != previous) {
             count_triangle(c->stats, fate); /* the previous triangle's last piece */
             fate = FATE_EMPTY;
         }
+        previous = source;
         const uint32_t *idx = ps.idx + p;
         const rast_window_vertex *v[3] = {&w->win[idx[0]], &w->win[idx[1]], &w->win[idx[2]]};
         const int64_t *snapped[3] = {&w->snap[2 * idx[0]], &w->snap[2 * idx[1]],
@@ -513,7 +516,7 @@ static rast_status raster_triangles(render_ctx *c, const rast_object *obj, size_
             r = rast_setup_triangle_snapped(v, snapped, obj->cull, obj->shading, &slot->s);
         }
         slot->object = c->object;
-        slot->source = piece_source(&ps, p / 3);
+        slot->source = source;
         if (c->tracing_triangles) {
             rast_trace_triangle_piece(&c->tri, p / 3 - from, v, snapped, obj->cull, r, slot);
         }

@@ -51,12 +51,35 @@ int64_t rast_snapped_area(const int64_t x[3], const int64_t y[3])
     return (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
 }
 
-/* The body of rast_setup_edges, inlined where n is known so that the
- * triangle's three edges are unrolled. */
+/* The box of the n snapped corners: the pixels whose centre can pass, 256 px
+ * in [min, max) (the fill rule never keeps a centre on the rightmost or
+ * topmost boundary), and max_step. A primitive smaller than a pixel can
+ * hold no centre at all: its box is then empty, and it is not drawn. */
+static inline __attribute__((always_inline)) void setup_box(const int64_t *x, const int64_t *y,
+                                                            int n, rast_setup_prim *out)
+{
+    int64_t minx = x[0], maxx = x[0], miny = y[0], maxy = y[0];
+    for (int i = 1; i < n; i++) {
+        minx = x[i] < minx ? x[i] : minx;
+        maxx = x[i] > maxx ? x[i] : maxx;
+        miny = y[i] < miny ? y[i] : miny;
+        maxy = y[i] > maxy ? y[i] : maxy;
+    }
+    /* Every edge joins two corners inside the box of the corners, so its
+     * |dx| + |dy| is at most the box's width plus height. */
+    out->max_step = (maxx - minx) + (maxy - miny);
+    out->covered = false;
+    out->x0 = rast_ceil_div_subpixel(minx);
+    out->x1 = rast_floor_div_subpixel(maxx - 1) + 1;
+    out->y0 = rast_ceil_div_subpixel(miny);
+    out->y1 = rast_floor_div_subpixel(maxy - 1) + 1;
+}
+
+/* The n edges of the corners, in order. Inlined where n is known so that
+ * a triangle's three edges are unrolled. */
 static inline __attribute__((always_inline)) void setup_edges(const int64_t *x, const int64_t *y,
                                                               int n, rast_setup_prim *out)
 {
-    int64_t minx = x[0], maxx = x[0], miny = y[0], maxy = y[0];
     for (int i = 0; i < n; i++) {
         int j = i + 1 < n ? i + 1 : 0;
         int64_t dx = x[j] - x[i], dy = y[j] - y[i];
@@ -69,28 +92,13 @@ static inline __attribute__((always_inline)) void setup_edges(const int64_t *x, 
         out->edge[i].a = -dy;
         out->edge[i].b = dx;
         out->edge[i].c = rast_ceil_div_subpixel(dy * x[i] - dx * y[i] + bias);
-        minx = x[i] < minx ? x[i] : minx;
-        maxx = x[i] > maxx ? x[i] : maxx;
-        miny = y[i] < miny ? y[i] : miny;
-        maxy = y[i] > maxy ? y[i] : maxy;
     }
     out->edge_count = n;
-    /* Every edge joins two corners inside the box of the corners, so its
-     * |dx| + |dy| is at most the box's width plus height. */
-    out->max_step = (maxx - minx) + (maxy - miny);
-    out->covered = false;
-    /* Pixels whose centre can pass: 256 px in [min, max). The fill rule
-     * never keeps a centre on the rightmost or topmost boundary. A
-     * primitive smaller than a pixel can hold no centre at all: its box is
-     * then empty, and it is not drawn. */
-    out->x0 = rast_ceil_div_subpixel(minx);
-    out->x1 = rast_floor_div_subpixel(maxx - 1) + 1;
-    out->y0 = rast_ceil_div_subpixel(miny);
-    out->y1 = rast_floor_div_subpixel(maxy - 1) + 1;
 }
 
 void rast_setup_edges(const int64_t *x, const int64_t *y, int n, rast_setup_prim *out)
 {
+    setup_box(x, y, n, out);
     setup_edges(x, y, n, out);
 }
 
@@ -226,13 +234,16 @@ rast_setup_result rast_setup_triangle_snapped(const rast_window_vertex *const v[
         o[0] = v[1];
         o[1] = v[0];
     }
-    setup_edges(x, y, 3, out);
+    setup_box(x, y, 3, out);
     if (out->x0 >= out->x1 || out->y0 >= out->y1) {
-        /* No pixel centre can be inside: nothing will read the planes
-         * (most triangles of a dense mesh are smaller than a pixel). */
+        /* No pixel centre can be inside: nothing will read the edges or
+         * the planes (most triangles of a dense mesh are smaller than a
+         * pixel, and about one in eight of geometry.scene's holds none). */
+        out->edge_count = 0;
         out->shade.constant_mask = 0xfu;
         return RAST_SETUP_OK;
     }
+    setup_edges(x, y, 3, out);
     rast_setup_cover(out);
     if (out->covered && out->cover == 0) {
         out->shade.constant_mask = 0xfu; /* a small box with no centre inside */

@@ -297,7 +297,9 @@ void rast_shade_constant(rast_shade_setup *s, int channel, double value);
 /* A primitive ready for the rasteriser: the pixels whose centres are inside
  * all edges, within the bounding box [x0, x1) x [y0, y1). */
 typedef struct rast_setup_prim {
-    int edge_count; /* 3 for a triangle, 4 for a line, 0 for a point */
+    /* 3 for a triangle, 4 for a line, 0 for a point; 0 also for a
+     * triangle whose box is empty (nothing is drawn, no edge is set up). */
+    int edge_count;
     /* At least the largest |a| + |b| of the edges (the width plus the
      * height of the corners' box): how far one pixel's step can move an
      * edge function (the rasteriser picks its arithmetic by it). */
