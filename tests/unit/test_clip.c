@@ -59,6 +59,9 @@ static void codes_behind_the_eye_and_degenerate(void **state)
     assert_int_equal(rast_clip_code(rast_vec4_make(0, 0, 0, 0)), RAST_CLIP_DEGENERATE);
     assert_true(rast_clip_code(rast_vec4_make(NAN, 0, 0, 1)) & RAST_CLIP_DEGENERATE);
     assert_true(rast_clip_code(rast_vec4_make(0, INFINITY, 0, 1)) & RAST_CLIP_DEGENERATE);
+    assert_true(rast_clip_code(rast_vec4_make(0, 0, NAN, 1)) & RAST_CLIP_DEGENERATE);
+    assert_true(rast_clip_code(rast_vec4_make(0, 0, 0, INFINITY)) & RAST_CLIP_DEGENERATE);
+    assert_true(rast_clip_code(rast_vec4_make(0, 0, 0, NAN)) & RAST_CLIP_DEGENERATE);
     /* The eye itself: eye (0, 0, 0) . N = (0, 0, 2fn/(f-n), 0), outside near. */
     rast_mat4 n;
     assert_ok(rast_mat4_clip_volume(1, 10, &n));

@@ -223,6 +223,8 @@ static void vertex_stage_is_one_product(void **state)
     assert_near(out[0].color.b, 0.5, 0);
     assert_near(out[0].color.a, 0, 0);
     assert_near(out[1].color.b, 0.75, 0);
+    /* -0 becomes +0, as every other value at or below 0 does. */
+    assert_true(!signbit(rast_color_clamp((rast_color){-0.0, -1, 2, NAN}).r));
     /* No colours: white. */
     mesh.colors = NULL;
     rast_vertex_stage(&mesh, &all, out);
