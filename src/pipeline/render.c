@@ -143,11 +143,7 @@ static rast_status reserve_win(work *w, size_t n, rast_error *err)
 /* Window vertex i: T of clip vertex v, and its snapped position. */
 static rast_status window_vertex(work *w, size_t i, const rast_clip_vertex *v, const rast_mat4 *t)
 {
-    rast_status st = rast_viewport_stage(v, t, &w->win[i]);
-    if (st == RAST_OK && !rast_snap_vertex(&w->win[i], &w->snap[2 * i], &w->snap[2 * i + 1])) {
-        w->snap[2 * i] = NO_SNAP;
-    }
-    return st;
+    return rast_window_vertex_snapped(v, t, &w->win[i], &w->snap[2 * i], NO_SNAP);
 }
 
 static void work_free(work *w)
@@ -417,17 +413,33 @@ static rast_status out_of_memory(rast_error *err)
     return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the renderer");
 }
 
-/* Queue the primitive just set up in the tiler's next slot (nothing when
- * its box misses the framebuffer). */
-static rast_status emit(render_ctx *c, rast_prim *p, bool depth_test, rast_error *err)
+/* Queue the primitive just set up in the tiler's next slot *slot (nothing
+ * when its box misses the framebuffer). Once it is queued *slot is NULL:
+ * the next primitive needs a new slot. One that is not queued leaves the
+ * slot to the next primitive, so rast_tiler_next is asked only after a
+ * commit (it would return the same slot). */
+static inline __attribute__((always_inline)) rast_status emit(render_ctx *c, rast_prim **slot,
+                                                              bool depth_test, rast_error *err)
 {
+    rast_prim *p = *slot;
     if (p->s.covered && p->s.cover == 0) {
         return RAST_OK; /* a small box with no pixel centre inside */
     }
     if (!rast_prim_finish(p, depth_test, c->fb->width, c->fb->height)) {
         return RAST_OK;
     }
+    *slot = NULL;
     return rast_tiler_commit(c->tiler, err);
+}
+
+/* The slot the next primitive is set up in: *slot, or a new one. */
+static inline __attribute__((always_inline)) rast_prim *slot_for_next(render_ctx *c,
+                                                                      rast_prim **slot)
+{
+    if (*slot == NULL) {
+        *slot = rast_tiler_next(c->tiler);
+    }
+    return *slot;
 }
 
 /* Whether a triangle is clockwise in window coordinates: GL's back face,
@@ -471,11 +483,15 @@ static rast_status raster_triangles(render_ctx *c, const rast_object *obj, size_
     const pieces ps = pieces_of(w, obj);
     triangle_fate fate = FATE_EMPTY;
     rast_status st = RAST_OK;
+    rast_prim *next = NULL;
+    uint32_t previous = 0; /* the source of the piece before */
     for (size_t p = 3 * from; st == RAST_OK && p + 3 <= ps.count; p += 3) {
-        if (p > 3 * from && piece_source(&ps, p / 3) != piece_source(&ps, p / 3 - 1)) {
+        uint32_t source = piece_source(&ps, p / 3);
+        if (p > 3 * from && source != previous) {
             count_triangle(c->stats, fate); /* the previous triangle's last piece */
             fate = FATE_EMPTY;
         }
+        previous = source;
         const uint32_t *idx = ps.idx + p;
         const rast_window_vertex *v[3] = {&w->win[idx[0]], &w->win[idx[1]], &w->win[idx[2]]};
         const int64_t *snapped[3] = {&w->snap[2 * idx[0]], &w->snap[2 * idx[1]],
@@ -484,7 +500,7 @@ static rast_status raster_triangles(render_ctx *c, const rast_object *obj, size_
             (snapped[0][0] == NO_SNAP || snapped[1][0] == NO_SNAP || snapped[2][0] == NO_SNAP)
                 ? RAST_SETUP_OUT_OF_RANGE
                 : RAST_SETUP_OK;
-        rast_prim *slot = rast_tiler_next(c->tiler); /* set up in place */
+        rast_prim *slot = slot_for_next(c, &next); /* set up in place */
         if (slot == NULL) {
             return out_of_memory(err);
         }
@@ -500,12 +516,12 @@ static rast_status raster_triangles(render_ctx *c, const rast_object *obj, size_
             r = rast_setup_triangle_snapped(v, snapped, obj->cull, obj->shading, &slot->s);
         }
         slot->object = c->object;
-        slot->source = piece_source(&ps, p / 3);
+        slot->source = source;
         if (c->tracing_triangles) {
             rast_trace_triangle_piece(&c->tri, p / 3 - from, v, snapped, obj->cull, r, slot);
         }
         if (r == RAST_SETUP_OK) {
-            st = emit(c, slot, obj->depth_test, err);
+            st = emit(c, &next, obj->depth_test, err);
             fate = FATE_DRAWN;
         } else if (r == RAST_SETUP_CULLED && fate == FATE_EMPTY) {
             fate = FATE_CULLED;
@@ -527,9 +543,10 @@ static rast_status raster_pass(render_ctx *c, const rast_object *obj, rast_error
     }
     size_t per = prim_size(m->primitive);
     rast_status st = RAST_OK;
+    rast_prim *next = NULL;
     for (size_t p = 0; st == RAST_OK && p + per <= w->prim_count; p += per) {
         const uint32_t *idx = w->prim + p;
-        rast_prim *slot = rast_tiler_next(c->tiler); /* set up in place */
+        rast_prim *slot = slot_for_next(c, &next); /* set up in place */
         if (slot == NULL) {
             return out_of_memory(err);
         }
@@ -542,7 +559,7 @@ static rast_status raster_pass(render_ctx *c, const rast_object *obj, rast_error
         if (r != RAST_SETUP_OK) {
             continue;
         }
-        st = emit(c, slot, obj->depth_test, err);
+        st = emit(c, &next, obj->depth_test, err);
         if (m->primitive == RAST_LINES) {
             c->stats->lines_drawn++;
         } else {
@@ -592,12 +609,7 @@ static void vertex_task(void *ctx, size_t task)
     if (job->lit != NULL && w->back_on) {
         rast_light_vertices_back(job->lit, job->mesh, w->back, first, end);
     }
-    for (size_t i = first; i < end; i++) {
-        w->code[i] = rast_clip_code(w->clip[i].clip);
-        if (w->code[i] == 0 && window_vertex(w, i, &w->clip[i], &job->t) != RAST_OK) {
-            w->code[i] = RAST_CLIP_DEGENERATE;
-        }
-    }
+    rast_window_vertices(w->clip, &job->t, first, end, w->code, w->win, w->snap, NO_SNAP);
 }
 
 /* Whether every vertex has clip code 0: inside all six planes, with

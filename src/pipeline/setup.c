@@ -51,44 +51,54 @@ int64_t rast_snapped_area(const int64_t x[3], const int64_t y[3])
     return (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
 }
 
-/* The body of rast_setup_edges, inlined where n is known so that the
- * triangle's three edges are unrolled. */
-static inline __attribute__((always_inline)) void setup_edges(const int64_t *x, const int64_t *y,
-                                                              int n, rast_setup_prim *out)
+/* The box of the n snapped corners: the pixels whose centre can pass, 256 px
+ * in [min, max) (the fill rule never keeps a centre on the rightmost or
+ * topmost boundary), and max_step. A primitive smaller than a pixel can
+ * hold no centre at all: its box is then empty, and it is not drawn. */
+static inline __attribute__((always_inline)) void setup_box(const int64_t *x, const int64_t *y,
+                                                            int n, rast_setup_prim *out)
 {
     int64_t minx = x[0], maxx = x[0], miny = y[0], maxy = y[0];
-    for (int i = 0; i < n; i++) {
-        int j = i + 1 < n ? i + 1 : 0;
-        int64_t dx = x[j] - x[i], dy = y[j] - y[i];
-        /* Left edges (going down) and bottom edges (horizontal, going right)
-         * keep the centres on them; written without branches, since the
-         * directions of a mesh's edges are as good as random. */
-        int64_t bias = (int64_t)(dy < 0) | ((int64_t)(dy == 0) & (int64_t)(dx > 0));
-        out->edge[i].a = -dy;
-        out->edge[i].b = dx;
-        out->edge[i].c = rast_ceil_div_subpixel(dy * x[i] - dx * y[i] + bias);
+    for (int i = 1; i < n; i++) {
         minx = x[i] < minx ? x[i] : minx;
         maxx = x[i] > maxx ? x[i] : maxx;
         miny = y[i] < miny ? y[i] : miny;
         maxy = y[i] > maxy ? y[i] : maxy;
     }
-    out->edge_count = n;
     /* Every edge joins two corners inside the box of the corners, so its
      * |dx| + |dy| is at most the box's width plus height. */
     out->max_step = (maxx - minx) + (maxy - miny);
     out->covered = false;
-    /* Pixels whose centre can pass: 256 px in [min, max). The fill rule
-     * never keeps a centre on the rightmost or topmost boundary. A
-     * primitive smaller than a pixel can hold no centre at all: its box is
-     * then empty, and it is not drawn. */
     out->x0 = rast_ceil_div_subpixel(minx);
     out->x1 = rast_floor_div_subpixel(maxx - 1) + 1;
     out->y0 = rast_ceil_div_subpixel(miny);
     out->y1 = rast_floor_div_subpixel(maxy - 1) + 1;
 }
 
+/* The n edges of the corners, in order. Inlined where n is known so that
+ * a triangle's three edges are unrolled. */
+static inline __attribute__((always_inline)) void setup_edges(const int64_t *x, const int64_t *y,
+                                                              int n, rast_setup_prim *out)
+{
+    for (int i = 0; i < n; i++) {
+        int j = i + 1 < n ? i + 1 : 0;
+        int64_t dx = x[j] - x[i], dy = y[j] - y[i];
+        /* Left edges (going down) and bottom edges (horizontal, going right)
+         * keep the centres on them: dy < 0, or dy = 0 and dx > 0, which is
+         * the sign of dy 2^32 - dx (|dx| < 2^31, docs/pipeline.md), taken
+         * without branches since the directions of a mesh's edges are as
+         * good as random. */
+        int64_t bias = (int64_t)((((uint64_t)dy << 32) - (uint64_t)dx) >> 63);
+        out->edge[i].a = -dy;
+        out->edge[i].b = dx;
+        out->edge[i].c = rast_ceil_div_subpixel(dy * x[i] - dx * y[i] + bias);
+    }
+    out->edge_count = n;
+}
+
 void rast_setup_edges(const int64_t *x, const int64_t *y, int n, rast_setup_prim *out)
 {
+    setup_box(x, y, n, out);
     setup_edges(x, y, n, out);
 }
 
@@ -138,6 +148,19 @@ void rast_shade_constant(rast_shade_setup *s, int channel, double value)
     shade_constant(s, channel, value);
 }
 
+/* Channel i with the values c0, c1, c2 at the three vertices: constant
+ * when told so or when the three are equal, else its plane of colour / w. */
+static inline __attribute__((always_inline)) void
+shade_channel(rast_shade_setup *s, int i, bool constant, const plane_fit *f,
+              const rast_window_vertex *const v[3], double c0, double c1, double c2)
+{
+    if (constant || (c0 == c1 && c1 == c2)) {
+        shade_constant(s, i, c2);
+    } else {
+        s->cw[i] = plane_through(f, c0 * v[0]->oow, c1 * v[1]->oow, c2 * v[2]->oow);
+    }
+}
+
 static void shade_triangle(const rast_window_vertex *const v[3], bool flat, rast_shade_setup *s)
 {
     plane_fit f;
@@ -146,15 +169,13 @@ static void shade_triangle(const rast_window_vertex *const v[3], bool flat, rast
      * everywhere instead of dividing by zero. */
     bool fitted = plane_fit_init(v, &f);
     s->constant_mask = 0;
-    for (int i = 0; i < 4; i++) {
-        double c0 = rast_color_channel(&v[0]->color, i), c1 = rast_color_channel(&v[1]->color, i),
-               c2 = rast_color_channel(&v[2]->color, i);
-        if (flat || !fitted || (c0 == c1 && c1 == c2)) {
-            shade_constant(s, i, c2);
-        } else {
-            s->cw[i] = plane_through(&f, c0 * v[0]->oow, c1 * v[1]->oow, c2 * v[2]->oow);
-        }
-    }
+    bool constant = flat || !fitted;
+    /* The channels one by one, each read by name (not by an index the
+     * compiler has to turn back into a choice of field). */
+    shade_channel(s, 0, constant, &f, v, v[0]->color.r, v[1]->color.r, v[2]->color.r);
+    shade_channel(s, 1, constant, &f, v, v[0]->color.g, v[1]->color.g, v[2]->color.g);
+    shade_channel(s, 2, constant, &f, v, v[0]->color.b, v[1]->color.b, v[2]->color.b);
+    shade_channel(s, 3, constant, &f, v, v[0]->color.a, v[1]->color.a, v[2]->color.a);
     if (fitted) {
         s->z = plane_through(&f, v[0]->z, v[1]->z, v[2]->z);
         s->oow = plane_through(&f, v[0]->oow, v[1]->oow, v[2]->oow);
@@ -213,13 +234,16 @@ rast_setup_result rast_setup_triangle_snapped(const rast_window_vertex *const v[
         o[0] = v[1];
         o[1] = v[0];
     }
-    setup_edges(x, y, 3, out);
+    setup_box(x, y, 3, out);
     if (out->x0 >= out->x1 || out->y0 >= out->y1) {
-        /* No pixel centre can be inside: nothing will read the planes
-         * (most triangles of a dense mesh are smaller than a pixel). */
+        /* No pixel centre can be inside: nothing will read the edges or
+         * the planes (most triangles of a dense mesh are smaller than a
+         * pixel, and about one in eight of geometry.scene's holds none). */
+        out->edge_count = 0;
         out->shade.constant_mask = 0xfu;
         return RAST_SETUP_OK;
     }
+    setup_edges(x, y, 3, out);
     rast_setup_cover(out);
     if (out->covered && out->cover == 0) {
         out->shade.constant_mask = 0xfu; /* a small box with no centre inside */
