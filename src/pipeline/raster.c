@@ -23,6 +23,7 @@
 
 #include "pipeline/depth.h"
 #include "pipeline/history.h"
+#include "pipeline/raster_line.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -119,7 +120,7 @@ static bool classify_edges(const rast_prim *p, const edge_walk *ew, rast_block_j
 
 /* The float steps of every attribute, the same for every block: depth as
  * GL's window depth z / (2^24 - 1), as llvmpipe interpolates it. */
-static void shade_steps(const rast_shade_setup *sh, rast_block_job *job)
+void rast_block_steps(const rast_shade_setup *sh, rast_block_job *job)
 {
     job->dzdx = (float)(sh->z.dadx * RAST_GL_DEPTH_SCALE);
     job->dzdy = (float)(sh->z.dady * RAST_GL_DEPTH_SCALE);
@@ -185,7 +186,7 @@ static void band_columns(const rast_prim *p, const edge_line *l, int y0, int y1,
 
 /* Run the kernel on one block, or the plain kernel when the block holds a
  * pixel whose history is being kept (it records what it does there). */
-static void run_kernel(rast_block_kernel k, rast_block_job *job, rast_block_target *t)
+void rast_block_run(rast_block_kernel k, rast_block_job *job, rast_block_target *t)
 {
     if (t->probes != NULL && rast_probes_in(t->probes, job->x, job->y + job->row0,
                                             job->x + RAST_BLOCK_SIZE, job->y + job->row1)) {
@@ -210,14 +211,14 @@ static void raster_one_block(const rast_prim *p, int x0, int y0, int x1, int y1,
     if (!classify_edges(p, ew, &job)) {
         return;
     }
-    shade_steps(&p->s.shade, &job);
+    rast_block_steps(&p->s.shade, &job);
     job.x = bx;
     job.y = by;
     job.row0 = y0 - by;
     job.row1 = y1 - by;
     job.col_mask = ((1u << (x1 - bx)) - 1u) & ~((1u << (x0 - bx)) - 1u);
     rast_block_depth_corner(&job); /* the colour waits for the kernel */
-    run_kernel(k, &job, t);
+    rast_block_run(k, &job, t);
 }
 
 /* A primitive whose pixels setup found, those of them inside
@@ -236,7 +237,7 @@ static void raster_covered(const rast_prim *p, int x0, int y0, int x1, int y1, r
     }
     rast_block_job job;
     job.prim = p;
-    shade_steps(&p->s.shade, &job);
+    rast_block_steps(&p->s.shade, &job);
     rast_block_cover(&job, cover, t);
 }
 
@@ -262,6 +263,10 @@ void rast_prim_raster(const rast_prim *p, rast_rect rect, rast_block_kernel k, r
         raster_one_block(p, x0, y0, x1, y1, k, t);
         return;
     }
+    if (p->s.edge_count == 4 && (p->flags & RAST_PRIM_WIDE) == 0) {
+        rast_line_raster(p, x0, y0, x1, y1, k, t); /* a line's quad */
+        return;
+    }
     edge_walk rows[4];
     for (int i = 0; i < p->s.edge_count; i++) {
         edge_walk_init(&p->s.edge[i], bx0, by0, &rows[i]);
@@ -273,7 +278,7 @@ void rast_prim_raster(const rast_prim *p, rast_rect rect, rast_block_kernel k, r
     }
     rast_block_job job;
     job.prim = p;
-    shade_steps(&p->s.shade, &job);
+    rast_block_steps(&p->s.shade, &job);
     for (int by = by0; by < y1; by += RAST_BLOCK_SIZE) {
         job.y = by;
         job.row0 = y0 > by ? y0 - by : 0;
@@ -301,7 +306,7 @@ void rast_prim_raster(const rast_prim *p, rast_rect rect, rast_block_kernel k, r
             job.x = bx;
             job.col_mask = ((1u << c1) - 1u) & ~((1u << c0) - 1u);
             rast_block_depth_corner(&job);
-            run_kernel(k, &job, t);
+            rast_block_run(k, &job, t);
         }
         for (int i = 0; i < p->s.edge_count; i++) {
             rows[i].e += rows[i].step_y;

@@ -1,0 +1,35 @@
+/*
+ * pipeline/raster_line.h - the block walk of a line's quad (raster_line.c)
+ * and the two steps of the block walk (raster.c) it shares.
+ *
+ * A line of width 1 is a thin quad (line.c); the general walk visits its
+ * blocks band by band and runs the kernel on all the box's rows of each,
+ * though the quad crosses only one to three rows of most. The line walk
+ * instead finds, for every pixel along the quad's long axis, the exact run
+ * of pixels across it that all four edges hold (the rasteriser's integer
+ * edge test, docs/pipeline.md §6, stepped exactly), and from those runs each block's rows and
+ * columns. The kernel still applies the edge test itself: the runs only
+ * choose which blocks, rows and columns it visits, so the bytes are the
+ * general walk's.
+ */
+#ifndef RAST_PIPELINE_RASTER_LINE_H
+#define RAST_PIPELINE_RASTER_LINE_H
+
+#include "pipeline/block.h"
+
+/* Run the kernel k on one job (the plain kernel where pixel histories are
+ * kept, raster.c). */
+void rast_block_run(rast_block_kernel k, rast_block_job *job, rast_block_target *t);
+
+/* The float steps of p's attributes into job (the same for every block). */
+void rast_block_steps(const rast_shade_setup *sh, rast_block_job *job);
+
+/* Draw p, a primitive whose edge steps fit 32 bits (not RAST_PRIM_WIDE),
+ * over the pixels of [x0, x1) x [y0, y1) (inside its box) with kernel k,
+ * visiting only the blocks, and in them only the rows and columns, that
+ * hold a pixel inside every edge. Correct for any convex primitive;
+ * quickest for a line's quad, whose end edges are parallel to an axis. */
+void rast_line_raster(const rast_prim *p, int x0, int y0, int x1, int y1, rast_block_kernel k,
+                      rast_block_target *t);
+
+#endif
