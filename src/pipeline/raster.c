@@ -9,8 +9,9 @@
  * block outside one edge is skipped, an edge the block lies wholly inside
  * is dropped, and only the edges that cross the block go to the kernel, as
  * 32-bit values (block.h). A wide box first bounds each band of blocks by
- * where its edges cross the band, so that a thin line does not test every
- * block of its box.
+ * where its edges cross the band, so that a thin primitive does not test
+ * every block of its box; a line's quad has a walk of its own along its
+ * long axis (raster_line.c), which also cuts each block's rows.
  * llvmpipe does the same hierarchically, 64 -> 16 -> 4, in
  * lp_rast_tri_tmp.h; which pixels are inside depends only on the integer
  * edge values, never on the block size or the rectangle.

@@ -5,12 +5,12 @@
  * A line of width 1 is a thin quad (line.c); the general walk visits its
  * blocks band by band and runs the kernel on all the box's rows of each,
  * though the quad crosses only one to three rows of most. The line walk
- * instead finds, for every pixel along the quad's long axis, the exact run
- * of pixels across it that all four edges hold (the rasteriser's integer
- * edge test, docs/pipeline.md §6, stepped exactly), and from those runs each block's rows and
- * columns. The kernel still applies the edge test itself: the runs only
- * choose which blocks, rows and columns it visits, so the bytes are the
- * general walk's.
+ * instead bounds each group of eight pixels along the quad's long axis by
+ * its edges (the rasteriser's integer edge test, docs/pipeline.md §6,
+ * stepped exactly), and gives each block the quad's span reaches only the
+ * rows and columns of that span. The kernel still applies the edge test
+ * itself: the bounds only choose which blocks, rows and columns it
+ * visits, so the bytes are the general walk's.
  */
 #ifndef RAST_PIPELINE_RASTER_LINE_H
 #define RAST_PIPELINE_RASTER_LINE_H
