@@ -13,7 +13,7 @@
  * Each bound is monotonic in u, so over the eight pixels of a group it is
  * widest at one end, and floor(N / d) at both ends is stepped from group
  * to group exactly, as a quotient and a remainder (a division per edge
- * only where the line's ends cut a group). That gives the span of v the
+ * only where a line's end or the rectangle's side cuts a group). That gives the span of v the
  * group can hold; each block of the span gets the rows and columns of the
  * span it lies in, cut further by the edges that cross it (whose values at
  * the block's corner the kernel needs anyway), and only those edges. Every
@@ -129,7 +129,7 @@ static void span_group(span_walk *w, int64_t bu, int64_t *ua, int64_t *ub, int64
     for (int i = 0; i < w->edges; i++) {
         span_edge *e = &w->edge[i];
         int64_t qa = e->q, qb = e->q + e->dq7 + (e->r + e->dr7 >= e->d);
-        if (!whole) { /* a line's end cuts the group */
+        if (!whole) { /* a line's end or the rectangle's side cuts the group */
             qa = floor_div(-e->c - e->au * *ua, e->d, &rem);
             qb = floor_div(-e->c - e->au * *ub, e->d, &rem);
         }

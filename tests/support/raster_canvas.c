@@ -34,3 +34,21 @@ rast_window_vertex wv(double x, double y)
     rast_window_vertex v = {x, y, 1000.0, 1.0, {1, 1, 1, 1}};
     return v;
 }
+
+bool edges_inside(const rast_setup_prim *p, int64_t x, int64_t y)
+{
+    for (int i = 0; i < p->edge_count; i++) {
+        const rast_edge *e = &p->edge[i];
+        if (e->c + e->a * x + e->b * y <= 0) {
+            return false;
+        }
+    }
+    return true;
+}
+
+rast_block_target cleared_target(rast_framebuffer *fb)
+{
+    static const uint8_t black[4] = {0, 0, 0, 255};
+    rast_framebuffer_clear(fb, black, 0);
+    return rast_block_target_of(fb, 16777215.0);
+}

@@ -6,6 +6,7 @@
 #ifndef RAST_TEST_RASTER_CANVAS_H
 #define RAST_TEST_RASTER_CANVAS_H
 
+#include "pipeline/block.h"
 #include "pipeline/stages.h"
 
 #include "rast/image.h"
@@ -25,5 +26,14 @@ void canvas_free(canvas *c);
 uint32_t cov(const canvas *c, int x, int y);
 /* A white window-space vertex at (x, y), depth 1000, w = 1. */
 rast_window_vertex wv(double x, double y);
+
+/* Whether the centre of pixel (x, y) is inside every edge of p: the
+ * rasteriser's integer test, written out for the walks to be checked
+ * against. */
+bool edges_inside(const rast_setup_prim *p, int64_t x, int64_t y);
+
+/* fb cleared to opaque black at depth 0, and a block target over it with
+ * the depth range 2^24 - 1 and its counters at 0. */
+rast_block_target cleared_target(rast_framebuffer *fb);
 
 #endif

@@ -14,17 +14,6 @@
 #define W 101
 #define H 77
 
-static bool inside(const rast_setup_prim *p, int64_t x, int64_t y)
-{
-    for (int i = 0; i < p->edge_count; i++) {
-        const rast_edge *e = &p->edge[i];
-        if (e->c + e->a * x + e->b * y <= 0) {
-            return false;
-        }
-    }
-    return true;
-}
-
 /* A coordinate from lo to hi pixels, on a pixel centre or half way
  * between centres as often as anywhere else: the ties of line.c's rules. */
 static double random_coord(rast_test_rng *rng, double lo, double hi)
@@ -99,7 +88,7 @@ static void check_coverage(canvas *c, const rast_setup_prim *p, int size, int ox
     }
     for (int y = 0; y < H; y++) {
         for (int x = 0; x < W; x++) {
-            bool want = x >= p->x0 && x < p->x1 && y >= p->y0 && y < p->y1 && inside(p, x, y);
+            bool want = x >= p->x0 && x < p->x1 && y >= p->y0 && y < p->y1 && edges_inside(p, x, y);
             if (cov(c, x, y) != (want ? 1u : 0u)) {
                 fail_msg("pixel (%d, %d): shaded %u times, inside %d", x, y, cov(c, x, y), want);
             }
@@ -134,25 +123,26 @@ static void line_walk_shades_exactly_the_inside_pixels(void **state)
     canvas_free(&c);
 }
 
-/* n random lines drawn with kernel k, depth-tested, into fb (cleared
- * first); the pixel counts. */
+/* n random lines that reach the image, drawn with kernel k, depth-tested,
+ * into fb (cleared first); counts[0] and [1] the pixels tested and
+ * written. */
 static void draw_lines(rast_block_kernel k, uint64_t seed, int n, rast_framebuffer *fb,
-                       uint64_t *tested, uint64_t *written)
+                       uint64_t counts[2])
 {
-    static const uint8_t black[4] = {0, 0, 0, 255};
-    rast_framebuffer_clear(fb, black, 0);
+    rast_block_target t = cleared_target(fb);
+    rast_rect image = {0, 0, W, H};
     rast_test_rng rng = rast_test_rng_seed(seed);
-    rast_block_target t = rast_block_target_of(fb, 16777215.0);
-    rast_rect all = {0, 0, fb->width, fb->height};
-    for (int i = 0; i < n; i++) {
+    for (int drawn = 0; drawn < n;) {
         rast_prim p;
         memset(&p, 0, sizeof p);
-        if (random_line(&rng, &p.s) && rast_prim_finish(&p, true, fb->width, fb->height)) {
-            rast_prim_raster(&p, all, k, &t);
+        if (!random_line(&rng, &p.s) || !rast_prim_finish(&p, true, W, H)) {
+            continue;
         }
+        rast_prim_raster(&p, image, k, &t);
+        drawn++;
     }
-    *tested = t.tested;
-    *written = t.written;
+    counts[0] = t.tested;
+    counts[1] = t.written;
 }
 
 static void line_walk_kernels_write_the_plain_bytes(void **state)
@@ -169,15 +159,15 @@ static void line_walk_kernels_write_the_plain_bytes(void **state)
             continue;
         }
         for (uint64_t seed = 1; seed <= 10; seed++) {
-            uint64_t tested_plain, written_plain, tested_fast, written_fast;
-            draw_lines(rast_block_c, seed, 2000, &plain, &tested_plain, &written_plain);
-            draw_lines(rast_simd_kernel(kinds[s]), seed, 2000, &fast, &tested_fast, &written_fast);
+            uint64_t slow[2], quick[2];
+            draw_lines(rast_block_c, seed, 2000, &plain, slow);
+            draw_lines(rast_simd_kernel(kinds[s]), seed, 2000, &fast, quick);
             size_t pixels = (size_t)W * (size_t)H;
             assert_memory_equal(plain.rgba, fast.rgba, 4 * pixels);
             assert_memory_equal(plain.depth, fast.depth, sizeof *plain.depth * pixels);
-            assert_true(tested_plain == tested_fast);
-            assert_true(written_plain == written_fast);
-            assert_true(written_plain > 5000);
+            assert_true(slow[0] == quick[0]);
+            assert_true(slow[1] == quick[1]);
+            assert_true(slow[1] > 5000);
             compared++;
         }
     }

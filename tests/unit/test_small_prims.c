@@ -3,6 +3,7 @@
  * covered-pixel kernel (rast_block_cover) writes the bytes, depths and
  * counts that the plain block kernel writes for the same triangles. */
 #include "check.h"
+#include "raster_canvas.h"
 
 #include "pipeline/block.h"
 #include "pipeline/stages.h"
@@ -43,17 +44,6 @@ static void random_triangle(rast_test_rng *rng, int cx, int cy, double reach,
     }
 }
 
-static bool inside(const rast_setup_prim *p, int64_t x, int64_t y)
-{
-    for (int i = 0; i < p->edge_count; i++) {
-        const rast_edge *e = &p->edge[i];
-        if (e->c + e->a * x + e->b * y <= 0) {
-            return false;
-        }
-    }
-    return true;
-}
-
 static void small_boxes_are_covered_by_the_edge_test(void **state)
 {
     (void)state;
@@ -78,7 +68,7 @@ static void small_boxes_are_covered_by_the_edge_test(void **state)
         for (int dy = 0; dy < RAST_COVER_SIZE; dy++) {
             for (int dx = 0; dx < RAST_COVER_SIZE; dx++) {
                 bool in_box = dx < p.x1 - p.x0 && dy < p.y1 - p.y0;
-                bool want = in_box && inside(&p, p.x0 + dx, p.y0 + dy);
+                bool want = in_box && edges_inside(&p, p.x0 + dx, p.y0 + dy);
                 bool got = (p.cover >> (RAST_COVER_SIZE * dy + dx)) & 1u;
                 assert_int_equal(got, want);
             }
@@ -97,10 +87,8 @@ static void small_boxes_are_covered_by_the_edge_test(void **state)
 static void draw_small_triangles(rast_block_kernel k, uint64_t seed, int n, rast_framebuffer *fb,
                                  uint64_t *tested, uint64_t *written)
 {
-    static const uint8_t black[4] = {0, 0, 0, 255};
-    rast_framebuffer_clear(fb, black, 0);
     rast_test_rng rng = rast_test_rng_seed(seed);
-    rast_block_target t = rast_block_target_of(fb, 16777215.0);
+    rast_block_target t = cleared_target(fb);
     rast_rect all = {0, 0, fb->width, fb->height};
     for (int i = 0; i < n; i++) {
         rast_window_vertex v[3];
