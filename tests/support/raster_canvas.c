@@ -52,3 +52,18 @@ rast_block_target cleared_target(rast_framebuffer *fb)
     rast_framebuffer_clear(fb, black, 0);
     return rast_block_target_of(fb, 16777215.0);
 }
+
+bool draw_triangle(const rast_window_vertex v[3], rast_shading shading, rast_block_kernel k,
+                   const rast_framebuffer *fb, rast_block_target *t)
+{
+    const rast_window_vertex *pv[3] = {&v[0], &v[1], &v[2]};
+    rast_prim p;
+    memset(&p, 0, sizeof p);
+    if (rast_setup_triangle(pv, RAST_CULL_NONE, shading, &p.s) != RAST_SETUP_OK ||
+        (p.s.covered && p.s.cover == 0) || !rast_prim_finish(&p, true, fb->width, fb->height)) {
+        return false;
+    }
+    rast_rect all = {0, 0, fb->width, fb->height};
+    rast_prim_raster(&p, all, k, t);
+    return true;
+}

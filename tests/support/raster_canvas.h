@@ -36,4 +36,10 @@ bool edges_inside(const rast_setup_prim *p, int64_t x, int64_t y);
  * the depth range 2^24 - 1 and its counters at 0. */
 rast_block_target cleared_target(rast_framebuffer *fb);
 
+/* Set up the triangle v (no culling, depth-tested) for fb and draw it over
+ * the whole of fb with kernel k into t, a target over fb; false when it
+ * draws nothing. */
+bool draw_triangle(const rast_window_vertex v[3], rast_shading shading, rast_block_kernel k,
+                   const rast_framebuffer *fb, rast_block_target *t);
+
 #endif

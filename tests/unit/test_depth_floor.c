@@ -3,6 +3,7 @@
  * drawing with floors writes the bytes, depths and counts of the plain
  * kernel, which has none. */
 #include "check.h"
+#include "raster_canvas.h"
 
 #include "pipeline/block.h"
 #include "pipeline/block_pixel.h"
@@ -102,18 +103,10 @@ static void draw(rast_block_kernel k, uint32_t *floor, uint64_t seed, int n, ras
         t.floor = floor;
     }
     rast_test_rng rng = rast_test_rng_seed(seed);
-    rast_rect all = {0, 0, fb->width, fb->height};
     for (int i = 0; i < n; i++) {
         rast_window_vertex v[3];
         random_triangle(&rng, v);
-        const rast_window_vertex *pv[3] = {&v[0], &v[1], &v[2]};
-        rast_prim p;
-        memset(&p, 0, sizeof p);
-        if (rast_setup_triangle(pv, RAST_CULL_NONE, RAST_SHADE_SMOOTH, &p.s) != RAST_SETUP_OK ||
-            (p.s.covered && p.s.cover == 0) || !rast_prim_finish(&p, true, fb->width, fb->height)) {
-            continue;
-        }
-        rast_prim_raster(&p, all, k, &t);
+        draw_triangle(v, RAST_SHADE_SMOOTH, k, fb, &t);
     }
     *tested = t.tested;
     *written = t.written;

@@ -89,21 +89,12 @@ static void draw_small_triangles(rast_block_kernel k, uint64_t seed, int n, rast
 {
     rast_test_rng rng = rast_test_rng_seed(seed);
     rast_block_target t = cleared_target(fb);
-    rast_rect all = {0, 0, fb->width, fb->height};
     for (int i = 0; i < n; i++) {
         rast_window_vertex v[3];
         int cx = (int)rast_test_rng_uniform(&rng, -2, fb->width + 2);
         int cy = (int)rast_test_rng_uniform(&rng, -2, fb->height + 2);
         random_triangle(&rng, cx, cy, i % 3 == 0 ? 5.0 : 2.0, v);
-        const rast_window_vertex *pv[3] = {&v[0], &v[1], &v[2]};
-        rast_prim p;
-        memset(&p, 0, sizeof p);
-        rast_shading shading = i % 5 == 0 ? RAST_SHADE_FLAT : RAST_SHADE_SMOOTH;
-        if (rast_setup_triangle(pv, RAST_CULL_NONE, shading, &p.s) != RAST_SETUP_OK ||
-            (p.s.covered && p.s.cover == 0) || !rast_prim_finish(&p, true, fb->width, fb->height)) {
-            continue;
-        }
-        rast_prim_raster(&p, all, k, &t);
+        draw_triangle(v, i % 5 == 0 ? RAST_SHADE_FLAT : RAST_SHADE_SMOOTH, k, fb, &t);
     }
     *tested = t.tested;
     *written = t.written;
