@@ -284,6 +284,9 @@ INLINE void block_body(rast_block_job *j, rast_block_target *t, uint32_t *floor,
 /* The covered pixels of a job with `edges` crossing edges. */
 INLINE unsigned covered_pixels(const rast_block_job *j, int edges)
 {
+    if (edges == 0) {
+        return (unsigned)(j->row1 - j->row0) * (unsigned)__builtin_popcount(j->col_mask);
+    }
     simd_block s;
     coverage_init(j, &s);
     unsigned n = 0;
@@ -298,82 +301,60 @@ INLINE unsigned covered_pixels(const rast_block_job *j, int edges)
     return n;
 }
 
-/* A job the depth floor hides: nothing to draw, only its covered pixels to
- * count, as the body would have. */
-static void count_covered(const rast_block_job *j, rast_block_target *t)
-{
-    switch (j->edge_count) {
-    case 0:
-        t->tested += (unsigned)(j->row1 - j->row0) * (unsigned)__builtin_popcount(j->col_mask);
-        break;
-    case 1:
-        t->tested += covered_pixels(j, 1);
-        break;
-    case 2:
-        t->tested += covered_pixels(j, 2);
-        break;
-    case 3:
-        t->tested += covered_pixels(j, 3);
-        break;
-    default:
-        t->tested += covered_pixels(j, 4);
-        break;
-    }
-}
-
-INLINE void body_for_edges(rast_block_job *j, rast_block_target *t, uint32_t *floor,
-                           bool depth_test, channels ch, bool flat)
-{
-    switch (j->edge_count) {
-    case 0:
-        block_body(j, t, floor, 0, depth_test, ch, flat);
-        break;
-    case 1:
-        block_body(j, t, floor, 1, depth_test, ch, flat);
-        break;
-    case 2:
-        block_body(j, t, floor, 2, depth_test, ch, flat);
-        break;
-    case 3:
-        block_body(j, t, floor, 3, depth_test, ch, flat);
-        break;
-    default:
-        block_body(j, t, floor, 4, depth_test, ch, flat);
-        break;
-    }
-}
-
 /* One body per depth test, channel kind, constant 1/w and number of
  * crossing edges: the branches on them leave the row loop, and the loops
  * over the edges unroll. */
-INLINE void body_for(rast_block_job *j, rast_block_target *t, uint32_t *floor, bool depth_test,
-                     channels ch)
+INLINE void body_for(rast_block_job *j, rast_block_target *t, uint32_t *floor, int edges,
+                     bool depth_test, channels ch)
 {
     bool flat = j->dwdx == 0.0f && j->dwdy == 0.0f; /* 1/w constant: ow serves every lane */
     if (ch == ALL_CONSTANT) {
-        body_for_edges(j, t, floor, depth_test, ALL_CONSTANT, false);
+        block_body(j, t, floor, edges, depth_test, ALL_CONSTANT, false);
     } else if (flat) {
-        body_for_edges(j, t, floor, depth_test, ch, true);
+        block_body(j, t, floor, edges, depth_test, ch, true);
     } else {
-        body_for_edges(j, t, floor, depth_test, ch, false);
+        block_body(j, t, floor, edges, depth_test, ch, false);
     }
 }
 
-INLINE void body_for_channels(rast_block_job *j, rast_block_target *t, uint32_t *floor,
+INLINE void body_for_channels(rast_block_job *j, rast_block_target *t, uint32_t *floor, int edges,
                               bool depth_test)
 {
     unsigned cm = j->prim->s.shade.constant_mask;
     if (cm == 0xfu) {
-        body_for(j, t, floor, depth_test, ALL_CONSTANT);
+        body_for(j, t, floor, edges, depth_test, ALL_CONSTANT);
     } else if (cm == 0x8u) {
-        body_for(j, t, floor, depth_test, RGB_VARY);
+        body_for(j, t, floor, edges, depth_test, RGB_VARY);
     } else if (cm == 0u) {
-        body_for(j, t, floor, depth_test, ALL_VARY);
+        body_for(j, t, floor, edges, depth_test, ALL_VARY);
     } else if (cm & 0x8u) {
-        body_for(j, t, floor, depth_test, ALPHA_CONSTANT);
+        body_for(j, t, floor, edges, depth_test, ALPHA_CONSTANT);
     } else {
-        body_for(j, t, floor, depth_test, ANY_CONSTANT);
+        body_for(j, t, floor, edges, depth_test, ANY_CONSTANT);
     }
+}
+
+/* The kernel for a job with `edges` crossing edges, a constant in each
+ * call below. With the depth test and floors, a job the block's floor
+ * hides (block.h) only has its covered pixels counted. */
+INLINE void kernel_for_edges(rast_block_job *j, rast_block_target *t, int edges)
+{
+    if ((j->prim->flags & RAST_PRIM_DEPTH_TEST) == 0) {
+        body_for_channels(j, t, NULL, edges, false);
+        return;
+    }
+    uint32_t *floor = NULL;
+    if (t->floor != NULL) {
+        floor = rast_floor_at(t->floor, j->x, j->y);
+        if (rast_block_hidden(j, *floor)) {
+            t->tested += covered_pixels(j, edges);
+            return;
+        }
+        if (j->row0 != 0 || j->row1 != RAST_BLOCK_SIZE) {
+            floor = NULL; /* part of the block only: its least depth is not known */
+        }
+    }
+    body_for_channels(j, t, floor, edges, true);
 }
 
 void KERNEL(rast_block_job *j, rast_block_target *t)
@@ -382,20 +363,21 @@ void KERNEL(rast_block_job *j, rast_block_target *t)
         rast_block_c(j, t);
         return;
     }
-    if ((j->prim->flags & RAST_PRIM_DEPTH_TEST) == 0) {
-        body_for_channels(j, t, NULL, false);
-        return;
+    switch (j->edge_count) {
+    case 0:
+        kernel_for_edges(j, t, 0);
+        break;
+    case 1:
+        kernel_for_edges(j, t, 1);
+        break;
+    case 2:
+        kernel_for_edges(j, t, 2);
+        break;
+    case 3:
+        kernel_for_edges(j, t, 3);
+        break;
+    default:
+        kernel_for_edges(j, t, 4);
+        break;
     }
-    uint32_t *floor = NULL;
-    if (t->floor != NULL) {
-        floor = rast_floor_at(t->floor, j->x, j->y);
-        if (rast_block_hidden(j, *floor)) {
-            count_covered(j, t);
-            return;
-        }
-        if (j->row0 != 0 || j->row1 != RAST_BLOCK_SIZE) {
-            floor = NULL; /* part of the block only: its least depth is not known */
-        }
-    }
-    body_for_channels(j, t, floor, true);
 }
