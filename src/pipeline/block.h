@@ -137,16 +137,8 @@ static inline void rast_block_depth_corner(rast_block_job *job)
  * fails the depth test everywhere, and the kernel only counts its covered
  * pixels. The picture is the same with or without it.
  *
- * Whether no pixel of the job's rows can pass the depth test against
- * stored depths of at least `floor`. The kernels compute a pixel's depth in
- * float (block.h: two products and two sums from the corner, then the scale
- * to 2^24 - 1 and the rounding); in double, the plane's largest value over
- * the rows is bounded from above, each float operation's rounding by
- * 2^-24 of its operands' size (one unit of the 24-bit depth per unit of
- * size; four operations, counted twice over), and the scaling and rounding
- * by two units. A NaN or infinite depth is never hidden. */
-/* The floors are kept tile by tile, the 64 blocks of a 64 x 64 tile
- * together (the tiler's tile: tiler.h checks it), so that the threads
+ * The floors are kept tile by tile, the 64 blocks of a 64 x 64 tile
+ * together (the tiler's tile: tiler.c checks it), so that the threads
  * drawing neighbouring tiles never write to the same cache line. */
 #define RAST_FLOOR_TILE 64
 
@@ -159,6 +151,14 @@ static inline uint32_t *rast_floor_at(uint32_t *tile, int x, int y)
            ((unsigned)x & mask) / RAST_BLOCK_SIZE;
 }
 
+/* Whether no pixel of the job can pass the depth test against stored
+ * depths of at least `floor`. The kernels compute a pixel's depth in float
+ * (two products and two sums from the corner value, then the scale to
+ * 2^24 - 1 and the rounding); in double, the plane's largest value over
+ * the block's 8 x 8 pixels is bounded from above, each float operation's
+ * rounding by 2^-24 of its operands' size (one unit of the 24-bit depth
+ * per unit of size; four operations, counted twice over), and the scaling
+ * and rounding by two units. A NaN or infinite depth is never hidden. */
 static inline bool rast_block_hidden(const rast_block_job *j, uint32_t floor)
 {
     double z = (double)j->z;
