@@ -60,15 +60,14 @@ const char *rast_clip_plane_name(rast_clip_plane plane)
 
 unsigned rast_clip_code(rast_vec4 c)
 {
-    /* rast_clip_distance's six values, each tested as !(d >= 0) so that
-     * NaN counts as outside, and combined without branches: the vertex
-     * stage computes this for every vertex. */
-    unsigned code = (unsigned)!(c.w - c.x >= 0.0) << RAST_PLANE_RIGHT |
-                    (unsigned)!(c.w + c.x >= 0.0) << RAST_PLANE_LEFT |
-                    (unsigned)!(c.w - c.y >= 0.0) << RAST_PLANE_TOP |
-                    (unsigned)!(c.w + c.y >= 0.0) << RAST_PLANE_BOTTOM |
-                    (unsigned)!(c.w + c.z >= 0.0) << RAST_PLANE_FAR |
-                    (unsigned)!(c.w - c.z >= 0.0) << RAST_PLANE_NEAR;
+    /* Each plane's distance tested as !(d >= 0) so that NaN counts as
+     * outside, and combined without a branch: the vertex stage computes
+     * this for every vertex (the loop unrolls, and the switch of
+     * rast_clip_distance folds away). */
+    unsigned code = 0;
+    for (int p = 0; p < RAST_PLANE_COUNT; p++) {
+        code |= (unsigned)!(rast_clip_distance(c, (rast_clip_plane)p) >= 0.0) << p;
+    }
     /* x - x is 0 for a finite x and NaN otherwise: one test for all four. */
     bool finite = (c.x - c.x) + (c.y - c.y) + (c.z - c.z) + (c.w - c.w) == 0.0;
     if (!finite || (code == 0 && !(c.w > 0.0))) {
