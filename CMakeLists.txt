@@ -63,7 +63,8 @@ function(rast_library_target target type)
   target_compile_options(${target} PRIVATE -ffp-contract=off)
 endfunction()
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86")
-  set_source_files_properties(src/pipeline/block_avx2.c PROPERTIES COMPILE_OPTIONS -mavx2)
+  set_source_files_properties(src/pipeline/block_avx2.c src/pipeline/line_avx2.c
+                              PROPERTIES COMPILE_OPTIONS -mavx2)
 endif()
 
 rast_library_target(rast "")

@@ -266,6 +266,11 @@ void rast_prim_raster(const rast_prim *p, rast_rect rect, rast_block_kernel k, r
         return;
     }
     if (p->s.edge_count == 4 && (p->flags & RAST_PRIM_WIDE) == 0) {
+#if defined(RAST_HAVE_X86_KERNELS)
+        if (k == rast_block_avx2 && t->probes == NULL && rast_line_avx2(p, x0, y0, x1, y1, t)) {
+            return; /* a line's quad, along its long axis */
+        }
+#endif
         rast_line_raster(p, x0, y0, x1, y1, k, t); /* a line's quad */
         return;
     }

@@ -25,18 +25,6 @@
 #include <stdbool.h>
 #include <stdint.h>
 
-/* floor(n / d) for d > 0, and its remainder in [0, d). */
-static int64_t floor_div(int64_t n, int64_t d, int64_t *rem)
-{
-    int64_t q = n / d, r = n % d;
-    if (r < 0) {
-        q--;
-        r += d;
-    }
-    *rem = r;
-    return q;
-}
-
 static int64_t max64(int64_t a, int64_t b)
 {
     return a > b ? a : b;
@@ -64,16 +52,8 @@ typedef struct span_walk {
     int64_t u0, u1, v0, v1;
 } span_walk;
 
-/* The walk of p's edges along u = x (by_columns) or y, over the box
- * [x0, x1) x [y0, y1); false when an edge with no v term leaves no u. */
-static bool span_walk_init(const rast_prim *p, bool by_columns, int x0, int y0, int x1, int y1,
-                           span_walk *w)
+bool rast_line_u_range(const rast_prim *p, bool by_columns, int64_t *u0, int64_t *u1)
 {
-    w->by_columns = by_columns;
-    w->u0 = by_columns ? x0 : y0;
-    w->u1 = by_columns ? x1 : y1;
-    w->v0 = by_columns ? y0 : x0;
-    w->v1 = by_columns ? y1 : x1;
     int64_t rem;
     for (int i = 0; i < p->s.edge_count; i++) {
         const rast_edge *e = &p->s.edge[i];
@@ -87,11 +67,24 @@ static bool span_walk_init(const rast_prim *p, bool by_columns, int x0, int y0, 
             }
             continue;
         }
-        int64_t q = floor_div(-e->c, au > 0 ? au : -au, &rem);
-        w->u0 = au > 0 ? max64(w->u0, q + 1) : w->u0;
-        w->u1 = au < 0 ? min64(w->u1, -q) : w->u1;
+        int64_t q = rast_floor_div(-e->c, au > 0 ? au : -au, &rem);
+        *u0 = au > 0 ? max64(*u0, q + 1) : *u0;
+        *u1 = au < 0 ? min64(*u1, -q) : *u1;
     }
-    if (w->u0 >= w->u1) {
+    return *u0 < *u1;
+}
+
+/* The walk of p's edges along u = x (by_columns) or y, over the box
+ * [x0, x1) x [y0, y1); false when an edge with no v term leaves no u. */
+static bool span_walk_init(const rast_prim *p, bool by_columns, int x0, int y0, int x1, int y1,
+                           span_walk *w)
+{
+    w->by_columns = by_columns;
+    w->u0 = by_columns ? x0 : y0;
+    w->u1 = by_columns ? x1 : y1;
+    w->v0 = by_columns ? y0 : x0;
+    w->v1 = by_columns ? y1 : x1;
+    if (!rast_line_u_range(p, by_columns, &w->u0, &w->u1)) {
         return false;
     }
     int64_t first = w->u0 & ~(int64_t)(RAST_BLOCK_SIZE - 1);
@@ -110,9 +103,9 @@ static bool span_walk_init(const rast_prim *p, bool by_columns, int x0, int y0, 
         s->eb = (int32_t)e->b;
         s->upper = av < 0;
         s->d = av > 0 ? av : -av;
-        s->q = floor_div(-e->c - au * first, s->d, &s->r);
-        s->dq7 = floor_div(-au * (RAST_BLOCK_SIZE - 1), s->d, &s->dr7);
-        s->dq8 = floor_div(-au * RAST_BLOCK_SIZE, s->d, &s->dr8);
+        s->q = rast_floor_div(-e->c - au * first, s->d, &s->r);
+        s->dq7 = rast_floor_div(-au * (RAST_BLOCK_SIZE - 1), s->d, &s->dr7);
+        s->dq8 = rast_floor_div(-au * RAST_BLOCK_SIZE, s->d, &s->dr8);
     }
     return true;
 }
@@ -130,8 +123,8 @@ static void span_group(span_walk *w, int64_t bu, int64_t *ua, int64_t *ub, int64
         span_edge *e = &w->edge[i];
         int64_t qa = e->q, qb = e->q + e->dq7 + (e->r + e->dr7 >= e->d);
         if (!whole) { /* a line's end or the rectangle's side cuts the group */
-            qa = floor_div(-e->c - e->au * *ua, e->d, &rem);
-            qb = floor_div(-e->c - e->au * *ub, e->d, &rem);
+            qa = rast_floor_div(-e->c - e->au * *ua, e->d, &rem);
+            qb = rast_floor_div(-e->c - e->au * *ub, e->d, &rem);
         }
         if (e->upper) {
             h = min64(h, -min64(qa, qb));
@@ -201,9 +194,7 @@ static bool job_edges(const span_walk *w, int bu, int bv, int a0, int a1, int v0
     return true;
 }
 
-/* Whether to walk along x: when more of p's edges are vertical than
- * horizontal (an x-major line's ends), else along the box's longer side. */
-static bool walk_by_columns(const rast_prim *p, int x0, int y0, int x1, int y1)
+bool rast_line_by_columns(const rast_prim *p, int x0, int y0, int x1, int y1)
 {
     int vertical = 0, horizontal = 0;
     for (int i = 0; i < p->s.edge_count; i++) {
@@ -229,7 +220,7 @@ static void span_block(const span_walk *w, int bu, int bv, int ua, int ub, int l
 void rast_line_raster(const rast_prim *p, int x0, int y0, int x1, int y1, rast_block_kernel k,
                       rast_block_target *t)
 {
-    bool by_columns = walk_by_columns(p, x0, y0, x1, y1);
+    bool by_columns = rast_line_by_columns(p, x0, y0, x1, y1);
     span_walk w;
     if (!span_walk_init(p, by_columns, x0, y0, x1, y1, &w)) {
         return;

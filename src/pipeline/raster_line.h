@@ -17,6 +17,9 @@
 
 #include "pipeline/block.h"
 
+#include <stdbool.h>
+#include <stdint.h>
+
 /* Run the kernel k on one job (the plain kernel where pixel histories are
  * kept, raster.c). */
 void rast_block_run(rast_block_kernel k, rast_block_job *job, rast_block_target *t);
@@ -31,5 +34,36 @@ void rast_block_steps(const rast_shade_setup *sh, rast_block_job *job);
  * quickest for a line's quad, whose end edges are parallel to an axis. */
 void rast_line_raster(const rast_prim *p, int x0, int y0, int x1, int y1, rast_block_kernel k,
                       rast_block_target *t);
+
+/* floor(n / d) for d > 0, and its remainder in [0, d) into *rem. */
+static inline int64_t rast_floor_div(int64_t n, int64_t d, int64_t *rem)
+{
+    int64_t q = n / d, r = n % d;
+    if (r < 0) {
+        q--;
+        r += d;
+    }
+    *rem = r;
+    return q;
+}
+
+/* Whether the walk of p over [x0, x1) x [y0, y1) runs along x (u = x, v =
+ * y) rather than y: when more of p's edges are vertical than horizontal
+ * (an x-major line's ends), else along the box's longer side. */
+bool rast_line_by_columns(const rast_prim *p, int x0, int y0, int x1, int y1);
+
+/* [*u0, *u1) cut to the u that p's edges without a v term leave inside (an
+ * x-major line's ends, when u is x). Each such edge c + au u > 0 holds
+ * exactly the u above or below floor(-c / |au|). false when none is left. */
+bool rast_line_u_range(const rast_prim *p, bool by_columns, int64_t *u0, int64_t *u1);
+
+#if defined(__x86_64__) || defined(__i386__)
+/* rast_line_raster's pixels with the AVX2 kernel's bytes, eight pixels of
+ * the long axis to a vector (line_avx2.c). Only for targets without pixel
+ * histories or a coverage hook, and depth in float (those go to the plain
+ * kernel). false, having drawn nothing, when the quad's edges are too
+ * steep for its 32-bit lanes: then the block walk draws it. */
+bool rast_line_avx2(const rast_prim *p, int x0, int y0, int x1, int y1, rast_block_target *t);
+#endif
 
 #endif

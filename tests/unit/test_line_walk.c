@@ -38,8 +38,8 @@ static rast_window_vertex random_end(rast_test_rng *rng)
 }
 
 /* A random line of width 1 (about one in five of them nearly axis-aligned
- * or diagonal), false when setup drew nothing. */
-static bool random_line(rast_test_rng *rng, rast_setup_prim *p)
+ * or diagonal), shaded as `shading` says; false when setup drew nothing. */
+static bool random_shaded_line(rast_test_rng *rng, rast_shading shading, rast_setup_prim *p)
 {
     rast_window_vertex a = random_end(rng), b = random_end(rng);
     double u = rast_test_rng_uniform(rng, 0, 1);
@@ -48,7 +48,12 @@ static bool random_line(rast_test_rng *rng, rast_setup_prim *p)
     } else if (u < 0.2) {
         b.y = a.y + (b.x - a.x) * (u < 0.15 ? 1.0 : -1.0);
     }
-    return rast_setup_line(&a, &b, RAST_SHADE_SMOOTH, H, p) == RAST_SETUP_OK;
+    return rast_setup_line(&a, &b, shading, H, p) == RAST_SETUP_OK;
+}
+
+static bool random_line(rast_test_rng *rng, rast_setup_prim *p)
+{
+    return random_shaded_line(rng, RAST_SHADE_SMOOTH, p);
 }
 
 /* A random convex quad, counter-clockwise, corners on an ellipse. */
@@ -72,6 +77,26 @@ static void random_quad(rast_test_rng *rng, rast_setup_prim *p)
     p->shade.oow.a0 = 1.0;
     for (int i = 0; i < 4; i++) {
         rast_shade_constant(&p->shade, i, 0.5);
+    }
+}
+
+/* Depth and colour planes for a random quad: a sloping depth in the lines'
+ * range, and smooth colours unless flat. */
+static void shade_quad(rast_test_rng *rng, bool flat, rast_setup_prim *p)
+{
+    rast_attr_plane z = {rast_test_rng_uniform(rng, 1e6, 1.6e7),
+                         rast_test_rng_uniform(rng, -1e4, 1e4),
+                         rast_test_rng_uniform(rng, -1e4, 1e4)};
+    p->shade.z = z;
+    p->shade.constant_mask = 0;
+    for (int i = 0; i < 4; i++) {
+        rast_attr_plane c = {rast_test_rng_uniform(rng, 0, 1),
+                             rast_test_rng_uniform(rng, -0.02, 0.02),
+                             rast_test_rng_uniform(rng, -0.02, 0.02)};
+        p->shade.cw[i] = c;
+        if (flat) {
+            rast_shade_constant(&p->shade, i, c.a0);
+        }
     }
 }
 
@@ -123,19 +148,27 @@ static void line_walk_shades_exactly_the_inside_pixels(void **state)
     canvas_free(&c);
 }
 
-/* n random lines that reach the image, drawn with kernel k, depth-tested,
- * into fb (cleared first); counts[0] and [1] the pixels tested and
- * written. */
+/* n random lines that reach the image, and one quad in four (whose spans
+ * across the walk hold many pixels), drawn with kernel k into fb (cleared
+ * first); counts[0] and [1] the pixels tested and written. The seed
+ * chooses the depth test (odd seeds) and flat shading (every third). */
 static void draw_lines(rast_block_kernel k, uint64_t seed, int n, rast_framebuffer *fb,
                        uint64_t counts[2])
 {
     rast_block_target t = cleared_target(fb);
     rast_rect image = {0, 0, W, H};
     rast_test_rng rng = rast_test_rng_seed(seed);
+    bool depth_test = seed % 2 == 1, flat = seed % 3 == 0;
     for (int drawn = 0; drawn < n;) {
         rast_prim p;
         memset(&p, 0, sizeof p);
-        if (!random_line(&rng, &p.s) || !rast_prim_finish(&p, true, W, H)) {
+        if (drawn % 4 == 3) {
+            random_quad(&rng, &p.s);
+            shade_quad(&rng, flat, &p.s);
+        } else if (!random_shaded_line(&rng, flat ? RAST_SHADE_FLAT : RAST_SHADE_SMOOTH, &p.s)) {
+            continue;
+        }
+        if (!rast_prim_finish(&p, depth_test, W, H)) {
             continue;
         }
         rast_prim_raster(&p, image, k, &t);
