@@ -143,6 +143,22 @@ static void clear_tile(const rast_tiler *t, uint32_t tile, rast_rect r)
     }
 }
 
+/* How many primitives of a bin ahead of the one being drawn are fetched
+ * into the cache. The calling thread wrote them, most recently on the
+ * other core, so the first read of each record would otherwise wait for
+ * its lines to come across. */
+#define PREFETCH_AHEAD 2
+
+/* Ask for every cache line of p's record. */
+static void prefetch_prim(const rast_prim *p)
+{
+    const char *bytes = (const char *)p;
+    for (size_t at = 0; at < sizeof *p; at += CACHE_LINE) {
+        __builtin_prefetch(bytes + at);
+    }
+    __builtin_prefetch(bytes + sizeof *p - 1);
+}
+
 static void draw_tile(rast_tiler *t, chunk *c, uint32_t tile, worker_slot *w)
 {
     rast_rect r = tile_rect(t, tile);
@@ -154,7 +170,13 @@ static void draw_tile(rast_tiler *t, chunk *c, uint32_t tile, worker_slot *w)
     rast_block_target bt = rast_block_target_of(t->fb, t->zr);
     bt.probes = t->probes;
     bt.floor = t->floor + (size_t)tile * FLOORS_PER_TILE;
+    for (uint32_t k = 0; k < b->count && k < PREFETCH_AHEAD; k++) {
+        prefetch_prim(&c->prims[b->idx[k]]);
+    }
     for (uint32_t k = 0; k < b->count; k++) {
+        if (k + PREFETCH_AHEAD < b->count) {
+            prefetch_prim(&c->prims[b->idx[k + PREFETCH_AHEAD]]);
+        }
         rast_prim_raster(&c->prims[b->idx[k]], r, t->kernel, &bt);
     }
     b->count = 0;
