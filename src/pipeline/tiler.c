@@ -13,6 +13,7 @@
 #include "pipeline/tiler.h"
 
 #include "image/pages.h"
+#include "pipeline/tile_fill.h"
 
 #include <pthread.h>
 #include <stdatomic.h>
@@ -62,6 +63,7 @@ typedef struct worker_slot {
     _Alignas(CACHE_LINE) rast_tiler *tiler;
     pthread_t thread;
     uint64_t tested, written;
+    bool streamed; /* cleared a tile with streaming stores since the last fence */
 } worker_slot;
 
 struct rast_tiler {
@@ -159,14 +161,37 @@ static void prefetch_prim(const rast_prim *p)
     __builtin_prefetch(bytes + sizeof *p - 1);
 }
 
-static void draw_tile(rast_tiler *t, chunk *c, uint32_t tile, worker_slot *w)
+/* The background of a tile the frame never draws, written around the
+ * cache (tile_fill.h); its floors are not needed. */
+static void clear_untouched_tile(const rast_tiler *t, rast_rect r)
+{
+    rast_framebuffer *fb = t->fb;
+    uint32_t background;
+    memcpy(&background, t->clear_row, sizeof background);
+    size_t n = (size_t)(r.x1 - r.x0);
+    for (int y = r.y0; y < r.y1; y++) {
+        size_t at = (size_t)y * (size_t)fb->width + (size_t)r.x0;
+        rast_fill_streaming(fb->rgba + 4 * at, n, background);
+        rast_fill_streaming(fb->depth + at, n, t->depth_clear);
+    }
+}
+
+/* Draw chunk c's primitives in tile, clearing the tile first if this is
+ * its first chunk; last: c is the frame's last chunk. */
+static void draw_tile(rast_tiler *t, chunk *c, uint32_t tile, bool last, worker_slot *w)
 {
     rast_rect r = tile_rect(t, tile);
+    bin *b = &c->bins[tile];
+    if (!t->cleared[tile] && last && b->count == 0) {
+        clear_untouched_tile(t, r);
+        t->cleared[tile] = 1;
+        w->streamed = true;
+        return;
+    }
     if (!t->cleared[tile]) {
         clear_tile(t, tile, r);
         t->cleared[tile] = 1;
     }
-    bin *b = &c->bins[tile];
     rast_block_target bt = rast_block_target_of(t->fb, t->zr);
     bt.probes = t->probes;
     bt.floor = t->floor + (size_t)tile * FLOORS_PER_TILE;
@@ -229,8 +254,12 @@ static void *worker_main(void *arg)
             if (fn != NULL) {
                 fn(ctx, i);
             } else {
-                draw_tile(t, c, all ? i : c->touched[i], w);
+                draw_tile(t, c, all ? i : c->touched[i], all, w);
             }
+        }
+        if (w->streamed) {
+            rast_fill_fence(); /* before the lock hands the tiles back */
+            w->streamed = false;
         }
         pthread_mutex_lock(&t->lock);
         if (atomic_fetch_sub(&t->busy, 1) == 1) {

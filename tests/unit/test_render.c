@@ -120,6 +120,46 @@ static void square_in_front_of_the_camera(void **state)
     scene_render_free(&s, &fb);
 }
 
+/* Tiles no primitive reaches are cleared too, background and depth, over
+ * whatever the framebuffer held: an image of several tiles whose width is
+ * no multiple of the tile (nor of 4, so that its rows start at every
+ * alignment), a square in the middle, at 1 to 3 threads. */
+static void untouched_tiles_are_cleared(void **state)
+{
+    (void)state;
+    enum { WIDTH = 203, HEIGHT = 141 };
+    rast_scene s;
+    scene_build_init(&s, WIDTH, HEIGHT);
+    s.background = (rast_color){0, 0, 1, 1};
+    add_square(&s, 2, 0.1, (rast_color){1, 0, 0, 1});
+    rast_framebuffer fb;
+    rast_error err;
+    assert_ok(rast_framebuffer_init(&fb, WIDTH, HEIGHT, &err));
+    size_t pixels = (size_t)WIDTH * HEIGHT;
+    for (int threads = 1; threads <= 3; threads++) {
+        memset(fb.rgba, 0xab, 4 * pixels);
+        memset(fb.depth, 0xab, sizeof *fb.depth * pixels);
+        rast_render_options opt = {.threads = threads};
+        assert_ok(rast_render(&s, &fb, &opt, NULL, &err));
+        size_t drawn = 0;
+        for (int y = 0; y < HEIGHT; y++) {
+            for (int x = 0; x < WIDTH; x++) {
+                const uint8_t *p = px(&fb, x, y);
+                if (p[0] == 255) {
+                    drawn++;
+                    continue;
+                }
+                expect_rgb(&fb, x, y, 0, 0, 255);
+                assert_int_equal(p[3], 255);
+                assert_int_equal(fb.depth[(size_t)y * WIDTH + (size_t)x], 0);
+            }
+        }
+        assert_true(drawn > 0 && drawn < 200);
+    }
+    rast_framebuffer_free(&fb);
+    scene_build_free(&s);
+}
+
 static void nearer_square_wins_in_any_order(void **state)
 {
     (void)state;
@@ -420,6 +460,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(square_in_front_of_the_camera),
+        cmocka_unit_test(untouched_tiles_are_cleared),
         cmocka_unit_test(the_last_of_many_triangles_wins),
         cmocka_unit_test(nearer_square_wins_in_any_order),
         cmocka_unit_test(back_faces_culled),
