@@ -50,32 +50,38 @@ typedef struct axis_walk {
     int64_t u0, u1, v0, v1;
 } axis_walk;
 
-/* Whether q fits the walk's 32-bit lanes, with room for a step. */
-static bool fits(int64_t q)
-{
-    return q > -(INT64_C(1) << 30) && q < (INT64_C(1) << 30);
-}
+/* Quotients below this size, with the steps of a walk's groups, fit the
+ * 32-bit lanes with room to spare. */
+#define LANE_LIMIT (INT64_C(1) << 28)
 
-/* Edge e as an axis_edge over the lanes u0 + k; false when its quotients
- * do not fit 32 bits (the block walk then draws the primitive). */
+/* Edge e as an axis_edge over the lanes u0 + k, for a walk of [u0, u1);
+ * false when its quotients might not fit 32 bits (the block walk then
+ * draws the primitive). Two divisions: the lanes are stepped from the
+ * first u, and the step for eight u is what eight steps gave. */
 static bool axis_edge_init(const rast_edge *e, bool by_columns, int64_t u0, int64_t u1,
                            axis_edge *s)
 {
     int64_t au = by_columns ? e->a : e->b, av = by_columns ? e->b : e->a;
-    int64_t d = av > 0 ? av : -av, r, dr, last_r, dr8;
-    int64_t q = rast_floor_div(-e->c - au * u0, d, &r);
-    int64_t last = rast_floor_div(-e->c - au * (u1 - 1), d, &last_r);
-    int64_t dq = rast_floor_div(-au, d, &dr), dq8 = rast_floor_div(-au * LANES, d, &dr8);
-    if (!fits(q) || !fits(last) || !fits(dq8) || d >= (INT64_C(1) << 30)) {
+    int64_t d = av > 0 ? av : -av, r0, dr;
+    int64_t q0 = rast_floor_div(-e->c - au * u0, d, &r0), dq = rast_floor_div(-au, d, &dr);
+    if (q0 <= -LANE_LIMIT || q0 >= LANE_LIMIT || d >= LANE_LIMIT) {
         return false;
     }
     int32_t lq[LANES], lr[LANES];
+    int64_t q = q0, r = r0;
     for (int k = 0; k < LANES; k++) {
         lq[k] = (int32_t)q;
         lr[k] = (int32_t)r;
         r += dr;
         q += dq + (r >= d);
         r -= r >= d ? d : 0;
+    }
+    /* (q, r) now belong to u0 + 8: -8 au = (q - q0) d + (r - r0). */
+    int64_t dq8 = q - q0 - (r < r0), dr8 = r - r0 + (r < r0 ? d : 0);
+    int64_t groups = (u1 - u0 + LANES - 1) / LANES;
+    int64_t reach = dq8 < 0 ? -dq8 : dq8;
+    if (reach >= LANE_LIMIT || (reach + 1) * groups >= LANE_LIMIT) {
+        return false; /* a quotient past the walk could leave 32 bits */
     }
     s->q = _mm256_loadu_si256((const __m256i *)(const void *)lq);
     s->r = _mm256_loadu_si256((const __m256i *)(const void *)lr);
