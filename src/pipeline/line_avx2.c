@@ -8,9 +8,10 @@
  *
  * Which pixels: the integer edge test, exactly, as bounds on v at each u
  * (raster_line.c explains the rule): an edge with a v term holds the v
- * above or below floor(N(u) / d), and that quotient is stepped from one u
- * to the next with its remainder, so no division is left in the walk. The
- * edges without a v term bound u (rast_line_u_range). The set of pixels is
+ * above or below floor(N(u) / d), and that quotient is kept for each lane
+ * and stepped from one group of eight u to the next with its remainder,
+ * so no division is left in the walk. The
+ * edges without a v term bound u (rast_line_axes_of). The set of pixels is
  * then the edge test's, every pixel once.
  *
  * What each pixel gets: the block kernels' arithmetic (block.h,
@@ -34,7 +35,7 @@
 /* One edge with a v term, for the eight lanes of a group: q = floor(N(u) /
  * d) at each lane's u, N(u) = -c - au u, d = |av|, and r its remainder;
  * (dq, dr) the step of (q, r) for eight u. With av > 0 the edge holds v >=
- * q + 1, with av < 0 v < -q. q is kept in 32 bits (axis_walk_init checks
+ * q + 1, with av < 0 v < -q. q is kept in 32 bits (axis_edge_init checks
  * that it fits over the walk's u); a lane past the walk's end may wrap
  * around, and is never used again. */
 typedef struct axis_edge {
@@ -42,12 +43,11 @@ typedef struct axis_edge {
     bool upper;
 } axis_edge;
 
-/* The quad's walk along u over [u0, u1) x [v0, v1). */
+/* The quad's walk: its axes, and the edges that bound v (edges of them). */
 typedef struct axis_walk {
-    axis_edge edge[4];
+    rast_line_axes ax;
     int edges;
-    bool by_columns; /* u is x */
-    int64_t u0, u1, v0, v1;
+    axis_edge edge[4];
 } axis_walk;
 
 /* Quotients below this size, with the steps of a walk's groups, fit the
@@ -95,22 +95,17 @@ static bool axis_edge_init(const rast_edge *e, bool by_columns, int64_t u0, int6
 /* false when no u is left, or the walk cannot be kept in 32-bit lanes. */
 static bool axis_walk_init(const rast_prim *p, int x0, int y0, int x1, int y1, axis_walk *w)
 {
-    bool by_columns = rast_line_by_columns(p, x0, y0, x1, y1);
-    w->by_columns = by_columns;
-    w->u0 = by_columns ? x0 : y0;
-    w->u1 = by_columns ? x1 : y1;
-    w->v0 = by_columns ? y0 : x0;
-    w->v1 = by_columns ? y1 : x1;
-    if (!rast_line_u_range(p, by_columns, &w->u0, &w->u1)) {
+    if (!rast_line_axes_of(p, x0, y0, x1, y1, &w->ax)) {
         return false;
     }
+    bool by_columns = w->ax.by_columns;
     w->edges = 0;
     for (int i = 0; i < p->s.edge_count; i++) {
         const rast_edge *e = &p->s.edge[i];
         if ((by_columns ? e->b : e->a) == 0) {
             continue;
         }
-        if (!axis_edge_init(e, by_columns, w->u0, w->u1, &w->edge[w->edges++])) {
+        if (!axis_edge_init(e, by_columns, w->ax.u0, w->ax.u1, &w->edge[w->edges++])) {
             return false;
         }
     }
@@ -121,7 +116,7 @@ static bool axis_walk_init(const rast_prim *p, int x0, int y0, int x1, int y1, a
  * empty on the lanes past u1); the edges then stand eight u further. */
 static void axis_group(axis_walk *w, int64_t u, __m256i *lo, __m256i *hi)
 {
-    __m256i l = _mm256_set1_epi32((int32_t)w->v0), h = _mm256_set1_epi32((int32_t)w->v1);
+    __m256i l = _mm256_set1_epi32((int32_t)w->ax.v0), h = _mm256_set1_epi32((int32_t)w->ax.v1);
     for (int i = 0; i < w->edges; i++) {
         axis_edge *e = &w->edge[i];
         if (e->upper) {
@@ -135,12 +130,12 @@ static void axis_group(axis_walk *w, int64_t u, __m256i *lo, __m256i *hi)
         e->r = _mm256_sub_epi32(
             e->r, _mm256_and_si256(carry, _mm256_add_epi32(e->dm1, _mm256_set1_epi32(1))));
     }
-    l = _mm256_min_epi32(l, _mm256_set1_epi32((int32_t)w->v1));
+    l = _mm256_min_epi32(l, _mm256_set1_epi32((int32_t)w->ax.v1));
     h = _mm256_max_epi32(h, l);
     /* lanes at u1 or past it hold nothing */
     __m256i past = _mm256_cmpgt_epi32(
         _mm256_add_epi32(_mm256_set1_epi32((int32_t)u), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)),
-        _mm256_set1_epi32((int32_t)w->u1 - 1));
+        _mm256_set1_epi32((int32_t)w->ax.u1 - 1));
     *lo = l;
     *hi = _mm256_blendv_epi8(h, l, past);
 }
@@ -279,12 +274,12 @@ bool rast_line_avx2(const rast_prim *p, int x0, int y0, int x1, int y1, rast_blo
 {
     axis_walk w;
     if (!axis_walk_init(p, x0, y0, x1, y1, &w)) {
-        return w.u0 >= w.u1; /* nothing to draw, or the block walk draws it */
+        return w.ax.u0 >= w.ax.u1; /* nothing to draw, or the block walk draws it */
     }
     line_shade s;
     line_shade_init(p, t, &s);
     const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-    for (int64_t u = w.u0; u < w.u1; u += LANES) {
+    for (int64_t u = w.ax.u0; u < w.ax.u1; u += LANES) {
         __m256i lo, hi;
         axis_group(&w, u, &lo, &hi);
         __m256i vu = _mm256_add_epi32(_mm256_set1_epi32((int)u), lane);
@@ -295,7 +290,7 @@ bool rast_line_avx2(const rast_prim *p, int x0, int y0, int x1, int y1, rast_blo
             if (_mm256_testz_si256(active, active)) {
                 break;
             }
-            if (w.by_columns) {
+            if (w.ax.by_columns) {
                 pixels(&s, vu, v, active, t);
             } else {
                 pixels(&s, v, vu, active, t);

@@ -48,11 +48,25 @@ typedef struct span_edge {
 typedef struct span_walk {
     span_edge edge[4];
     int edges;
-    bool by_columns; /* u is x */
-    int64_t u0, u1, v0, v1;
+    rast_line_axes ax;
 } span_walk;
 
-bool rast_line_u_range(const rast_prim *p, bool by_columns, int64_t *u0, int64_t *u1)
+/* Whether to walk along x: when more of p's edges are vertical than
+ * horizontal (an x-major line's ends), else along the box's longer side. */
+static bool walk_by_columns(const rast_prim *p, int x0, int y0, int x1, int y1)
+{
+    int vertical = 0, horizontal = 0;
+    for (int i = 0; i < p->s.edge_count; i++) {
+        vertical += p->s.edge[i].b == 0;
+        horizontal += p->s.edge[i].a == 0;
+    }
+    return vertical != horizontal ? vertical > horizontal : x1 - x0 >= y1 - y0;
+}
+
+/* [*u0, *u1) cut to the u that p's edges without a v term leave inside.
+ * Each such edge c + au u > 0 holds exactly the u above or below
+ * floor(-c / |au|); false when none is left. */
+static bool u_range(const rast_prim *p, bool by_columns, int64_t *u0, int64_t *u1)
 {
     int64_t rem;
     for (int i = 0; i < p->s.edge_count; i++) {
@@ -74,20 +88,26 @@ bool rast_line_u_range(const rast_prim *p, bool by_columns, int64_t *u0, int64_t
     return *u0 < *u1;
 }
 
-/* The walk of p's edges along u = x (by_columns) or y, over the box
- * [x0, x1) x [y0, y1); false when an edge with no v term leaves no u. */
-static bool span_walk_init(const rast_prim *p, bool by_columns, int x0, int y0, int x1, int y1,
-                           span_walk *w)
+bool rast_line_axes_of(const rast_prim *p, int x0, int y0, int x1, int y1, rast_line_axes *a)
 {
-    w->by_columns = by_columns;
-    w->u0 = by_columns ? x0 : y0;
-    w->u1 = by_columns ? x1 : y1;
-    w->v0 = by_columns ? y0 : x0;
-    w->v1 = by_columns ? y1 : x1;
-    if (!rast_line_u_range(p, by_columns, &w->u0, &w->u1)) {
+    bool by_columns = walk_by_columns(p, x0, y0, x1, y1);
+    a->by_columns = by_columns;
+    a->u0 = by_columns ? x0 : y0;
+    a->u1 = by_columns ? x1 : y1;
+    a->v0 = by_columns ? y0 : x0;
+    a->v1 = by_columns ? y1 : x1;
+    return u_range(p, by_columns, &a->u0, &a->u1);
+}
+
+/* The walk of p's edges along its axes over the box [x0, x1) x [y0, y1);
+ * false when an edge with no v term leaves no u. */
+static bool span_walk_init(const rast_prim *p, int x0, int y0, int x1, int y1, span_walk *w)
+{
+    if (!rast_line_axes_of(p, x0, y0, x1, y1, &w->ax)) {
         return false;
     }
-    int64_t first = w->u0 & ~(int64_t)(RAST_BLOCK_SIZE - 1);
+    bool by_columns = w->ax.by_columns;
+    int64_t first = w->ax.u0 & ~(int64_t)(RAST_BLOCK_SIZE - 1);
     w->edges = 0;
     for (int i = 0; i < p->s.edge_count; i++) {
         const rast_edge *e = &p->s.edge[i];
@@ -115,10 +135,10 @@ static bool span_walk_init(const rast_prim *p, bool by_columns, int x0, int y0, 
  * the next group. */
 static void span_group(span_walk *w, int64_t bu, int64_t *ua, int64_t *ub, int64_t *lo, int64_t *hi)
 {
-    *ua = max64(bu, w->u0);
-    *ub = min64(bu + RAST_BLOCK_SIZE - 1, w->u1 - 1);
+    *ua = max64(bu, w->ax.u0);
+    *ub = min64(bu + RAST_BLOCK_SIZE - 1, w->ax.u1 - 1);
     bool whole = *ua == bu && *ub == bu + RAST_BLOCK_SIZE - 1;
-    int64_t l = w->v0, h = w->v1, rem;
+    int64_t l = w->ax.v0, h = w->ax.v1, rem;
     for (int i = 0; i < w->edges; i++) {
         span_edge *e = &w->edge[i];
         int64_t qa = e->q, qb = e->q + e->dq7 + (e->r + e->dr7 >= e->d);
@@ -185,23 +205,13 @@ static bool job_edges(const span_walk *w, int bu, int bv, int a0, int a1, int v0
     if (a0 >= a1) {
         return false;
     }
-    bool by_columns = w->by_columns;
+    bool by_columns = w->ax.by_columns;
     job->x = by_columns ? bu : bv;
     job->y = by_columns ? bv : bu;
     job->row0 = by_columns ? v0 : a0;
     job->row1 = by_columns ? v1 : a1;
     job->col_mask = by_columns ? (1u << a1) - (1u << a0) : (1u << v1) - (1u << v0);
     return true;
-}
-
-bool rast_line_by_columns(const rast_prim *p, int x0, int y0, int x1, int y1)
-{
-    int vertical = 0, horizontal = 0;
-    for (int i = 0; i < p->s.edge_count; i++) {
-        vertical += p->s.edge[i].b == 0;
-        horizontal += p->s.edge[i].a == 0;
-    }
-    return vertical != horizontal ? vertical > horizontal : x1 - x0 >= y1 - y0;
 }
 
 /* The block at v = bv of the group at u = bu, whose u are [ua, ub] and
@@ -220,20 +230,19 @@ static void span_block(const span_walk *w, int bu, int bv, int ua, int ub, int l
 void rast_line_raster(const rast_prim *p, int x0, int y0, int x1, int y1, rast_block_kernel k,
                       rast_block_target *t)
 {
-    bool by_columns = rast_line_by_columns(p, x0, y0, x1, y1);
     span_walk w;
-    if (!span_walk_init(p, by_columns, x0, y0, x1, y1, &w)) {
+    if (!span_walk_init(p, x0, y0, x1, y1, &w)) {
         return;
     }
     rast_block_job job;
     job.prim = p;
     rast_block_steps(&p->s.shade, &job);
     const int mask = RAST_BLOCK_SIZE - 1;
-    for (int bu = (int)w.u0 & ~mask; bu < w.u1; bu += RAST_BLOCK_SIZE) {
+    for (int bu = (int)w.ax.u0 & ~mask; bu < w.ax.u1; bu += RAST_BLOCK_SIZE) {
         int64_t ua, ub, lo, hi;
         span_group(&w, bu, &ua, &ub, &lo, &hi);
         /* lo and hi cut to the box before they become ints. */
-        lo = min64(lo, w.v1);
+        lo = min64(lo, w.ax.v1);
         hi = max64(hi, lo);
         for (int bv = (int)lo & ~mask; bv < hi; bv += RAST_BLOCK_SIZE) {
             span_block(&w, bu, bv, (int)ua, (int)ub, (int)lo, (int)hi, &job, k, t);

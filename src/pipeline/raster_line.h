@@ -47,15 +47,19 @@ static inline int64_t rast_floor_div(int64_t n, int64_t d, int64_t *rem)
     return q;
 }
 
-/* Whether the walk of p over [x0, x1) x [y0, y1) runs along x (u = x, v =
- * y) rather than y: when more of p's edges are vertical than horizontal
- * (an x-major line's ends), else along the box's longer side. */
-bool rast_line_by_columns(const rast_prim *p, int x0, int y0, int x1, int y1);
+/* The axes of a walk over [x0, x1) x [y0, y1): u along x (by_columns)
+ * when more of p's edges are vertical than horizontal (an x-major line's
+ * ends), else along the box's longer side; v across it. [u0, u1) is the
+ * box's range of u cut to what p's edges without a v term leave inside
+ * (each such edge c + au u > 0 holds exactly the u on one side of
+ * floor(-c / |au|)), [v0, v1) the box's range of v. */
+typedef struct rast_line_axes {
+    bool by_columns; /* u is x */
+    int64_t u0, u1, v0, v1;
+} rast_line_axes;
 
-/* [*u0, *u1) cut to the u that p's edges without a v term leave inside (an
- * x-major line's ends, when u is x). Each such edge c + au u > 0 holds
- * exactly the u above or below floor(-c / |au|). false when none is left. */
-bool rast_line_u_range(const rast_prim *p, bool by_columns, int64_t *u0, int64_t *u1);
+/* p's axes over the box into *a; false when no u is left. */
+bool rast_line_axes_of(const rast_prim *p, int x0, int y0, int x1, int y1, rast_line_axes *a);
 
 #if defined(__x86_64__) || defined(__i386__)
 /* rast_line_raster's pixels with the AVX2 kernel's bytes, eight pixels of
