@@ -397,15 +397,27 @@ static rast_status clip_pass(render_ctx *c, const rast_object *obj, const rast_m
  * when any piece was, else culled when any piece was, else empty. */
 typedef enum triangle_fate { FATE_EMPTY, FATE_CULLED, FATE_DRAWN } triangle_fate;
 
-static void count_triangle(rast_render_stats *stats, triangle_fate fate)
+/* The mesh triangles of a run of pieces, by fate. */
+typedef struct triangle_counts {
+    uint64_t drawn, culled, empty;
+} triangle_counts;
+
+static void count_triangle(triangle_counts *n, triangle_fate fate)
 {
     if (fate == FATE_DRAWN) {
-        stats->triangles_drawn++;
+        n->drawn++;
     } else if (fate == FATE_CULLED) {
-        stats->triangles_culled++;
+        n->culled++;
     } else {
-        stats->triangles_empty++;
+        n->empty++;
     }
+}
+
+static void add_counts(rast_render_stats *stats, const triangle_counts *n)
+{
+    stats->triangles_drawn += n->drawn;
+    stats->triangles_culled += n->culled;
+    stats->triangles_empty += n->empty;
 }
 
 static rast_status out_of_memory(rast_error *err)
@@ -413,13 +425,20 @@ static rast_status out_of_memory(rast_error *err)
     return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the renderer");
 }
 
-/* Queue the primitive just set up in the tiler's next slot *slot (nothing
+/* Where set-up primitives are queued: the tiler's own queue (batch NULL),
+ * or the batch of a setup task (rast_tiler_setup). */
+typedef struct prim_sink {
+    rast_tiler *tiler;
+    rast_batch *batch;
+} prim_sink;
+
+/* Queue the primitive just set up in the sink's next slot *slot (nothing
  * when its box misses the framebuffer). Once it is queued *slot is NULL:
  * the next primitive needs a new slot. One that is not queued leaves the
- * slot to the next primitive, so rast_tiler_next is asked only after a
- * commit (it would return the same slot). */
-static inline __attribute__((always_inline)) rast_status emit(render_ctx *c, rast_prim **slot,
-                                                              bool depth_test, rast_error *err)
+ * slot to the next primitive, so a new slot is asked for only after a
+ * commit (the tiler would return the same one). */
+static inline __attribute__((always_inline)) rast_status
+emit(const render_ctx *c, const prim_sink *sink, rast_prim **slot, bool depth_test, rast_error *err)
 {
     rast_prim *p = *slot;
     if (p->s.covered && p->s.cover == 0) {
@@ -429,15 +448,16 @@ static inline __attribute__((always_inline)) rast_status emit(render_ctx *c, ras
         return RAST_OK;
     }
     *slot = NULL;
-    return rast_tiler_commit(c->tiler, err);
+    return sink->batch != NULL ? rast_batch_commit(sink->tiler, sink->batch, err)
+                               : rast_tiler_commit(sink->tiler, err);
 }
 
 /* The slot the next primitive is set up in: *slot, or a new one. */
-static inline __attribute__((always_inline)) rast_prim *slot_for_next(render_ctx *c,
+static inline __attribute__((always_inline)) rast_prim *slot_for_next(const prim_sink *sink,
                                                                       rast_prim **slot)
 {
     if (*slot == NULL) {
-        *slot = rast_tiler_next(c->tiler);
+        *slot = sink->batch != NULL ? rast_batch_next(sink->batch) : rast_tiler_next(sink->tiler);
     }
     return *slot;
 }
@@ -475,24 +495,26 @@ static uint32_t piece_source(const pieces *ps, size_t k)
     return ps->source != NULL ? ps->source[k] : (uint32_t)k;
 }
 
-/* Pass 3 for the triangle pieces from piece `from` on. */
-static rast_status raster_triangles(render_ctx *c, const rast_object *obj, size_t from,
-                                    rast_error *err)
+/* Set up pieces [from, end) into the sink, counting their mesh triangles
+ * into n; `from` and `end` lie between two mesh triangles' pieces. The
+ * triangle trace, when on, numbers the pieces from `from`. */
+static rast_status setup_triangles(render_ctx *c, const rast_object *obj, const pieces *ps,
+                                   size_t from, size_t end, const prim_sink *sink,
+                                   triangle_counts *n, rast_error *err)
 {
     const work *w = c->w;
-    const pieces ps = pieces_of(w, obj);
     triangle_fate fate = FATE_EMPTY;
     rast_status st = RAST_OK;
     rast_prim *next = NULL;
     uint32_t previous = 0; /* the source of the piece before */
-    for (size_t p = 3 * from; st == RAST_OK && p + 3 <= ps.count; p += 3) {
-        uint32_t source = piece_source(&ps, p / 3);
-        if (p > 3 * from && source != previous) {
-            count_triangle(c->stats, fate); /* the previous triangle's last piece */
+    for (size_t k = from; st == RAST_OK && k < end; k++) {
+        uint32_t source = piece_source(ps, k);
+        if (k > from && source != previous) {
+            count_triangle(n, fate); /* the previous triangle's last piece */
             fate = FATE_EMPTY;
         }
         previous = source;
-        const uint32_t *idx = ps.idx + p;
+        const uint32_t *idx = ps->idx + 3 * k;
         const rast_window_vertex *v[3] = {&w->win[idx[0]], &w->win[idx[1]], &w->win[idx[2]]};
         const int64_t *snapped[3] = {&w->snap[2 * idx[0]], &w->snap[2 * idx[1]],
                                      &w->snap[2 * idx[2]]};
@@ -500,16 +522,16 @@ static rast_status raster_triangles(render_ctx *c, const rast_object *obj, size_
             (snapped[0][0] == NO_SNAP || snapped[1][0] == NO_SNAP || snapped[2][0] == NO_SNAP)
                 ? RAST_SETUP_OUT_OF_RANGE
                 : RAST_SETUP_OK;
-        rast_prim *slot = slot_for_next(c, &next); /* set up in place */
+        rast_prim *slot = slot_for_next(sink, &next); /* set up in place */
         if (slot == NULL) {
             return out_of_memory(err);
         }
         rast_window_vertex behind[3];
         if (r == RAST_SETUP_OK && w->back_on && seen_from_behind(snapped)) {
-            for (int k = 0; k < 3; k++) {
-                behind[k] = *v[k];
-                behind[k].color = w->back[idx[k]];
-                v[k] = &behind[k];
+            for (int i = 0; i < 3; i++) {
+                behind[i] = *v[i];
+                behind[i].color = w->back[idx[i]];
+                v[i] = &behind[i];
             }
         }
         if (r == RAST_SETUP_OK) {
@@ -518,18 +540,83 @@ static rast_status raster_triangles(render_ctx *c, const rast_object *obj, size_
         slot->object = c->object;
         slot->source = source;
         if (c->tracing_triangles) {
-            rast_trace_triangle_piece(&c->tri, p / 3 - from, v, snapped, obj->cull, r, slot);
+            rast_trace_triangle_piece(&c->tri, k - from, v, snapped, obj->cull, r, slot);
         }
         if (r == RAST_SETUP_OK) {
-            st = emit(c, &next, obj->depth_test, err);
+            st = emit(c, sink, &next, obj->depth_test, err);
             fate = FATE_DRAWN;
         } else if (r == RAST_SETUP_CULLED && fate == FATE_EMPTY) {
             fate = FATE_CULLED;
         }
     }
-    if (ps.count > 3 * from) {
-        count_triangle(c->stats, fate);
+    if (end > from) {
+        count_triangle(n, fate);
     }
+    return st;
+}
+
+/* Pieces a setup task takes (a few more when a mesh triangle's pieces
+ * straddle the cut). Runs shorter than two tasks are set up on the calling
+ * thread alone. */
+#define SETUP_TASK 1024
+
+/* A run of pieces set up by parallel tasks (rast_tiler_setup). */
+typedef struct setup_job {
+    render_ctx *c; /* only read: its tasks run no trace */
+    const rast_object *obj;
+    pieces ps;
+    size_t from, end;
+    triangle_counts counts[RAST_TILER_ROUND]; /* per slot (task % RAST_TILER_ROUND) */
+} setup_job;
+
+/* Task k's first piece: the first from SETUP_TASK k on that starts a mesh
+ * triangle, so that each triangle's pieces are one task's. */
+static size_t task_start(const setup_job *j, size_t task)
+{
+    size_t k = j->from + task * SETUP_TASK;
+    if (k >= j->end) {
+        return j->end;
+    }
+    while (k > j->from && k < j->end && piece_source(&j->ps, k) == piece_source(&j->ps, k - 1)) {
+        k++;
+    }
+    return k;
+}
+
+static rast_status setup_task(void *ctx, size_t task, rast_batch *b, rast_error *err)
+{
+    setup_job *j = ctx;
+    size_t from = task_start(j, task), end = task_start(j, task + 1);
+    rast_status st = rast_batch_reserve(b, end - from, err);
+    if (st != RAST_OK) {
+        return st;
+    }
+    prim_sink sink = {j->c->tiler, b};
+    return setup_triangles(j->c, j->obj, &j->ps, from, end, &sink,
+                           &j->counts[task % RAST_TILER_ROUND], err);
+}
+
+/* Pass 3 for the triangle pieces from piece `from` on: in parallel tasks
+ * when there are many and no trace follows them one by one. */
+static rast_status raster_triangles(render_ctx *c, const rast_object *obj, size_t from,
+                                    rast_error *err)
+{
+    const pieces ps = pieces_of(c->w, obj);
+    size_t end = ps.count / 3;
+    rast_status st;
+    if (!c->tracing_triangles && end > from && end - from >= 2 * SETUP_TASK) {
+        setup_job job = {c, obj, ps, from, end, {{0, 0, 0}}};
+        size_t tasks = (end - from + SETUP_TASK - 1) / SETUP_TASK;
+        st = rast_tiler_setup(c->tiler, setup_task, &job, tasks, err);
+        for (int k = 0; k < RAST_TILER_ROUND; k++) {
+            add_counts(c->stats, &job.counts[k]);
+        }
+        return st;
+    }
+    triangle_counts n = {0, 0, 0};
+    prim_sink sink = {c->tiler, NULL};
+    st = setup_triangles(c, obj, &ps, from, end, &sink, &n, err);
+    add_counts(c->stats, &n);
     return st;
 }
 
@@ -544,9 +631,10 @@ static rast_status raster_pass(render_ctx *c, const rast_object *obj, rast_error
     size_t per = prim_size(m->primitive);
     rast_status st = RAST_OK;
     rast_prim *next = NULL;
+    prim_sink sink = {c->tiler, NULL};
     for (size_t p = 0; st == RAST_OK && p + per <= w->prim_count; p += per) {
         const uint32_t *idx = w->prim + p;
-        rast_prim *slot = slot_for_next(c, &next); /* set up in place */
+        rast_prim *slot = slot_for_next(&sink, &next); /* set up in place */
         if (slot == NULL) {
             return out_of_memory(err);
         }
@@ -559,7 +647,7 @@ static rast_status raster_pass(render_ctx *c, const rast_object *obj, rast_error
         if (r != RAST_SETUP_OK) {
             continue;
         }
-        st = emit(c, &next, obj->depth_test, err);
+        st = emit(c, &sink, &next, obj->depth_test, err);
         if (m->primitive == RAST_LINES) {
             c->stats->lines_drawn++;
         } else {

@@ -43,19 +43,33 @@ typedef struct bin {
     uint32_t count, cap;
 } bin;
 
-/* The calling thread writes a chunk's counts for every primitive it bins,
+/* The calling thread writes a batch's counts for every primitive it bins,
  * while the workers read the other chunk's pointers for every primitive
- * they draw: each chunk has a cache line of its own, or every count
- * written would take the line from the workers (false sharing; geometry's
- * frame was about a quarter slower with the two chunks in one line). */
+ * they draw: each batch and chunk has a cache line of its own, or every
+ * count written would take the line from the workers (false sharing;
+ * geometry's frame was about a quarter slower with the two chunks in one
+ * line). */
 #define CACHE_LINE 64
 
-typedef struct chunk {
-    _Alignas(CACHE_LINE) rast_prim *prims; /* RAST_TILER_CHUNK of them */
-    uint32_t count;
+/* Primitives in the order they were pushed, and the bin of each tile. */
+struct rast_batch {
+    _Alignas(CACHE_LINE) rast_prim *prims;
+    uint32_t count, cap;
     bin *bins;         /* one per tile */
     uint32_t *touched; /* the tiles whose bin is not empty */
     uint32_t touched_count;
+};
+
+/* What one hand-over draws: its batches in order, the calling thread's
+ * first (batches[0], RAST_TILER_CHUNK primitives), then those of a round
+ * of setup tasks (batches[1 + k] for the task in slot k). */
+#define CHUNK_BATCHES (1 + RAST_TILER_ROUND)
+
+typedef struct chunk {
+    _Alignas(CACHE_LINE) rast_batch *batches; /* CHUNK_BATCHES of them */
+    uint32_t batch_count;                     /* in use: 1, or 1 + a round's tasks */
+    uint32_t *tiles;                          /* the tiles some batch touches */
+    uint32_t tile_count;
 } chunk;
 
 /* Counters of one worker, a cache line each so that they share none. */
@@ -76,19 +90,31 @@ struct rast_tiler {
     atomic_ulong generation;
     atomic_int busy; /* workers still drawing the current one (changed under the lock) */
     bool quit;
-    /* The work handed over: a chunk to draw, or tasks when fn is set. */
+    /* The work handed over: a chunk to draw, or tasks when fn is set;
+     * and with either, a round of setup tasks when setup_count > 0. */
     rast_task_fn fn;
     void *fn_ctx;
     chunk *current;
     bool all_tiles;
     uint32_t task_count;
     atomic_uint next_task;
+    rast_setup_fn setup_fn;
+    void *setup_ctx;
+    size_t setup_first;   /* the first task's number */
+    uint32_t setup_count; /* tasks in the round */
+    chunk *setup_chunk;   /* where their batches are */
+    atomic_uint next_setup;
+    /* What each slot's task of the round returned, read by the calling
+     * thread once the round is over. */
+    rast_status setup_status[RAST_TILER_ROUND];
+    rast_error *setup_err; /* RAST_TILER_ROUND of them */
     /* The frame's chunks (each on its own cache lines), and what only the
      * calling thread reads while it fills one. */
     chunk chunks[2];
     _Alignas(CACHE_LINE) int filling;
-    uint32_t limit; /* the size of the chunk being filled (FIRST_CHUNK, doubling) */
+    uint32_t limit; /* the size of the batch being filled (FIRST_CHUNK, doubling) */
     size_t tile_cap;
+    uint8_t *tile_mark; /* per tile, while a chunk's tiles are gathered */
     /* What the workers read, set when a frame begins. */
     _Alignas(CACHE_LINE) uint8_t *cleared; /* per tile: drawn (and so cleared) this frame */
     rast_framebuffer *fb;
@@ -176,13 +202,41 @@ static void clear_untouched_tile(const rast_tiler *t, rast_rect r)
     }
 }
 
-/* Draw chunk c's primitives in tile, clearing the tile first if this is
- * its first chunk; last: c is the frame's last chunk. */
+/* Draw batch b's primitives in the tile at r, each record fetched a
+ * little ahead of its turn. */
+static void draw_bin(rast_tiler *t, rast_batch *b, uint32_t tile, rast_rect r,
+                     rast_block_target *bt)
+{
+    bin *bn = &b->bins[tile];
+    for (uint32_t k = 0; k < bn->count && k < PREFETCH_AHEAD; k++) {
+        prefetch_prim(&b->prims[bn->idx[k]]);
+    }
+    for (uint32_t k = 0; k < bn->count; k++) {
+        if (k + PREFETCH_AHEAD < bn->count) {
+            prefetch_prim(&b->prims[bn->idx[k + PREFETCH_AHEAD]]);
+        }
+        rast_prim_raster(&b->prims[bn->idx[k]], r, t->kernel, bt);
+    }
+    bn->count = 0;
+}
+
+/* Whether some batch of c has primitives in tile. */
+static bool tile_used(const chunk *c, uint32_t tile)
+{
+    for (uint32_t i = 0; i < c->batch_count; i++) {
+        if (c->batches[i].bins[tile].count != 0) {
+            return true;
+        }
+    }
+    return false;
+}
+
+/* Draw chunk c's primitives in tile, batch after batch, clearing the tile
+ * first if this is its first chunk; last: c is the frame's last chunk. */
 static void draw_tile(rast_tiler *t, chunk *c, uint32_t tile, bool last, worker_slot *w)
 {
     rast_rect r = tile_rect(t, tile);
-    bin *b = &c->bins[tile];
-    if (!t->cleared[tile] && last && b->count == 0) {
+    if (!t->cleared[tile] && last && !tile_used(c, tile)) {
         clear_untouched_tile(t, r);
         t->cleared[tile] = 1;
         w->streamed = true;
@@ -195,16 +249,9 @@ static void draw_tile(rast_tiler *t, chunk *c, uint32_t tile, bool last, worker_
     rast_block_target bt = rast_block_target_of(t->fb, t->zr);
     bt.probes = t->probes;
     bt.floor = t->floor + (size_t)tile * FLOORS_PER_TILE;
-    for (uint32_t k = 0; k < b->count && k < PREFETCH_AHEAD; k++) {
-        prefetch_prim(&c->prims[b->idx[k]]);
+    for (uint32_t i = 0; i < c->batch_count; i++) {
+        draw_bin(t, &c->batches[i], tile, r, &bt);
     }
-    for (uint32_t k = 0; k < b->count; k++) {
-        if (k + PREFETCH_AHEAD < b->count) {
-            prefetch_prim(&c->prims[b->idx[k + PREFETCH_AHEAD]]);
-        }
-        rast_prim_raster(&c->prims[b->idx[k]], r, t->kernel, &bt);
-    }
-    b->count = 0;
     w->tested += bt.tested;
     w->written += bt.written;
 }
@@ -221,6 +268,21 @@ static void wait_for_work(rast_tiler *t, unsigned long seen)
 #if defined(__x86_64__) || defined(__i386__)
         __builtin_ia32_pause();
 #endif
+    }
+}
+
+/* Run the round's setup tasks until none is left; called by the workers
+ * and by the calling thread. */
+static void run_setup_tasks(rast_tiler *t, uint32_t count)
+{
+    for (;;) {
+        uint32_t slot = atomic_fetch_add(&t->next_setup, 1u);
+        if (slot >= count) {
+            return;
+        }
+        rast_batch *b = &t->setup_chunk->batches[1 + slot];
+        t->setup_status[slot] =
+            t->setup_fn(t->setup_ctx, t->setup_first + slot, b, &t->setup_err[slot]);
     }
 }
 
@@ -245,7 +307,11 @@ static void *worker_main(void *arg)
         uint32_t n = t->task_count;
         rast_task_fn fn = t->fn;
         void *ctx = t->fn_ctx;
+        uint32_t setups = t->setup_count;
         pthread_mutex_unlock(&t->lock);
+        /* Tiles first: the calling thread starts on the round's setup
+         * tasks at once, and the workers join it once the chunk before is
+         * drawn (the draw is the longer part for large primitives). */
         for (;;) {
             uint32_t i = atomic_fetch_add(&t->next_task, 1u);
             if (i >= n) {
@@ -254,9 +320,10 @@ static void *worker_main(void *arg)
             if (fn != NULL) {
                 fn(ctx, i);
             } else {
-                draw_tile(t, c, all ? i : c->touched[i], all, w);
+                draw_tile(t, c, all ? i : c->tiles[i], all, w);
             }
         }
+        run_setup_tasks(t, setups);
         if (w->streamed) {
             rast_fill_fence(); /* before the lock hands the tiles back */
             w->streamed = false;
@@ -289,13 +356,41 @@ static void lock_when_idle(rast_tiler *t)
     wait_idle_locked(t);
 }
 
-static void submit(rast_tiler *t, chunk *c, bool all_tiles)
+/* The tiles some batch of c touches, each once, into c->tiles. */
+static void gather_tiles(rast_tiler *t, chunk *c)
 {
-    lock_when_idle(t);
+    c->tile_count = 0;
+    for (uint32_t i = 0; i < c->batch_count; i++) {
+        const rast_batch *b = &c->batches[i];
+        for (uint32_t k = 0; k < b->touched_count; k++) {
+            uint32_t tile = b->touched[k];
+            if (!t->tile_mark[tile]) {
+                t->tile_mark[tile] = 1;
+                c->tiles[c->tile_count++] = tile;
+            }
+        }
+    }
+    for (uint32_t k = 0; k < c->tile_count; k++) {
+        t->tile_mark[c->tiles[k]] = 0;
+    }
+}
+
+/* Hand the workers chunk c to draw (NULL: nothing), every tile of the
+ * frame when all_tiles, with the round of setup_count tasks set in t;
+ * call with the lock held and the workers idle. Unlocks. */
+static void publish_locked(rast_tiler *t, chunk *c, bool all_tiles, uint32_t setup_count)
+{
+    if (c != NULL && !all_tiles) {
+        gather_tiles(t, c);
+    }
     t->fn = NULL;
     t->current = c;
     t->all_tiles = all_tiles;
-    t->task_count = all_tiles ? (uint32_t)(t->tiles_x * t->tiles_y) : c->touched_count;
+    t->task_count = c == NULL   ? 0u
+                    : all_tiles ? (uint32_t)(t->tiles_x * t->tiles_y)
+                                : c->tile_count;
+    t->setup_count = setup_count;
+    atomic_store(&t->next_setup, 0u);
     atomic_store(&t->next_task, 0u);
     atomic_store(&t->busy, t->threads);
     atomic_fetch_add(&t->generation, 1ul);
@@ -303,14 +398,46 @@ static void submit(rast_tiler *t, chunk *c, bool all_tiles)
     pthread_mutex_unlock(&t->lock);
 }
 
+static void submit(rast_tiler *t, chunk *c, bool all_tiles)
+{
+    lock_when_idle(t);
+    publish_locked(t, c, all_tiles, 0);
+}
+
+/* Empty chunk c's batches (their bins were emptied as they were drawn). */
+static void chunk_reset(chunk *c)
+{
+    for (uint32_t i = 0; i < c->batch_count; i++) {
+        c->batches[i].count = 0;
+        c->batches[i].touched_count = 0;
+    }
+    c->batch_count = 1;
+    c->tile_count = 0;
+}
+
+static chunk *other_chunk(rast_tiler *t, const chunk *c)
+{
+    return c == &t->chunks[0] ? &t->chunks[1] : &t->chunks[0];
+}
+
+static void batch_free(rast_batch *b, size_t tiles)
+{
+    for (size_t i = 0; b->bins != NULL && i < tiles; i++) {
+        free(b->bins[i].idx);
+    }
+    free(b->bins);
+    free(b->touched);
+    free(b->prims);
+    memset(b, 0, sizeof *b);
+}
+
 static void chunk_free(chunk *c, size_t tiles)
 {
-    for (size_t i = 0; c->bins != NULL && i < tiles; i++) {
-        free(c->bins[i].idx);
+    for (int i = 0; c->batches != NULL && i < CHUNK_BATCHES; i++) {
+        batch_free(&c->batches[i], tiles);
     }
-    free(c->bins);
-    free(c->touched);
-    free(c->prims);
+    free(c->batches);
+    free(c->tiles);
     memset(c, 0, sizeof *c);
 }
 
@@ -340,6 +467,8 @@ void rast_tiler_destroy(rast_tiler *t)
     }
     free(t->cleared);
     free(t->floor);
+    free(t->tile_mark);
+    free(t->setup_err);
     free(t->workers);
     free(t);
 }
@@ -358,8 +487,16 @@ rast_status rast_tiler_create(int threads, rast_tiler **out, rast_error *err)
     atomic_init(&t->next_task, 0u);
     atomic_init(&t->generation, 0ul);
     atomic_init(&t->busy, 0);
+    atomic_init(&t->next_setup, 0u);
     t->workers = zalloc_aligned((size_t)threads, sizeof *t->workers);
-    if (t->workers == NULL) {
+    t->setup_err = calloc(RAST_TILER_ROUND, sizeof *t->setup_err);
+    bool made = t->workers != NULL && t->setup_err != NULL;
+    for (int i = 0; made && i < 2; i++) {
+        t->chunks[i].batches = zalloc_aligned(CHUNK_BATCHES, sizeof(rast_batch));
+        t->chunks[i].batch_count = 1;
+        made = t->chunks[i].batches != NULL;
+    }
+    if (!made) {
         rast_tiler_destroy(t);
         return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the renderer");
     }
@@ -385,36 +522,57 @@ rast_status rast_tiler_create(int threads, rast_tiler **out, rast_error *err)
     return RAST_OK;
 }
 
-/* Room for `tiles` bins in both chunks and their flags. */
+/* Room for `tiles` bins in batch b, which had room for old_tiles. */
+static bool batch_grow_tiles(rast_batch *b, size_t old_tiles, size_t tiles)
+{
+    bin *bins = realloc(b->bins, tiles * sizeof *bins);
+    if (bins != NULL) {
+        memset(bins + old_tiles, 0, (tiles - old_tiles) * sizeof *bins);
+        b->bins = bins;
+    }
+    uint32_t *touched = realloc(b->touched, tiles * sizeof *touched);
+    if (touched != NULL) {
+        b->touched = touched;
+    }
+    return bins != NULL && touched != NULL;
+}
+
+/* Room for `tiles` tiles in every batch made so far (the calling thread's
+ * always), in both chunks, and in the per-tile arrays. */
 static rast_status grow_tiles(rast_tiler *t, size_t tiles, rast_error *err)
 {
     if (tiles <= t->tile_cap) {
         return RAST_OK;
     }
+    bool ok = true;
     for (int i = 0; i < 2; i++) {
         chunk *c = &t->chunks[i];
-        bin *bins = realloc(c->bins, tiles * sizeof *bins);
-        if (bins != NULL) {
-            memset(bins + t->tile_cap, 0, (tiles - t->tile_cap) * sizeof *bins);
-            c->bins = bins;
+        for (int k = 0; ok && k < CHUNK_BATCHES; k++) {
+            if (k == 0 || c->batches[k].bins != NULL) {
+                ok = batch_grow_tiles(&c->batches[k], t->tile_cap, tiles);
+            }
         }
-        uint32_t *touched = realloc(c->touched, tiles * sizeof *touched);
-        if (touched != NULL) {
-            c->touched = touched;
+        uint32_t *list = ok ? realloc(c->tiles, tiles * sizeof *list) : NULL;
+        if (list != NULL) {
+            c->tiles = list;
         }
-        if (bins == NULL || touched == NULL) {
-            return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the tiles");
-        }
+        ok = list != NULL;
     }
-    uint8_t *cleared = realloc(t->cleared, tiles);
+    uint8_t *mark = ok ? realloc(t->tile_mark, tiles) : NULL;
+    if (mark != NULL) {
+        memset(mark + t->tile_cap, 0, tiles - t->tile_cap);
+        t->tile_mark = mark;
+    }
+    uint8_t *cleared = mark != NULL ? realloc(t->cleared, tiles) : NULL;
     if (cleared != NULL) {
         t->cleared = cleared;
     }
-    uint32_t *floor = realloc(t->floor, tiles * FLOORS_PER_TILE * sizeof *floor);
+    uint32_t *floor =
+        cleared != NULL ? realloc(t->floor, tiles * FLOORS_PER_TILE * sizeof *floor) : NULL;
     if (floor != NULL) {
         t->floor = floor;
     }
-    if (cleared == NULL || floor == NULL) {
+    if (floor == NULL) {
         return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the tiles");
     }
     t->tile_cap = tiles;
@@ -448,8 +606,7 @@ rast_status rast_tiler_begin(rast_tiler *t, rast_framebuffer *fb, double zr,
     t->filling = 0;
     t->limit = FIRST_CHUNK;
     for (int i = 0; i < 2; i++) {
-        t->chunks[i].count = 0;
-        t->chunks[i].touched_count = 0;
+        chunk_reset(&t->chunks[i]);
     }
     for (int i = 0; i < t->threads; i++) {
         t->workers[i].tested = 0;
@@ -464,9 +621,7 @@ static void flush(rast_tiler *t)
     submit(t, &t->chunks[t->filling], false);
     t->limit = t->limit < RAST_TILER_CHUNK / 2 ? 2 * t->limit : RAST_TILER_CHUNK;
     t->filling ^= 1;
-    chunk *next = &t->chunks[t->filling];
-    next->count = 0;
-    next->touched_count = 0;
+    chunk_reset(&t->chunks[t->filling]);
 }
 
 /* Whether p can reach the pixels of tile r: false when the whole tile is
@@ -497,56 +652,57 @@ static __attribute__((noinline)) rast_status bin_grow(bin *b, rast_error *err)
     return RAST_OK;
 }
 
-static inline rast_status bin_push(chunk *c, uint32_t tile, uint32_t id, rast_error *err)
+static inline rast_status bin_push(rast_batch *b, uint32_t tile, uint32_t id, rast_error *err)
 {
-    bin *b = &c->bins[tile];
-    if (b->count == b->cap) {
-        rast_status st = bin_grow(b, err);
+    bin *bn = &b->bins[tile];
+    if (bn->count == bn->cap) {
+        rast_status st = bin_grow(bn, err);
         if (st != RAST_OK) {
             return st;
         }
     }
-    if (b->count == 0) {
-        c->touched[c->touched_count++] = tile;
+    if (bn->count == 0) {
+        b->touched[b->touched_count++] = tile;
     }
-    b->idx[b->count++] = id;
+    bn->idx[bn->count++] = id;
     return RAST_OK;
 }
 
-/* rast_tiler_next when the chunk being filled is full or not yet made. */
+/* rast_tiler_next when the calling thread's batch is full or not yet
+ * made. */
 static __attribute__((noinline)) rast_prim *next_slow(rast_tiler *t)
 {
-    if (t->chunks[t->filling].count == t->limit) {
+    if (t->chunks[t->filling].batches[0].count == t->limit) {
         flush(t);
     }
-    chunk *c = &t->chunks[t->filling];
-    if (c->prims == NULL) {
+    rast_batch *b = &t->chunks[t->filling].batches[0];
+    if (b->prims == NULL) {
         /* Made when first needed, so that running out of memory is an error
          * of the object being drawn. Megabytes touched for the first time in
          * the first frame: on huge pages where the system has them
          * (image/pages.h). */
-        c->prims = rast_pages_zeroed_(RAST_TILER_CHUNK, sizeof *c->prims);
-        if (c->prims == NULL) {
+        b->prims = rast_pages_zeroed_(RAST_TILER_CHUNK, sizeof *b->prims);
+        if (b->prims == NULL) {
             return NULL;
         }
+        b->cap = RAST_TILER_CHUNK;
     }
-    return &c->prims[c->count];
+    return &b->prims[b->count];
 }
 
 rast_prim *rast_tiler_next(rast_tiler *t)
 {
-    const chunk *c = &t->chunks[t->filling];
-    if (c->count != t->limit && c->prims != NULL) {
-        return &c->prims[c->count]; /* nearly always */
+    const rast_batch *b = &t->chunks[t->filling].batches[0];
+    if (b->count != t->limit && b->prims != NULL) {
+        return &b->prims[b->count]; /* nearly always */
     }
     return next_slow(t);
 }
 
-rast_status rast_tiler_commit(rast_tiler *t, rast_error *err)
+rast_status rast_batch_commit(const rast_tiler *t, rast_batch *b, rast_error *err)
 {
-    chunk *c = &t->chunks[t->filling];
-    uint32_t id = c->count++;
-    const rast_prim *p = &c->prims[id];
+    uint32_t id = b->count++;
+    const rast_prim *p = &b->prims[id];
     /* The box lies inside the framebuffer (rast_prim_finish): unsigned
      * division by a power of two is a shift. */
     int tx0 = (int)((uint32_t)p->x0 / RAST_TILE_SIZE);
@@ -554,7 +710,7 @@ rast_status rast_tiler_commit(rast_tiler *t, rast_error *err)
     int ty0 = (int)((uint32_t)p->y0 / RAST_TILE_SIZE);
     int ty1 = (int)((uint32_t)(p->y1 - 1) / RAST_TILE_SIZE);
     if (tx0 == tx1 && ty0 == ty1) {
-        return bin_push(c, (uint32_t)(ty0 * t->tiles_x + tx0), id, err); /* most primitives */
+        return bin_push(b, (uint32_t)(ty0 * t->tiles_x + tx0), id, err); /* most primitives */
     }
     for (int ty = ty0; ty <= ty1; ty++) {
         for (int tx = tx0; tx <= tx1; tx++) {
@@ -562,7 +718,7 @@ rast_status rast_tiler_commit(rast_tiler *t, rast_error *err)
             if (!touches(p, tile_rect(t, tile))) {
                 continue;
             }
-            rast_status st = bin_push(c, tile, id, err);
+            rast_status st = bin_push(b, tile, id, err);
             if (st != RAST_OK) {
                 return st;
             }
@@ -571,9 +727,112 @@ rast_status rast_tiler_commit(rast_tiler *t, rast_error *err)
     return RAST_OK;
 }
 
+rast_status rast_tiler_commit(rast_tiler *t, rast_error *err)
+{
+    return rast_batch_commit(t, &t->chunks[t->filling].batches[0], err);
+}
+
+rast_status rast_batch_reserve(rast_batch *b, size_t n, rast_error *err)
+{
+    if (n <= b->cap) {
+        return RAST_OK;
+    }
+    free(b->prims);
+    b->cap = 0;
+    b->prims = rast_pages_zeroed_(n, sizeof *b->prims);
+    if (b->prims == NULL) {
+        return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the primitives");
+    }
+    b->cap = (uint32_t)n;
+    return RAST_OK;
+}
+
+rast_prim *rast_batch_next(rast_batch *b)
+{
+    return &b->prims[b->count];
+}
+
+/* Make the batches of a round of `count` tasks in chunk c ready: emptied,
+ * with room for the frame's tiles. */
+static rast_status round_batches(rast_tiler *t, chunk *c, uint32_t count, rast_error *err)
+{
+    chunk_reset(c);
+    for (uint32_t k = 1; k <= count; k++) {
+        rast_batch *b = &c->batches[k];
+        if (b->bins == NULL && !batch_grow_tiles(b, 0, t->tile_cap)) {
+            return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the tiles");
+        }
+    }
+    c->batch_count = 1 + count;
+    return RAST_OK;
+}
+
+/* One round: tasks first .. first + count - 1 set up into chunk `into`
+ * by the workers and the calling thread, while the workers also draw
+ * chunk `draw` (NULL: none). Returns once the round is done: the first
+ * failed task's error, in task order. */
+static rast_status run_round(rast_tiler *t, chunk *draw, chunk *into, rast_setup_fn fn, void *ctx,
+                             size_t first, uint32_t count, rast_error *err)
+{
+    lock_when_idle(t);
+    rast_status st = round_batches(t, into, count, err);
+    if (st != RAST_OK) {
+        pthread_mutex_unlock(&t->lock);
+        return st;
+    }
+    t->setup_fn = fn;
+    t->setup_ctx = ctx;
+    t->setup_first = first;
+    t->setup_chunk = into;
+    publish_locked(t, draw, false, count);
+    run_setup_tasks(t, count);
+    lock_when_idle(t);
+    t->setup_count = 0;
+    pthread_mutex_unlock(&t->lock);
+    for (uint32_t k = 0; k < count; k++) {
+        if (t->setup_status[k] != RAST_OK) {
+            if (err != NULL) {
+                *err = t->setup_err[k];
+            }
+            return t->setup_status[k];
+        }
+    }
+    return RAST_OK;
+}
+
+rast_status rast_tiler_setup(rast_tiler *t, rast_setup_fn fn, void *ctx, size_t tasks,
+                             rast_error *err)
+{
+    chunk *into = &t->chunks[t->filling], *draw = NULL;
+    if (into->batches[0].count > 0) {
+        draw = into; /* what the calling thread queued goes first */
+        into = other_chunk(t, into);
+    }
+    for (size_t first = 0; first < tasks; first += RAST_TILER_ROUND) {
+        size_t left = tasks - first;
+        uint32_t count = left < RAST_TILER_ROUND ? (uint32_t)left : RAST_TILER_ROUND;
+        rast_status st = run_round(t, draw, into, fn, ctx, first, count, err);
+        if (st != RAST_OK) {
+            t->filling = into == &t->chunks[0] ? 0 : 1; /* rast_tiler_finish draws it */
+            return st;
+        }
+        draw = into;
+        into = other_chunk(t, into);
+    }
+    /* The last round is drawn while the calling thread fills the other
+     * chunk, which the last round's workers have finished drawing. */
+    if (draw != NULL) {
+        submit(t, draw, false);
+        t->filling = into == &t->chunks[0] ? 0 : 1;
+        chunk_reset(into);
+    }
+    return RAST_OK;
+}
+
 void rast_tiler_parallel(rast_tiler *t, rast_task_fn fn, void *ctx, size_t tasks)
 {
     lock_when_idle(t);
+    t->setup_count = 0;
     t->fn = fn;
     t->fn_ctx = ctx;
     t->task_count = (uint32_t)tasks;

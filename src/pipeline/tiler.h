@@ -60,6 +60,32 @@ rast_status rast_tiler_commit(rast_tiler *t, rast_error *err);
 typedef void (*rast_task_fn)(void *ctx, size_t task);
 void rast_tiler_parallel(rast_tiler *t, rast_task_fn fn, void *ctx, size_t tasks);
 
+/* Setting up in parallel. A long run of primitives is cut into tasks,
+ * numbered in the run's order, each setting up its own consecutive part
+ * into a batch of its own; the batches of RAST_TILER_ROUND tasks at a time
+ * make a chunk, drawn batch after batch, so within a pixel the primitives
+ * still land in the run's order. The workers and the calling thread run a
+ * round's tasks while the workers draw the round before.
+ *
+ * rast_tiler_setup runs fn(ctx, k, batch, err) for k = 0 .. tasks - 1 and
+ * returns once the last round is set up (it is then being drawn), or with
+ * the error of the first task, in task order, that failed. A task reserves
+ * room for its primitives first (rast_batch_reserve), then sets each up at
+ * rast_batch_next and queues it with rast_batch_commit. Tasks k and
+ * k + RAST_TILER_ROUND never run at the same time, so data kept per slot
+ * k % RAST_TILER_ROUND needs no lock. */
+#define RAST_TILER_ROUND 16
+typedef struct rast_batch rast_batch;
+typedef rast_status (*rast_setup_fn)(void *ctx, size_t task, rast_batch *b, rast_error *err);
+rast_status rast_tiler_setup(rast_tiler *t, rast_setup_fn fn, void *ctx, size_t tasks,
+                             rast_error *err);
+/* Room for n primitives in b, which holds none yet. */
+rast_status rast_batch_reserve(rast_batch *b, size_t n, rast_error *err);
+/* Where b's next primitive goes. */
+rast_prim *rast_batch_next(rast_batch *b);
+/* Queue the primitive written at rast_batch_next into b's bins. */
+rast_status rast_batch_commit(const rast_tiler *t, rast_batch *b, rast_error *err);
+
 /* Draw what is queued so far and wait for it; the pixel counts of the
  * frame up to here. The trace uses it to count each traced triangle's
  * pixels from the workers' own counters. */

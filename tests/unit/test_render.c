@@ -86,6 +86,84 @@ static void the_last_of_many_triangles_wins(void **state)
     free(idx);
 }
 
+/* A long run of triangles is set up by parallel tasks, a short one by the
+ * calling thread alone: the same triangles as one object of 40 000 and as
+ * objects of 500 must give the same bytes and counts. They are random,
+ * many crossing the near and side planes (so a triangle's pieces can
+ * straddle two tasks), every 97th with no area, back faces culled, the
+ * depth test off (so any change of order shows), at 1 to 3 threads. */
+enum { ORDER_TRIS = 40000, ORDER_SMALL = 500, ORDER_W = 97, ORDER_H = 61 };
+
+static void order_triangles(rast_vec3 *pos, rast_color *col, uint32_t *idx)
+{
+    rast_test_rng rng = rast_test_rng_seed(11);
+    for (uint32_t k = 0; k < 3 * ORDER_TRIS; k++) {
+        double z = rast_test_rng_uniform(&rng, -6, 0.5);
+        double reach = 1.3 * (z < -1 ? -z : 1);
+        pos[k] = (rast_vec3){rast_test_rng_uniform(&rng, -reach, reach),
+                             rast_test_rng_uniform(&rng, -reach, reach), z};
+        col[k] = (rast_color){rast_test_rng_uniform(&rng, 0, 1), rast_test_rng_uniform(&rng, 0, 1),
+                              rast_test_rng_uniform(&rng, 0, 1), 1};
+        idx[k] = k;
+        if (k % 3 == 2 && k / 3 % 97 == 0) {
+            pos[k] = pos[k - 1]; /* no area */
+        }
+    }
+}
+
+static void order_render(size_t per_object, int threads, rast_framebuffer *fb,
+                         rast_render_stats *st)
+{
+    static rast_vec3 pos[3 * ORDER_TRIS];
+    static rast_color col[3 * ORDER_TRIS];
+    static uint32_t idx[3 * ORDER_TRIS];
+    order_triangles(pos, col, idx);
+    rast_scene s;
+    scene_build_init(&s, ORDER_W, ORDER_H);
+    for (size_t first = 0; first < ORDER_TRIS; first += per_object) {
+        size_t n = ORDER_TRIS - first < per_object ? ORDER_TRIS - first : per_object;
+        uint32_t *own = malloc(3 * n * sizeof *own);
+        assert_non_null(own);
+        for (size_t i = 0; i < 3 * n; i++) {
+            own[i] = (uint32_t)i;
+        }
+        rast_object *o = scene_build_add(&s, RAST_TRIANGLES, 3 * n, pos + 3 * first,
+                                         col + 3 * first, 3 * n, own);
+        o->depth_test = false;
+        o->cull = RAST_CULL_BACK;
+        free(own);
+    }
+    rast_error err;
+    assert_ok(rast_framebuffer_init(fb, ORDER_W, ORDER_H, &err));
+    rast_render_options opt = {.threads = threads};
+    assert_ok(rast_render(&s, fb, &opt, st, &err));
+    scene_build_free(&s);
+}
+
+static void setup_tasks_keep_the_order(void **state)
+{
+    (void)state;
+    for (int threads = 1; threads <= 3; threads++) {
+        rast_framebuffer fb[2];
+        rast_render_stats st[2];
+        order_render(ORDER_TRIS, threads, &fb[0], &st[0]);
+        order_render(ORDER_SMALL, threads, &fb[1], &st[1]);
+        assert_int_equal(st[0].triangles_in, ORDER_TRIS);
+        assert_true(st[0].triangles_clipped > 1000);
+        assert_true(st[0].triangles_culled > 1000);
+        assert_true(st[0].triangles_empty > 100);
+        assert_int_equal(st[0].triangles_drawn, st[1].triangles_drawn);
+        assert_int_equal(st[0].triangles_culled, st[1].triangles_culled);
+        assert_int_equal(st[0].triangles_empty, st[1].triangles_empty);
+        assert_int_equal(st[0].triangles_outside, st[1].triangles_outside);
+        assert_int_equal(st[0].pixels_tested, st[1].pixels_tested);
+        assert_memory_equal(fb[0].rgba, fb[1].rgba, 4u * ORDER_W * ORDER_H);
+        assert_memory_equal(fb[0].depth, fb[1].depth, sizeof *fb[0].depth * ORDER_W * ORDER_H);
+        rast_framebuffer_free(&fb[0]);
+        rast_framebuffer_free(&fb[1]);
+    }
+}
+
 static void square_in_front_of_the_camera(void **state)
 {
     (void)state;
@@ -462,6 +540,7 @@ int main(void)
         cmocka_unit_test(square_in_front_of_the_camera),
         cmocka_unit_test(untouched_tiles_are_cleared),
         cmocka_unit_test(the_last_of_many_triangles_wins),
+        cmocka_unit_test(setup_tasks_keep_the_order),
         cmocka_unit_test(nearer_square_wins_in_any_order),
         cmocka_unit_test(back_faces_culled),
         cmocka_unit_test(clipped_and_behind_the_eye),
