@@ -503,6 +503,9 @@ static rast_status setup_triangles(render_ctx *c, const rast_object *obj, const 
                                    triangle_counts *n, rast_error *err)
 {
     const work *w = c->w;
+    /* Counted here and added to *n at the end: n may share a cache line
+     * with what other threads' tasks write. */
+    triangle_counts counts = {0, 0, 0};
     triangle_fate fate = FATE_EMPTY;
     rast_status st = RAST_OK;
     rast_prim *next = NULL;
@@ -510,7 +513,7 @@ static rast_status setup_triangles(render_ctx *c, const rast_object *obj, const 
     for (size_t k = from; st == RAST_OK && k < end; k++) {
         uint32_t source = piece_source(ps, k);
         if (k > from && source != previous) {
-            count_triangle(n, fate); /* the previous triangle's last piece */
+            count_triangle(&counts, fate); /* the previous triangle's last piece */
             fate = FATE_EMPTY;
         }
         previous = source;
@@ -550,15 +553,18 @@ static rast_status setup_triangles(render_ctx *c, const rast_object *obj, const 
         }
     }
     if (end > from) {
-        count_triangle(n, fate);
+        count_triangle(&counts, fate);
     }
+    n->drawn += counts.drawn;
+    n->culled += counts.culled;
+    n->empty += counts.empty;
     return st;
 }
 
 /* Pieces a setup task takes (a few more when a mesh triangle's pieces
  * straddle the cut). Runs shorter than two tasks are set up on the calling
  * thread alone. */
-#define SETUP_TASK 1024
+#define SETUP_TASK 2048
 
 /* A run of pieces set up by parallel tasks (rast_tiler_setup). */
 typedef struct setup_job {

@@ -249,7 +249,16 @@ static void draw_tile(rast_tiler *t, chunk *c, uint32_t tile, bool last, worker_
     rast_block_target bt = rast_block_target_of(t->fb, t->zr);
     bt.probes = t->probes;
     bt.floor = t->floor + (size_t)tile * FLOORS_PER_TILE;
+    /* Each batch's bin of the tile is a record of its own, and each points
+     * to an array of its own: ask for them all, and for each next batch's
+     * array while one is drawn. */
     for (uint32_t i = 0; i < c->batch_count; i++) {
+        __builtin_prefetch(&c->batches[i].bins[tile]);
+    }
+    for (uint32_t i = 0; i < c->batch_count; i++) {
+        if (i + 1 < c->batch_count && c->batches[i + 1].bins[tile].count != 0) {
+            __builtin_prefetch(c->batches[i + 1].bins[tile].idx);
+        }
         draw_bin(t, &c->batches[i], tile, r, &bt);
     }
     w->tested += bt.tested;
@@ -800,6 +809,13 @@ static rast_status run_round(rast_tiler *t, chunk *draw, chunk *into, rast_setup
     return RAST_OK;
 }
 
+#define FIRST_ROUND 2
+
+static uint32_t next_round(uint32_t round)
+{
+    return round < RAST_TILER_ROUND / 2 ? 2 * round : RAST_TILER_ROUND;
+}
+
 rast_status rast_tiler_setup(rast_tiler *t, rast_setup_fn fn, void *ctx, size_t tasks,
                              rast_error *err)
 {
@@ -808,9 +824,12 @@ rast_status rast_tiler_setup(rast_tiler *t, rast_setup_fn fn, void *ctx, size_t 
         draw = into; /* what the calling thread queued goes first */
         into = other_chunk(t, into);
     }
-    for (size_t first = 0; first < tasks; first += RAST_TILER_ROUND) {
+    /* The first round has nothing to draw beside it: it is short, and each
+     * next one twice as long, as the calling thread's chunks are. */
+    uint32_t round = FIRST_ROUND;
+    for (size_t first = 0; first < tasks; first += round, round = next_round(round)) {
         size_t left = tasks - first;
-        uint32_t count = left < RAST_TILER_ROUND ? (uint32_t)left : RAST_TILER_ROUND;
+        uint32_t count = left < round ? (uint32_t)left : round;
         rast_status st = run_round(t, draw, into, fn, ctx, first, count, err);
         if (st != RAST_OK) {
             t->filling = into == &t->chunks[0] ? 0 : 1; /* rast_tiler_finish draws it */

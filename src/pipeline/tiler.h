@@ -74,7 +74,7 @@ void rast_tiler_parallel(rast_tiler *t, rast_task_fn fn, void *ctx, size_t tasks
  * rast_batch_next and queues it with rast_batch_commit. Tasks k and
  * k + RAST_TILER_ROUND never run at the same time, so data kept per slot
  * k % RAST_TILER_ROUND needs no lock. */
-#define RAST_TILER_ROUND 16
+#define RAST_TILER_ROUND 8
 typedef struct rast_batch rast_batch;
 typedef rast_status (*rast_setup_fn)(void *ctx, size_t task, rast_batch *b, rast_error *err);
 rast_status rast_tiler_setup(rast_tiler *t, rast_setup_fn fn, void *ctx, size_t tasks,
