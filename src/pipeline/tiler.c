@@ -746,13 +746,16 @@ rast_status rast_batch_reserve(rast_batch *b, size_t n, rast_error *err)
     if (n <= b->cap) {
         return RAST_OK;
     }
+    /* Tasks differ by a few primitives (where a triangle's pieces end):
+     * rounded up, the first of them sizes the batch for the others. */
+    size_t cap = (n + 255) / 256 * 256;
     free(b->prims);
     b->cap = 0;
-    b->prims = rast_pages_zeroed_(n, sizeof *b->prims);
+    b->prims = cap <= UINT32_MAX ? rast_pages_zeroed_(cap, sizeof *b->prims) : NULL;
     if (b->prims == NULL) {
         return rast_error_set(err, RAST_ENOMEM, "error: out of memory for the primitives");
     }
-    b->cap = (uint32_t)n;
+    b->cap = (uint32_t)cap;
     return RAST_OK;
 }
 

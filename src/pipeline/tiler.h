@@ -3,22 +3,30 @@
  * 64 x 64 tiles and rasterised by a pool of worker threads.
  *
  * The caller (the front end, render.c) pushes set-up primitives in the
- * scene's order. Each goes into a chunk, and into the bin of every tile its
- * box touches. When a chunk is full it is handed to the workers, which take
- * tiles one at a time and draw each tile's bin start to finish, so within a
- * pixel the primitives land in the order they were pushed and no two
- * threads ever touch the same pixel. Meanwhile the caller fills the other
- * of two chunks: setting up and rasterising overlap, as in llvmpipe
- * (lp_setup.c bins into a scene while lp_rast.c draws the previous one).
- * Chunks are drawn one after the other, so order holds across them too.
+ * scene's order. Each goes into a batch of a chunk, and into the batch's
+ * bin of every tile its box touches. When a chunk is full it is handed to
+ * the workers, which take tiles one at a time and draw each tile's bins
+ * start to finish, batch after batch, so within a pixel the primitives
+ * land in the order they were pushed and no two threads ever touch the
+ * same pixel. Meanwhile the caller fills the other of two chunks: setting
+ * up and rasterising overlap, as in llvmpipe (lp_setup.c bins into a scene
+ * while lp_rast.c draws the previous one). Chunks are drawn one after the
+ * other, so order holds across them too.
+ *
+ * A long run of triangles is set up by tasks instead (rast_tiler_setup):
+ * each sets up its consecutive part into a batch of its own, on whichever
+ * thread takes it, the workers as well as the caller, and a chunk's
+ * batches are in task order, so the order is the same.
  *
  * A tile is cleared to the background by the thread that draws it, the
  * first time it does in a frame; the last hand-over of a frame visits every
  * tile, so untouched tiles are cleared too. The tile grid and the block
  * grid are fixed, so the picture does not depend on the number of threads.
  *
- * Memory: two chunks of RAST_TILER_CHUNK primitives and their bins, kept
- * from frame to frame; a frame allocates nothing once they have grown.
+ * Memory: two chunks, each of the caller's batch of RAST_TILER_CHUNK
+ * primitives and RAST_TILER_ROUND task batches of a task's primitives,
+ * and their bins, made as first needed and kept from frame to frame; a
+ * frame allocates nothing once they have grown.
  */
 #ifndef RAST_PIPELINE_TILER_H
 #define RAST_PIPELINE_TILER_H

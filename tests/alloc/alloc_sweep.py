@@ -23,8 +23,9 @@ any other error. The cases: the default scene on one worker thread, and on
 two with --depth-out; an OBJ model; a lit OBJ model with normals and an MTL
 material; a lit OBJ model in several materials, split into parts whose
 normals are computed together; a scene of includes and groups; lines
-and points; rast-diff comparing two of those pictures, one read from
-standard input, with --diff. Small images keep it quick; the runs go two
+and points; a mesh of 51 200 triangles, set up by parallel tasks;
+rast-diff comparing two of those pictures, one read from standard input,
+with --diff. Small images keep it quick; the runs go two
 at a time.
 """
 import collections
@@ -65,6 +66,11 @@ def cases(src, work):
              None, 1),
         Case("lines-points", "rast", ["render", os.path.join(scenes, "lines-points.scene")] + one,
              None, 1),
+        # 51 200 triangles: set up by parallel tasks, whose requests fail on
+        # the worker threads too.
+        Case("setup-tasks", "rast",
+             ["render", os.path.join(scenes, "torus-knot.scene"), "-q", "--threads", "2"] + SIZE
+             + ["-o", "{OUT}"], None, 1),
         # The pictures of the first two cases, kept by keep_picture.
         Case("diff", "rast-diff", ["-", obj, "--diff", "{OUT}"], default, 2),
     ]
