@@ -40,7 +40,7 @@ bench_test(text_smoke ${CHECK} --code 0
   --has "^  ratio llvmpipe/rast [0-9]+\\.[0-9]+: rast is [0-9]+\\.[0-9]+x (faster|slower)$"
   --has "tiny\\.scene  64x64: 4 triangles, [1-9][0-9]* pixels written per frame$"
   --has "^rast-bench [0-9.]+: 2 timed frames per renderer and scene, after 1 warm-up$"
-  --has "^rast      1 worker thread for the 64x64 tiles, setup and binning on the calling thread, (c|sse2|avx2) kernel$"
+  --has "^rast      1 worker thread for the 64x64 tiles, setup and binning on the calling thread \\(a large mesh's shared with the workers\\), (c|sse2|avx2) kernel$"
   --has "^llvmpipe  LP_NUM_THREADS=1: 1 rasteriser thread"
   --has "^          llvmpipe .*Mesa [0-9]+\\.[0-9]+"
   --has "^GL input  meshes in buffer objects"

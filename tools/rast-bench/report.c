@@ -52,7 +52,7 @@ static void text_threads(FILE *f, const bench_report *r)
     int rt = bench_rast_threads(o->threads);
     fprintf(f,
             "rast      %d worker thread%s for the 64x64 tiles, setup and binning on the calling "
-            "thread, %s kernel\n",
+            "thread (a large mesh's shared with the workers), %s kernel\n",
             rt, rt == 1 ? "" : "s", rast_kernel(r));
     if (asked(r, BENCH_LLVMPIPE)) {
         const bench_driver *d = &r->drivers[BENCH_LLVMPIPE];
@@ -181,7 +181,8 @@ static void json_threads(FILE *f, const bench_report *r)
             bench_rast_threads(o->threads), o->threads);
     json_key_string(f, "simd", rast_kernel(r), true);
     json_key_string(f, "note",
-                    "worker threads rasterise 64x64 tiles; setup and binning on the calling thread",
+                    "worker threads rasterise 64x64 tiles; setup and binning on the calling "
+                    "thread, a large mesh's in tasks shared with the workers",
                     false);
     fputc('}', f);
     for (int k = BENCH_LLVMPIPE; k < BENCH_RENDERER_COUNT; k++) {
