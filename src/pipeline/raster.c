@@ -30,16 +30,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-static int64_t max64(int64_t a, int64_t b)
-{
-    return a > b ? a : b;
-}
-
-static int64_t min64(int64_t a, int64_t b)
-{
-    return a < b ? a : b;
-}
-
 /* Steps below this keep every value of an edge that crosses a block inside
  * 32 bits: such a value lies within 7 (|a| + |b|) of zero, twice over for
  * the corner's distance to the far side. */

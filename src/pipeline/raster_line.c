@@ -25,16 +25,6 @@
 #include <stdbool.h>
 #include <stdint.h>
 
-static int64_t max64(int64_t a, int64_t b)
-{
-    return a > b ? a : b;
-}
-
-static int64_t min64(int64_t a, int64_t b)
-{
-    return a < b ? a : b;
-}
-
 /* One edge's bound on v: q = floor(N(u) / d) and r its remainder at the
  * current group's first u, and the steps of (q, r) over 7 and 8 pixels. */
 typedef struct span_edge {

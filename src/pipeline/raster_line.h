@@ -35,6 +35,18 @@ void rast_block_steps(const rast_shade_setup *sh, rast_block_job *job);
 void rast_line_raster(const rast_prim *p, int x0, int y0, int x1, int y1, rast_block_kernel k,
                       rast_block_target *t);
 
+/* The larger and the smaller of two 64-bit edge values or bounds, for the
+ * walks of raster.c and raster_line.c. */
+static inline int64_t max64(int64_t a, int64_t b)
+{
+    return a > b ? a : b;
+}
+
+static inline int64_t min64(int64_t a, int64_t b)
+{
+    return a < b ? a : b;
+}
+
 /* floor(n / d) for d > 0, and its remainder in [0, d) into *rem. */
 static inline int64_t rast_floor_div(int64_t n, int64_t d, int64_t *rem)
 {

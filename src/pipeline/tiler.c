@@ -424,9 +424,14 @@ static void chunk_reset(chunk *c)
     c->tile_count = 0;
 }
 
+static int chunk_index(const rast_tiler *t, const chunk *c)
+{
+    return c == &t->chunks[0] ? 0 : 1;
+}
+
 static chunk *other_chunk(rast_tiler *t, const chunk *c)
 {
-    return c == &t->chunks[0] ? &t->chunks[1] : &t->chunks[0];
+    return &t->chunks[chunk_index(t, c) ^ 1];
 }
 
 static void batch_free(rast_batch *b, size_t tiles)
@@ -835,7 +840,7 @@ rast_status rast_tiler_setup(rast_tiler *t, rast_setup_fn fn, void *ctx, size_t 
         uint32_t count = left < round ? (uint32_t)left : round;
         rast_status st = run_round(t, draw, into, fn, ctx, first, count, err);
         if (st != RAST_OK) {
-            t->filling = into == &t->chunks[0] ? 0 : 1; /* rast_tiler_finish draws it */
+            t->filling = chunk_index(t, into); /* rast_tiler_finish draws it */
             return st;
         }
         draw = into;
@@ -845,7 +850,7 @@ rast_status rast_tiler_setup(rast_tiler *t, rast_setup_fn fn, void *ctx, size_t 
      * chunk, which the last round's workers have finished drawing. */
     if (draw != NULL) {
         submit(t, draw, false);
-        t->filling = into == &t->chunks[0] ? 0 : 1;
+        t->filling = chunk_index(t, into);
         chunk_reset(into);
     }
     return RAST_OK;
