@@ -28,7 +28,6 @@
 
 #include <math.h>
 #include <stdlib.h>
-#include <string.h>
 
 /* Steps below this keep every value of an edge that crosses a block inside
  * 32 bits: such a value lies within 7 (|a| + |b|) of zero, twice over for
@@ -65,8 +64,6 @@ rast_block_target rast_block_target_of(rast_framebuffer *fb, double zr)
     return t;
 }
 
-/* The crossing edges of p over the 8 x 8 block at (x, y) into job; false
- * when the block is outside one edge. */
 /* One edge over the blocks of one primitive: its value at the current
  * block's corner, stepped by exact integer additions, and the offsets to
  * its largest and smallest values over an 8 x 8 block. */
@@ -85,28 +82,32 @@ static void edge_walk_init(const rast_edge *ed, int x, int y, edge_walk *w)
     w->lo = min64(ax, 0) + min64(by, 0);
 }
 
-/* The edges crossing the block whose corner values ew[i].e hold, into job;
- * false when the block is outside one edge. */
-static bool classify_edges(const rast_prim *p, const edge_walk *ew, rast_block_job *job)
+#define ALWAYS_INLINE static inline __attribute__((always_inline))
+
+/* The edges crossing the block whose corner values ew[i].e hold (the first
+ * n of p's), into job; false when the block is outside one edge. Written
+ * without branches on the values: whether a block is inside, outside or
+ * crossed by an edge is as good as random along a primitive's border, and
+ * such branches are mispredicted. Every edge is written at the next free
+ * place and kept there only when it crosses. */
+ALWAYS_INLINE bool classify_edges_n(const rast_prim *p, const edge_walk *ew, rast_block_job *job,
+                                    int n)
 {
-    job->edge_count = 0;
-    for (int i = 0; i < p->s.edge_count; i++) {
+    /* Narrow prims only reach here with |e| small; a wide one goes to the
+     * plain kernel, which ignores these values. */
+    bool wide = (p->flags & RAST_PRIM_WIDE) != 0;
+    bool outside = false;
+    int k = 0;
+    for (int i = 0; i < n; i++) {
         int64_t e = ew[i].e;
-        if (e + ew[i].hi <= 0) {
-            return false;
-        }
-        if (e + ew[i].lo > 0) {
-            continue; /* the whole block is inside this edge */
-        }
-        int k = job->edge_count++;
-        /* Narrow prims only reach here with |e| small; a wide one goes to
-         * the plain kernel, which ignores these values. */
-        bool wide = (p->flags & RAST_PRIM_WIDE) != 0;
+        outside |= e + ew[i].hi <= 0;
         job->e[k] = wide ? 0 : (int32_t)e;
         job->ea[k] = wide ? 0 : (int32_t)p->s.edge[i].a;
         job->eb[k] = wide ? 0 : (int32_t)p->s.edge[i].b;
+        k += e + ew[i].lo <= 0; /* else the whole block is inside this edge */
     }
-    return true;
+    job->edge_count = k;
+    return !outside;
 }
 
 /* The float steps of every attribute, the same for every block: depth as
@@ -200,7 +201,7 @@ static void raster_one_block(const rast_prim *p, int x0, int y0, int x1, int y1,
     }
     rast_block_job job;
     job.prim = p;
-    if (!classify_edges(p, ew, &job)) {
+    if (!classify_edges_n(p, ew, &job, p->s.edge_count)) {
         return;
     }
     rast_block_steps(&p->s.shade, &job);
@@ -231,6 +232,60 @@ static void raster_covered(const rast_prim *p, int x0, int y0, int x1, int y1, r
     job.prim = p;
     rast_block_steps(&p->s.shade, &job);
     rast_block_cover(&job, cover, t);
+}
+
+/* The blocks of p's first n edges over [x0, x1) x [y0, y1), row of blocks
+ * by row, each that some pixel may cover handed to kernel k. */
+ALWAYS_INLINE void walk_blocks(const rast_prim *p, int x0, int y0, int x1, int y1,
+                               rast_block_kernel k, rast_block_target *t, int n)
+{
+    const int mask = RAST_BLOCK_SIZE - 1;
+    int bx0 = x0 & ~mask, by0 = y0 & ~mask;
+    edge_walk rows[4];
+    for (int i = 0; i < n; i++) {
+        edge_walk_init(&p->s.edge[i], bx0, by0, &rows[i]);
+    }
+    bool banded = x1 - bx0 > BAND_MIN_BLOCKS * RAST_BLOCK_SIZE;
+    edge_line lines[4];
+    if (banded) {
+        edge_lines(p, lines);
+    }
+    rast_block_job job;
+    job.prim = p;
+    rast_block_steps(&p->s.shade, &job);
+    for (int by = by0; by < y1; by += RAST_BLOCK_SIZE) {
+        job.y = by;
+        job.row0 = y0 > by ? y0 - by : 0;
+        job.row1 = y1 - by < RAST_BLOCK_SIZE ? y1 - by : RAST_BLOCK_SIZE;
+        int sx0 = x0, sx1 = x1;
+        if (banded) {
+            band_columns(p, lines, by + job.row0, by + job.row1, &sx0, &sx1);
+        }
+        int first = sx0 & ~mask;
+        edge_walk ew[4];
+        for (int i = 0; i < n; i++) {
+            ew[i] = rows[i];
+            ew[i].e += ew[i].step_x * ((first - bx0) / RAST_BLOCK_SIZE);
+        }
+        for (int bx = first; bx < sx1; bx += RAST_BLOCK_SIZE) {
+            bool hit = classify_edges_n(p, ew, &job, n);
+            for (int i = 0; i < n; i++) {
+                ew[i].e += ew[i].step_x;
+            }
+            if (!hit) {
+                continue;
+            }
+            int c0 = x0 > bx ? x0 - bx : 0;
+            int c1 = x1 - bx < RAST_BLOCK_SIZE ? x1 - bx : RAST_BLOCK_SIZE;
+            job.x = bx;
+            job.col_mask = ((1u << c1) - 1u) & ~((1u << c0) - 1u);
+            rast_block_depth_corner(&job);
+            rast_block_run(k, &job, t);
+        }
+        for (int i = 0; i < n; i++) {
+            rows[i].e += rows[i].step_y;
+        }
+    }
 }
 
 void rast_prim_raster(const rast_prim *p, rast_rect rect, rast_block_kernel k, rast_block_target *t)
@@ -264,50 +319,10 @@ void rast_prim_raster(const rast_prim *p, rast_rect rect, rast_block_kernel k, r
         rast_line_raster(p, x0, y0, x1, y1, k, t); /* a line's quad */
         return;
     }
-    edge_walk rows[4];
-    for (int i = 0; i < p->s.edge_count; i++) {
-        edge_walk_init(&p->s.edge[i], bx0, by0, &rows[i]);
-    }
-    bool banded = x1 - bx0 > BAND_MIN_BLOCKS * RAST_BLOCK_SIZE;
-    edge_line lines[4];
-    if (banded) {
-        edge_lines(p, lines);
-    }
-    rast_block_job job;
-    job.prim = p;
-    rast_block_steps(&p->s.shade, &job);
-    for (int by = by0; by < y1; by += RAST_BLOCK_SIZE) {
-        job.y = by;
-        job.row0 = y0 > by ? y0 - by : 0;
-        job.row1 = y1 - by < RAST_BLOCK_SIZE ? y1 - by : RAST_BLOCK_SIZE;
-        int sx0 = x0, sx1 = x1;
-        if (banded) {
-            band_columns(p, lines, by + job.row0, by + job.row1, &sx0, &sx1);
-        }
-        int first = sx0 & ~mask;
-        edge_walk ew[4];
-        memcpy(ew, rows, sizeof ew);
-        for (int i = 0; i < p->s.edge_count; i++) {
-            ew[i].e += ew[i].step_x * ((first - bx0) / RAST_BLOCK_SIZE);
-        }
-        for (int bx = first; bx < sx1; bx += RAST_BLOCK_SIZE) {
-            bool hit = classify_edges(p, ew, &job);
-            for (int i = 0; i < p->s.edge_count; i++) {
-                ew[i].e += ew[i].step_x;
-            }
-            if (!hit) {
-                continue;
-            }
-            int c0 = x0 > bx ? x0 - bx : 0;
-            int c1 = x1 - bx < RAST_BLOCK_SIZE ? x1 - bx : RAST_BLOCK_SIZE;
-            job.x = bx;
-            job.col_mask = ((1u << c1) - 1u) & ~((1u << c0) - 1u);
-            rast_block_depth_corner(&job);
-            rast_block_run(k, &job, t);
-        }
-        for (int i = 0; i < p->s.edge_count; i++) {
-            rows[i].e += rows[i].step_y;
-        }
+    if (p->s.edge_count == 3) {
+        walk_blocks(p, x0, y0, x1, y1, k, t, 3); /* a triangle: its loops unrolled */
+    } else {
+        walk_blocks(p, x0, y0, x1, y1, k, t, p->s.edge_count);
     }
 }
 
