@@ -680,7 +680,7 @@ static rast_status locate_error(rast_status st, const rast_object *obj, rast_err
  * worker threads share: clip coordinates and clip codes, then window
  * coordinates for the vertices inside the volume (clipped primitives
  * append their own vertices after these in pass 2). */
-#define VERTEX_TASK 8192
+#define VERTEX_TASK 2048
 
 typedef struct vertex_job {
     const rast_mesh *mesh;
