@@ -95,6 +95,16 @@ typedef struct rast_block_job {
     const rast_prim *prim;
 } rast_block_job;
 
+/* 0xff in each byte of an RGBA8 word (red in the low byte, as the SIMD
+ * kernels store it on the little-endian CPUs they run on) whose channel
+ * constant_mask (rast_shade_setup) says is constant, 0 in the others: the
+ * multiplication takes bit i of the mask to bit 0 of byte i (no two of its
+ * terms meet there), and 0xff spreads that bit over its byte. */
+static inline uint32_t rast_constant_bytes(unsigned constant_mask)
+{
+    return ((constant_mask & 0xfu) * 0x204081u & 0x01010101u) * 0xffu;
+}
+
 /* A double plane at pixel (x, y), rounded once to float: how every
  * attribute reaches a block's corner. */
 static inline float rast_plane_corner(const rast_attr_plane *p, double x, double y)

@@ -60,17 +60,6 @@ typedef struct simd_block {
     unsigned cm; /* the constant mask itself: which channels need no work */
 } simd_block;
 
-/* The bytes of the channels a constant mask (rast_shade_setup) leaves
- * varying. */
-#define KEEP(cm)                                                                                   \
-    (((cm)&1u ? 0u : 0xffu) | ((cm)&2u ? 0u : 0xff00u) | ((cm)&4u ? 0u : 0xff0000u) |              \
-     ((cm)&8u ? 0u : 0xff000000u))
-
-static const uint32_t keep_of[16] = {
-    KEEP(0u), KEEP(1u), KEEP(2u),  KEEP(3u),  KEEP(4u),  KEEP(5u),  KEEP(6u),  KEEP(7u),
-    KEEP(8u), KEEP(9u), KEEP(10u), KEEP(11u), KEEP(12u), KEEP(13u), KEEP(14u), KEEP(15u),
-};
-
 /* The crossing edges along the first row, their steps, and the box's
  * columns: all that coverage needs. */
 INLINE void coverage_init(const rast_block_job *j, simd_block *s)
@@ -106,7 +95,7 @@ INLINE void block_init(const rast_block_job *j, simd_block *s)
     s->dzdy = j->dzdy;
     /* The constant bytes in place in the RGBA word (little-endian, as every
      * CPU these kernels run on). */
-    uint32_t keep = keep_of[p->constant_mask & 0xfu], constant;
+    uint32_t keep = ~rast_constant_bytes(p->constant_mask), constant;
     memcpy(&constant, p->constant, sizeof constant);
     s->constant = vi_set1(constant & ~keep);
     s->keep = vi_set1(keep);

@@ -163,10 +163,7 @@ static void line_shade_init(const rast_prim *p, const rast_block_target *t, line
         s->dcdy[i] = _mm256_set1_ps(job.dcdy[i]);
     }
     s->zmax = _mm256_set1_ps(t->zmax);
-    uint32_t keep = 0, constant;
-    for (int i = 0; i < 4; i++) {
-        keep |= (s->sh->constant_mask >> i) & 1u ? 0u : 0xffu << (8 * i);
-    }
+    uint32_t keep = ~rast_constant_bytes(s->sh->constant_mask), constant;
     memcpy(&constant, s->sh->constant, sizeof constant); /* little-endian RGBA */
     s->constant = _mm256_set1_epi32((int)(constant & ~keep));
     s->keep = _mm256_set1_epi32((int)keep);

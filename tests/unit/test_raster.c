@@ -4,6 +4,7 @@
 #include "check.h"
 #include "raster_canvas.h"
 
+#include "pipeline/block.h"
 #include "pipeline/color.h"
 #include "pipeline/fixed.h"
 #include "pipeline/stages.h"
@@ -543,9 +544,28 @@ static void subpixel_division_floors_and_ceils(void **state)
     }
 }
 
+/* The SIMD kernels merge a primitive's constant channels into the RGBA
+ * word they store with rast_constant_bytes: every byte of a constant
+ * channel and none of a varying one, for each of the 16 masks (and bits
+ * past the fourth ignored). */
+static void constant_bytes_are_the_constant_channels(void **state)
+{
+    (void)state;
+    for (unsigned mask = 0; mask < 32; mask++) {
+        uint32_t want = 0;
+        for (int i = 0; i < 4; i++) {
+            if ((mask >> i) & 1u) {
+                want |= UINT32_C(0xff) << (8 * i);
+            }
+        }
+        assert_int_equal(rast_constant_bytes(mask), want);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(constant_bytes_are_the_constant_channels),
         cmocka_unit_test(subpixel_division_floors_and_ceils),
         cmocka_unit_test(snap_rounds_to_nearest_even),
         cmocka_unit_test(fill_rule_on_centres_rectangle),
